@@ -1,0 +1,5 @@
+import sys
+
+from fourrc.cli import main
+
+sys.exit(main())

@@ -1,0 +1,64 @@
+"""The `fourrc` command.
+
+Each subcommand lives with the package it drives (``fourrc.server.cli``, ``fourrc.model.cli``, ...)
+and is imported only when it runs, so that ``fourrc --help`` works on a client-only install and a
+subcommand never pays for another's imports.  A subcommand module provides::
+
+    def add_arguments(parser: argparse.ArgumentParser) -> None
+    def run(args: argparse.Namespace) -> int | None
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+# name -> (module, one-line help).  Modules are imported lazily.
+COMMANDS: dict[str, tuple[str, str]] = {
+    "serve": ("fourrc.server.cli_serve", "run the API server (embedded store and worker unless FOURRC_REDIS_URL is set)"),
+    "worker": ("fourrc.server.cli_worker", "run an encode worker on the Redis job stream"),
+    "export": ("fourrc.export.cli", "export the geometry and motion heads to ONNX"),
+    "predict": ("fourrc.model.cli_predict", "run the model offline on a video or images and write an .npz"),
+    "presets": ("fourrc.model.cli_presets", "list the model presets with their parameter counts"),
+    "synth": ("fourrc.synth.cli", "render a synthetic dynamic scene with exact ground truth"),
+    "train": ("fourrc.train.cli", "train a model from a config file"),
+    "eval": ("fourrc.eval.cli", "evaluate a checkpoint on held-out synthetic scenes"),
+}
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="fourrc", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for name, (_, help_) in COMMANDS.items():
+        sub.add_parser(name, help=help_, add_help=False)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if not argv or argv[0] not in COMMANDS:
+        build_parser().parse_args(argv or ["--help"])
+        return 2
+    name, rest = argv[0], argv[1:]
+    module_name, help_ = COMMANDS[name]
+    try:
+        module = importlib.import_module(module_name)
+    except ModuleNotFoundError as exc:  # e.g. `fourrc serve` on a client-only install
+        if (exc.name or "").split(".")[0] == "fourrc":
+            raise  # our own bug, not a missing extra
+        print(
+            f"fourrc {name}: missing dependency {exc.name!r}; install the full stack with "
+            f"`pip install \"fourrc[server]\"`",
+            file=sys.stderr,
+        )
+        return 2
+    parser = argparse.ArgumentParser(prog=f"fourrc {name}", description=help_)
+    module.add_arguments(parser)
+    args = parser.parse_args(rest)
+    result = module.run(args)
+    return int(result or 0)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,1 @@
+"""Heads: DualDPT geometry head, camera decoder/encoder, motion head."""

@@ -1,0 +1,1 @@
+"""fourrc.synth"""
