@@ -1,0 +1,71 @@
+"""Geometry head D_g (paper §3.3): DualDPT depth + ray map, camera decoder, base point map P_i^{t_i}.
+
+``GeometryHead`` = ``dpt`` (:class:`DualDPT`, DA3 ``head.*``) + ``camera`` (:class:`CameraDecoder`,
+DA3 ``cam_dec.*``).  The point map is the unprojection of the predicted z-depth with the *same*
+cameras that are returned (spec §3.6): the camera decoder's by default, the ray-map recovery's
+with ``use_ray_pose=True``.  The paper writes P = t + D·d with d = R K⁻¹ p, which is the same as
+the K⁻¹ unprojection of z-depth.
+
+Runs in fp32 even under autocast (DA3 runs its heads under ``autocast(enabled=False)``).
+"""
+
+from __future__ import annotations
+
+from typing import Sequence
+
+import torch
+from torch import nn
+
+from .. import geometry
+from .camera import CameraDecoder
+from .dpt import PATCH_SIZE
+from .dual_dpt import DualDPT
+
+
+class GeometryHead(nn.Module):
+    """``GeometryHead(dim_in=2C, features, out_channels)`` (or :meth:`from_preset`).
+
+    ``forward(patch_tokens (B, 4, h, w, 2C), camera_token (B, 2C), use_ray_pose=False) -> dict``:
+
+    - ``depth`` (B, H, W) exp; ``depth_conf`` (B, H, W) expp1; H = 14h, W = 14w;
+    - ``rays`` (B, 8h, 8w, 6) direction then origin; ``ray_conf`` (B, 8h, 8w) expp1;
+    - ``extrinsics`` (B, 3, 4) world-to-camera; ``intrinsics`` (B, 3, 3) pixels of the (H, W) image;
+    - ``points`` (B, H, W, 3) world = unproject(depth, intrinsics, extrinsics).
+
+    ``use_ray_pose=True`` (eager only: RANSAC) recovers the cameras from the ray map instead of the
+    camera decoder, with a fixed-seed generator (reproducible).
+    """
+
+    def __init__(self, dim_in: int, features: int, out_channels: Sequence[int], patch_size: int = PATCH_SIZE) -> None:
+        super().__init__()
+        self.patch_size = patch_size
+        self.dpt = DualDPT(dim_in, features, out_channels, patch_size=patch_size)
+        self.camera = CameraDecoder(dim_in)
+
+    @classmethod
+    def from_preset(cls, preset) -> "GeometryHead":
+        """From a ``fourrc.model.presets.Preset`` (``embed_dim``, ``head_features``, ``head_out_channels``)."""
+        return cls(2 * preset.embed_dim, preset.head_features, tuple(preset.head_out_channels))
+
+    def forward(self, patch_tokens: torch.Tensor, camera_token: torch.Tensor, use_ray_pose: bool = False) -> dict[str, torch.Tensor]:
+        with torch.autocast(device_type=patch_tokens.device.type, enabled=False):
+            patch_tokens = patch_tokens.float()
+            camera_token = camera_token.float()
+            h, w = patch_tokens.shape[2], patch_tokens.shape[3]
+            image_hw = (h * self.patch_size, w * self.patch_size)
+            out = self.dpt(patch_tokens)
+            if use_ray_pose:
+                extrinsics, intrinsics = geometry.rays_to_extri_intri(out["ray"], out["ray_conf"], image_hw)
+            else:
+                pose_enc = self.camera(camera_token)
+                extrinsics, intrinsics = geometry.pose_encoding_to_extri_intri(pose_enc, image_hw)
+            points = geometry.unproject_depth(out["depth"], intrinsics, extrinsics)
+            return {
+                "depth": out["depth"],
+                "depth_conf": out["depth_conf"],
+                "rays": out["ray"],
+                "ray_conf": out["ray_conf"],
+                "extrinsics": extrinsics,
+                "intrinsics": intrinsics,
+                "points": points,
+            }
