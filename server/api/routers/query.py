@@ -1,0 +1,93 @@
+"""``/query``: geometry of a frame and its motion to any target time, one pair or a batch."""
+
+from __future__ import annotations
+
+import time
+
+from fastapi import APIRouter, Depends, Query, Request
+
+from fourrc.server.api.deps import get_query_service, get_services, get_tenant
+from fourrc.server.api.docs import errors, with_msgpack
+from fourrc.server.api.schemas import BatchQuery, BatchResult, QueryResult
+from fourrc.server.api.wire import array_response
+from fourrc.server.errors import NotFound, Unprocessable
+from fourrc.server.query.fields import FIELDS_DOC, parse_fields
+
+router = APIRouter(tags=["query"])
+
+
+async def video_meta(services, query, video_id: str, tenant: str):
+    meta = await query.meta(video_id)
+    if meta.tenant != tenant:
+        raise NotFound(f"no video with id {video_id}", video_id=video_id)
+    return meta
+
+
+def resolve_target(query, meta, source: int, target: int | None, target_time: float | None) -> int:
+    if target is not None and target_time is not None:
+        raise Unprocessable("give target or target_time, not both", code="invalid_target")
+    if target_time is not None:
+        return query.nearest_frame(meta, target_time)
+    return source if target is None else query.frame_index(meta, target, "target")
+
+
+@router.get(
+    "/query",
+    summary="Geometry of frame `source` and, when the target differs, its motion to the target time",
+    responses={200: with_msgpack(QueryResult), **errors(401, 404, 409, 410, 422, 429, 503)},
+)
+async def get_query(
+    request: Request,
+    video_id: str = Query(description="id from POST /videos"),
+    source: int = Query(ge=0, description="source frame index i"),
+    target: int | None = Query(None, ge=0, description="target frame index (default: the source)"),
+    target_time: float | None = Query(None, ge=0, le=1e7, description="target time in seconds, snapped to the nearest frame"),
+    fields: str | None = Query(None, description=FIELDS_DOC),
+    services=Depends(get_services),
+    query=Depends(get_query_service),
+    tenant: str = Depends(get_tenant),
+):
+    started = time.perf_counter()
+    await services.limits.before_query(tenant)
+    meta = await video_meta(services, query, video_id, tenant)
+    query.frame_index(meta, source, "source")
+    tgt = resolve_target(query, meta, source, target, target_time)
+    selected = parse_fields(fields, moving=tgt != source)
+    (result,) = await query.query_pairs(meta, [(source, tgt)], selected)
+    result.update(video_id=video_id, requested_time=target_time)
+    services.metrics.queries.labels(endpoint="query").inc()
+    services.metrics.query_seconds.labels(endpoint="query").observe(time.perf_counter() - started)
+    return array_response(request, result)
+
+
+@router.post(
+    "/query",
+    summary="A batch of (source, target) pairs, answered with batched head calls",
+    responses={200: with_msgpack(BatchResult), **errors(401, 404, 409, 410, 422, 429, 503)},
+)
+async def post_query(
+    body: BatchQuery,
+    request: Request,
+    services=Depends(get_services),
+    query=Depends(get_query_service),
+    tenant: str = Depends(get_tenant),
+):
+    started = time.perf_counter()
+    if len(body.pairs) > query.max_batch_pairs:
+        raise Unprocessable(f"{len(body.pairs)} pairs; the limit is {query.max_batch_pairs}", code="too_many_pairs")
+    await services.limits.before_query(tenant)
+    meta = await video_meta(services, query, body.video_id, tenant)
+    pairs, requested = [], []
+    for p in body.pairs:
+        query.frame_index(meta, p.source, "source")
+        pairs.append((p.source, resolve_target(query, meta, p.source, p.target, p.target_time)))
+        requested.append(p.target_time)
+    # one field selection for the batch: explicit, or the defaults of a moving pair
+    any_moving = any(s != t for s, t in pairs)
+    selected = parse_fields(body.fields, moving=any_moving)
+    results = await query.query_pairs(meta, pairs, selected)
+    for r, req in zip(results, requested):
+        r.update(video_id=body.video_id, requested_time=req)
+    services.metrics.queries.labels(endpoint="batch").inc()
+    services.metrics.query_seconds.labels(endpoint="batch").observe(time.perf_counter() - started)
+    return array_response(request, {"video_id": body.video_id, "results": results})

@@ -1,0 +1,217 @@
+"""``/videos``: upload, status, progress events, delete."""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import logging
+import time
+import uuid
+
+from fastapi import APIRouter, Depends, Query, Request, Response
+from fastapi.responses import JSONResponse, StreamingResponse
+
+from fourrc.server.api.deps import get_services, get_tenant
+from fourrc.server.api.docs import errors
+from fourrc.server.api.schemas import ModelInfo, VideoStatus
+from fourrc.server.encode.jobs import ACTIVE, JobRecord
+from fourrc.server.errors import NotFound, Unavailable, Unprocessable, video_gone
+from fourrc.server.ingest.decode import Sampling, UndecodableVideo, probe
+from fourrc.server.ingest.identity import video_id as derive_video_id
+from fourrc.server.ingest.upload import receive_upload
+from fourrc.server.store import StoreUnavailable
+
+router = APIRouter(tags=["videos"])
+log = logging.getLogger("fourrc.api")
+
+UPLOAD_BODY = {
+    "requestBody": {
+        "required": True,
+        "description": "the video file as the body, or multipart/form-data with a 'file' part",
+        "content": {
+            "video/*": {"schema": {"type": "string", "format": "binary"}},
+            "application/octet-stream": {"schema": {"type": "string", "format": "binary"}},
+            "multipart/form-data": {
+                "schema": {"type": "object", "properties": {"file": {"type": "string", "format": "binary"}},
+                           "required": ["file"]}
+            },
+        },
+    }
+}
+
+
+def status_of(record: JobRecord, services) -> VideoStatus:
+    info = services.model_info
+    return VideoStatus(
+        id=record.video_id, status=record.status, stage=record.stage, progress=record.progress,
+        error=record.error, attempts=record.attempts, frame_count=record.frame_count,
+        timestamps=record.timestamps, image_size=record.image_size, patch_grid=record.patch_grid,
+        source_size=record.source_size, sampling=record.sampling, resolution=record.resolution,
+        model=ModelInfo(hash=record.model_hash, preset=record.preset, trained=info.trained, motion=info.motion),
+        upload_bytes=record.upload_bytes, created_at=record.created_at, updated_at=record.updated_at,
+        expires_at=record.expires_at, encode_seconds=record.encode_seconds,
+    )
+
+
+def _status_response(record: JobRecord, services, status_code: int) -> JSONResponse:
+    return JSONResponse(
+        status_of(record, services).model_dump(mode="json"),
+        status_code=status_code,
+        headers={"Location": f"/videos/{record.video_id}"},
+    )
+
+
+async def _guard(coro):
+    try:
+        return await coro
+    except StoreUnavailable as exc:
+        raise Unavailable(str(exc), retry_after_s=2) from exc
+
+
+@router.post(
+    "/videos",
+    status_code=202,
+    summary="Upload a video; it is encoded once and cached",
+    response_model=VideoStatus,
+    responses={200: {"model": VideoStatus, "description": "this exact upload is already encoded (or encoding)"},
+               **errors(400, 401, 413, 415, 422, 429, 503)},
+    openapi_extra=UPLOAD_BODY,
+)
+async def upload_video(
+    request: Request,
+    max_frames: int | None = Query(None, ge=1, description="frames to sample (default: FOURRC_DEFAULT_MAX_FRAMES)"),
+    stride: int | None = Query(None, ge=1, description="keep every stride-th frame (instead of uniform sampling)"),
+    fps: float | None = Query(None, gt=0, le=1000, description="sample at this rate, by real timestamps"),
+    start: float = Query(0.0, ge=0, le=1e7, description="first second to sample"),
+    end: float | None = Query(None, gt=0, le=1e7, description="last second to sample"),
+    resolution: int | None = Query(None, ge=28, description="long side of the processed frames, pixels"),
+    services=Depends(get_services),
+    tenant: str = Depends(get_tenant),
+):
+    settings = services.settings
+    if services.model_info is None:
+        raise Unavailable(f"the server is starting ({services.init_state}); retry shortly", retry_after_s=2)
+    max_frames = max_frames or settings.default_max_frames
+    if max_frames > settings.max_frames:
+        raise Unprocessable(f"max_frames {max_frames} exceeds the limit of {settings.max_frames}",
+                            code="too_many_frames")
+    resolution = resolution or services.default_resolution
+    if resolution > settings.max_resolution:
+        raise Unprocessable(f"resolution {resolution} exceeds the limit of {settings.max_resolution}",
+                            code="resolution_too_large")
+    sampling = Sampling(max_frames=max_frames, stride=stride, fps=fps, start=start, end=end)
+    await services.limits.before_upload(tenant)
+    upload = await receive_upload(request, settings.upload_dir, settings.max_upload_bytes)
+    try:
+        try:
+            await asyncio.to_thread(probe, upload.path)
+        except UndecodableVideo:
+            services.metrics.uploads.labels(outcome="undecodable").inc()
+            raise
+        info = services.model_info
+        vid = derive_video_id(upload.sha256, info.hash, {"sampling": sampling.to_dict(), "resolution": resolution},
+                              tenant_salt=services.tenant_salt(tenant))
+        existing = await _guard(services.jobs.get(vid))
+        if existing is not None:
+            if existing.status in ACTIVE:
+                services.metrics.uploads.labels(outcome="duplicate").inc()
+                return _status_response(existing, services, 200)
+            if existing.status == "ready" and await _guard(services.store.get_meta(vid)) is not None:
+                services.metrics.uploads.labels(outcome="cached").inc()
+                return _status_response(existing, services, 200)
+        generation = uuid.uuid4().hex
+        path = upload.path.with_name(f"{vid}-{generation}.video")
+        upload.path.rename(path)
+        upload.path = path
+        now = time.time()
+        record = JobRecord(
+            video_id=vid, generation=generation, upload_path=str(path), upload_bytes=upload.nbytes,
+            content_sha256=upload.sha256, sampling=sampling.to_dict(), resolution=resolution,
+            model_hash=info.hash, preset=info.preset, tenant=tenant, created_at=now, updated_at=now,
+        )
+        created = await _guard(services.jobs.create(
+            record, replace_generation=existing.generation if existing else None, ttl_s=settings.video_ttl_s))
+        if not created:  # another request for the same video won the race
+            current = await _guard(services.jobs.get(vid))
+            services.metrics.uploads.labels(outcome="duplicate").inc()
+            if current is None:
+                raise Unavailable("concurrent upload of the same video; retry", retry_after_s=1)
+            return _status_response(current, services, 200)
+        await _guard(services.queue.submit(vid, generation))
+        upload = None  # the worker owns the file now
+        services.metrics.uploads.labels(outcome="accepted").inc()
+        log.info("upload accepted (%d bytes)", record.upload_bytes, extra={"video_id": vid})
+        return _status_response(record, services, 202)
+    finally:
+        if upload is not None:
+            upload.discard()
+
+
+async def _record(services, video_id: str, tenant: str) -> JobRecord:
+    record = await _guard(services.jobs.get(video_id))
+    if record is None or record.tenant != tenant:
+        raise NotFound(f"no video with id {video_id}", video_id=video_id)
+    return record
+
+
+@router.get("/videos/{video_id}", response_model=VideoStatus, summary="Status of a video",
+            responses=errors(401, 404, 410, 503))
+async def get_video(video_id: str, services=Depends(get_services), tenant: str = Depends(get_tenant)):
+    record = await _record(services, video_id, tenant)
+    if record.status == "ready" and await _guard(services.store.get_meta(video_id)) is None:
+        raise video_gone(video_id)
+    return status_of(record, services)
+
+
+@router.delete("/videos/{video_id}", status_code=204, summary="Delete a video and its cached latents",
+               responses=errors(401, 404, 503))
+async def delete_video(video_id: str, services=Depends(get_services), tenant: str = Depends(get_tenant)):
+    record = await _record(services, video_id, tenant)
+    await _guard(services.jobs.delete(video_id))
+    await _guard(services.store.delete(video_id))
+    services.hot_cache.drop_video(video_id)
+    if record.status in ACTIVE:
+        from pathlib import Path
+
+        Path(record.upload_path).unlink(missing_ok=True)
+    return Response(status_code=204)
+
+
+@router.get(
+    "/videos/{video_id}/events",
+    summary="Progress as server-sent events until ready or failed",
+    responses={200: {"content": {"text/event-stream": {"schema": {"type": "string"}}},
+                     "description": "`event: status` messages whose data is a VideoStatus JSON"},
+               **errors(401, 404, 503)},
+)
+async def video_events(video_id: str, request: Request, services=Depends(get_services),
+                       tenant: str = Depends(get_tenant)):
+    record = await _record(services, video_id, tenant)  # 404 before the stream starts
+
+    async def stream():
+        last, last_sent = None, time.monotonic()
+        current = record
+        while True:
+            doc = status_of(current, services).model_dump(mode="json")
+            body = json.dumps(doc, separators=(",", ":"))
+            if body != last:
+                yield f"event: status\ndata: {body}\n\n"
+                last, last_sent = body, time.monotonic()
+                if current.status in ("ready", "failed"):
+                    return
+            elif time.monotonic() - last_sent > 15:
+                yield ": keep-alive\n\n"
+                last_sent = time.monotonic()
+            if await request.is_disconnected():
+                return
+            await asyncio.sleep(services.events_poll_s)
+            try:
+                current = await services.jobs.get(video_id)
+            except StoreUnavailable:
+                continue
+            if current is None:
+                yield 'event: deleted\ndata: {}\n\n'
+                return
+
+    return StreamingResponse(stream(), media_type="text/event-stream",
+                             headers={"Cache-Control": "no-cache", "X-Accel-Buffering": "no"})

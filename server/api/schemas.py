@@ -1,0 +1,127 @@
+"""Request and response models (they are the OpenAPI spec; see openapi/openapi.json).
+
+Array fields are documented as nested lists (JSON); with ``Accept: application/msgpack`` each
+array is instead a map ``{dtype, shape, data}`` with raw little-endian bytes.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field
+
+Array = list[Any]  # an N-d array as nested lists (JSON) or {dtype, shape, data} (msgpack)
+
+
+class Error(BaseModel):
+    error: str = Field(description="machine-readable error code, e.g. not_found, gone, too_large")
+    message: str = Field(description="what went wrong and what to do about it")
+    model_config = ConfigDict(extra="allow")
+
+
+class ModelInfo(BaseModel):
+    hash: str = Field(description="checkpoint hash (part of every video id)")
+    preset: str
+    trained: bool = Field(description="false for the untrained stand-in model")
+    motion: bool = Field(description="whether the model has a motion head")
+
+
+class VideoStatus(BaseModel):
+    id: str
+    status: Literal["queued", "encoding", "ready", "failed"]
+    stage: str = Field(description="queued, decoding, encoding, storing, done or failed")
+    progress: float = Field(ge=0, le=1)
+    error: str | None = None
+    attempts: int = Field(description="encode attempts so far")
+    frame_count: int | None = None
+    timestamps: list[float] | None = Field(None, description="seconds of each encoded frame")
+    image_size: list[int] | None = Field(None, description="processed frame size [H, W] (pixel coordinates of every output)")
+    patch_grid: list[int] | None = Field(None, description="[h, w] = image_size / 14")
+    source_size: list[int] | None = Field(None, description="decoded video frame size [H0, W0]")
+    sampling: dict[str, Any]
+    resolution: int
+    model: ModelInfo
+    upload_bytes: int
+    created_at: float
+    updated_at: float
+    expires_at: float | None = Field(None, description="unix time the cached latents expire")
+    encode_seconds: float | None = None
+
+
+class QueryFields(BaseModel):
+    """Each present field is an array; which ones depends on ``fields``."""
+
+    depth: Array | None = Field(None, description="(H, W) float32 z-depth, relative scale")
+    depth_conf: Array | None = Field(None, description="(H, W) depth confidence (>= 1)")
+    rays: Array | None = Field(None, description="(8h, 8w, 6) ray map: world direction then origin")
+    ray_conf: Array | None = Field(None, description="(8h, 8w) ray confidence")
+    extrinsics: Array | None = Field(None, description="(3, 4) world-to-camera [R|t], OpenCV convention")
+    intrinsics: Array | None = Field(None, description="(3, 3) pixel intrinsics of the processed frame")
+    points: Array | None = Field(None, description="(H, W, 3) base point map P_i in world coordinates")
+    motion: Array | None = Field(None, description="(H, W, 3) displacement ΔP from t_source to t_target, world")
+    motion_conf: Array | None = Field(None, description="(H, W) motion confidence (= depth_conf when target == source)")
+    points_target: Array | None = Field(None, description="(H, W, 3) P_i(τ) = points + motion, world")
+
+
+class QueryResult(BaseModel):
+    video_id: str
+    source: int
+    target: int = Field(description="the target frame used (target_time is snapped to the nearest frame)")
+    target_time: float = Field(description="timestamp of the target frame, seconds")
+    requested_time: float | None = Field(None, description="the target_time asked for, if any")
+    fields: QueryFields
+
+
+class QueryPair(BaseModel):
+    source: int = Field(ge=0)
+    target: int | None = Field(None, ge=0, description="target frame index (or give target_time)")
+    target_time: float | None = Field(None, description="target time in seconds, snapped to the nearest frame")
+
+
+class BatchQuery(BaseModel):
+    video_id: str
+    pairs: list[QueryPair] = Field(min_length=1)
+    fields: list[str] | None = Field(None, description="as in GET /query; default by pair")
+
+
+class BatchResult(BaseModel):
+    video_id: str
+    results: list[QueryResult]
+
+
+class TracksRequest(BaseModel):
+    source: int = Field(ge=0, description="frame whose pixels are tracked")
+    points: list[tuple[float, float]] = Field(min_length=1, description="pixels (x, y) = (column, row)")
+    targets: list[int] | None = Field(None, description="target frames (default: every frame, in order)")
+    coords: Literal["processed", "source"] = Field(
+        "processed", description="points in processed-frame pixels (image_size) or decoded-video pixels (source_size)")
+
+
+class TracksResult(BaseModel):
+    video_id: str
+    source: int
+    targets: list[int]
+    target_times: list[float]
+    points: Array = Field(description="(K, 2) the tracked pixels in processed-frame coordinates")
+    tracks: Array = Field(description="(T, K, 3) world positions of each point at each target time")
+    confidence: Array = Field(description="(T, K) confidence")
+
+
+class CamerasResult(BaseModel):
+    video_id: str
+    extrinsics: Array = Field(description="(S, 3, 4) world-to-camera, world = reference camera")
+    intrinsics: Array = Field(description="(S, 3, 3) pixel intrinsics of the processed frames")
+    timestamps: Array = Field(description="(S,) seconds")
+    reference_view: int = Field(description="the frame whose camera defines the world frame")
+    image_size: list[int]
+
+
+class Health(BaseModel):
+    status: Literal["ok"]
+
+
+class Readiness(BaseModel):
+    ready: bool
+    checks: dict[str, str] = Field(description="component -> 'ok' or the reason it is not ready")
+    model: ModelInfo | None = None
+    mode: Literal["embedded", "redis"]

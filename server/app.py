@@ -1,0 +1,52 @@
+"""The FastAPI application: ``create_app(settings)``.
+
+Everything stateful lives in :class:`~fourrc.server.services.Services`, created in the lifespan
+and reached through dependencies; nothing is global.
+"""
+
+from __future__ import annotations
+
+from contextlib import asynccontextmanager
+
+from fastapi import FastAPI
+
+import fourrc
+from fourrc.server.api import error_handlers
+from fourrc.server.api.routers import ops, query, tracks, videos
+from fourrc.server.log import configure as configure_logging
+from fourrc.server.services import Services
+from fourrc.server.settings import Settings
+
+DESCRIPTION = """\
+**Encode once, query anywhere and anytime.**  Upload a video (`POST /videos`); a worker runs the
+4RC encoder once and caches its latent F per frame.  Queries then run only the light geometry or
+motion heads (ONNX Runtime) over the cached frames they need.
+
+Arrays are JSON nested lists, or with `Accept: application/msgpack` maps
+`{dtype, shape, data}` holding raw little-endian bytes.  Errors are JSON
+`{"error": code, "message": text}`.  Coordinates: OpenCV camera convention, extrinsics
+world-to-camera, world = the reference view's camera, pixels of the processed frame.
+"""
+
+
+def create_app(settings: Settings | None = None, *, start_services: bool = True) -> FastAPI:
+    settings = settings or Settings()
+
+    @asynccontextmanager
+    async def lifespan(app: FastAPI):
+        configure_logging()
+        services = Services(settings)
+        app.state.services = services
+        app.state.metrics = services.metrics
+        if start_services:
+            await services.start()
+        try:
+            yield
+        finally:
+            await services.stop()
+
+    app = FastAPI(title="fourrc", version=fourrc.__version__, description=DESCRIPTION, lifespan=lifespan)
+    error_handlers.install(app)
+    for router in (videos.router, query.router, tracks.router, ops.router):
+        app.include_router(router)
+    return app

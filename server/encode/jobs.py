@@ -1,0 +1,238 @@
+"""Job state: one record per video id, in memory or in a (non-evicting) Redis.
+
+The record is what ``GET /videos/{id}`` shows.  Every encode request gets a fresh
+``generation``; writes that must not race (creating a job, a worker taking a job over) are
+compare-and-set on it.
+"""
+
+from __future__ import annotations
+
+import abc
+import json
+import threading
+import time
+from dataclasses import asdict, dataclass, field
+from typing import Any, Literal
+
+import redis.asyncio as aioredis
+from redis.exceptions import ConnectionError as RedisConnectionError
+from redis.exceptions import TimeoutError as RedisTimeoutError
+
+from fourrc.server.store.base import StoreUnavailable
+
+Status = Literal["queued", "encoding", "ready", "failed"]
+ACTIVE: frozenset[str] = frozenset({"queued", "encoding"})
+
+
+@dataclass
+class JobRecord:
+    video_id: str
+    generation: str
+    status: Status = "queued"
+    stage: str = "queued"
+    progress: float = 0.0
+    error: str | None = None
+    attempts: int = 0
+    created_at: float = field(default_factory=time.time)
+    updated_at: float = field(default_factory=time.time)
+    expires_at: float | None = None
+    upload_path: str = ""
+    upload_bytes: int = 0
+    content_sha256: str = ""
+    sampling: dict[str, Any] = field(default_factory=dict)
+    resolution: int = 0
+    model_hash: str = ""
+    preset: str = ""
+    tenant: str = ""
+    frame_count: int | None = None
+    timestamps: list[float] | None = None
+    image_size: list[int] | None = None
+    source_size: list[int] | None = None
+    patch_grid: list[int] | None = None
+    encode_seconds: float | None = None
+
+    def to_json(self) -> str:
+        return json.dumps(asdict(self), separators=(",", ":"))
+
+    @classmethod
+    def from_json(cls, raw: str | bytes) -> "JobRecord":
+        d = json.loads(raw)
+        known = cls.__dataclass_fields__.keys()
+        return cls(**{k: v for k, v in d.items() if k in known})
+
+
+class JobStore(abc.ABC):
+    @abc.abstractmethod
+    async def get(self, video_id: str) -> JobRecord | None: ...
+
+    @abc.abstractmethod
+    async def create(self, record: JobRecord, *, replace_generation: str | None, ttl_s: int) -> bool:
+        """Store ``record`` if there is no record (``replace_generation`` None) or the current
+        record has generation ``replace_generation``.  False when another request won the race."""
+
+    @abc.abstractmethod
+    async def update(self, video_id: str, generation: str, ttl_s: int | None = None, **fields: Any) -> JobRecord | None:
+        """Update fields of the record if it still has ``generation``; the new record, or None."""
+
+    @abc.abstractmethod
+    async def delete(self, video_id: str) -> bool: ...
+
+    @abc.abstractmethod
+    async def incr_counter(self, name: str, amount: int = 1) -> int:
+        """A deployment-wide counter (e.g. encoder runs), shared by every process."""
+
+    @abc.abstractmethod
+    async def counters(self) -> dict[str, int]: ...
+
+    @abc.abstractmethod
+    async def ping(self) -> None: ...
+
+    async def close(self) -> None:
+        return None
+
+
+class MemoryJobStore(JobStore):
+    def __init__(self, clock=time.time):
+        self._records: dict[str, tuple[str, float]] = {}
+        self._counters: dict[str, int] = {}
+        self._clock = clock
+        self._lock = threading.Lock()
+
+    def _live(self, video_id: str) -> JobRecord | None:
+        item = self._records.get(video_id)
+        if item is None:
+            return None
+        raw, expires = item
+        if expires <= self._clock():
+            del self._records[video_id]
+            return None
+        return JobRecord.from_json(raw)
+
+    async def get(self, video_id: str) -> JobRecord | None:
+        with self._lock:
+            return self._live(video_id)
+
+    async def create(self, record: JobRecord, *, replace_generation: str | None, ttl_s: int) -> bool:
+        with self._lock:
+            current = self._live(record.video_id)
+            if (current is None) != (replace_generation is None):
+                return False
+            if current is not None and current.generation != replace_generation:
+                return False
+            self._records[record.video_id] = (record.to_json(), self._clock() + ttl_s)
+            return True
+
+    async def update(self, video_id: str, generation: str, ttl_s: int | None = None, **fields: Any) -> JobRecord | None:
+        with self._lock:
+            current = self._live(video_id)
+            if current is None or current.generation != generation:
+                return None
+            for k, v in fields.items():
+                setattr(current, k, v)
+            current.updated_at = self._clock()
+            expires = self._records[video_id][1] if ttl_s is None else self._clock() + ttl_s
+            self._records[video_id] = (current.to_json(), expires)
+            return current
+
+    async def delete(self, video_id: str) -> bool:
+        with self._lock:
+            return self._records.pop(video_id, None) is not None
+
+    async def incr_counter(self, name: str, amount: int = 1) -> int:
+        with self._lock:
+            self._counters[name] = self._counters.get(name, 0) + amount
+            return self._counters[name]
+
+    async def counters(self) -> dict[str, int]:
+        with self._lock:
+            return dict(self._counters)
+
+    async def ping(self) -> None:
+        return None
+
+
+# Compare-and-set on the record's generation.  A job is a hash {gen, rec}: the generation is a
+# field of its own so that the scripts compare it without parsing the JSON record.
+_CREATE = """
+local cur = redis.call('HGET', KEYS[1], 'gen')
+if ARGV[2] == '' then
+  if cur then return 0 end
+elseif cur ~= ARGV[2] then
+  return 0
+end
+redis.call('HSET', KEYS[1], 'gen', ARGV[3], 'rec', ARGV[1])
+redis.call('EXPIRE', KEYS[1], ARGV[4])
+return 1
+"""
+
+_SET_IF_GENERATION = """
+if redis.call('HGET', KEYS[1], 'gen') ~= ARGV[1] then return 0 end
+redis.call('HSET', KEYS[1], 'rec', ARGV[2])
+if ARGV[3] ~= '' then redis.call('EXPIRE', KEYS[1], ARGV[3]) end
+return 1
+"""
+
+
+def _unavailable(exc: Exception) -> StoreUnavailable:
+    return StoreUnavailable(f"state Redis unreachable: {exc}")
+
+
+class RedisJobStore(JobStore):
+    def __init__(self, client: aioredis.Redis, prefix: str = "fourrc"):
+        self._r = client
+        self._prefix = prefix
+        self._create = client.register_script(_CREATE)
+        self._set_if_generation = client.register_script(_SET_IF_GENERATION)
+
+    @classmethod
+    def from_url(cls, url: str, prefix: str = "fourrc") -> "RedisJobStore":
+        return cls(aioredis.Redis.from_url(url, socket_timeout=5, socket_connect_timeout=3), prefix)
+
+    def key(self, video_id: str) -> str:
+        return f"{self._prefix}:job:{video_id}"
+
+    async def _call(self, coro):
+        try:
+            return await coro
+        except (RedisConnectionError, RedisTimeoutError) as exc:
+            raise _unavailable(exc) from exc
+
+    async def get(self, video_id: str) -> JobRecord | None:
+        raw = await self._call(self._r.hget(self.key(video_id), "rec"))
+        return None if raw is None else JobRecord.from_json(raw)
+
+    async def create(self, record: JobRecord, *, replace_generation: str | None, ttl_s: int) -> bool:
+        args = [record.to_json(), replace_generation or "", record.generation, ttl_s]
+        return bool(await self._call(self._create(keys=[self.key(record.video_id)], args=args)))
+
+    async def update(self, video_id: str, generation: str, ttl_s: int | None = None, **fields: Any) -> JobRecord | None:
+        # Only the owner of a generation updates its record (the worker running it), so a
+        # client-side merge followed by a compare-and-set on the generation cannot lose writes.
+        current = await self.get(video_id)
+        if current is None or current.generation != generation:
+            return None
+        for k, v in fields.items():
+            setattr(current, k, v)
+        current.updated_at = time.time()
+        args = [generation, current.to_json(), "" if ttl_s is None else ttl_s]
+        ok = await self._call(self._set_if_generation(keys=[self.key(video_id)], args=args))
+        return current if ok else None
+
+    async def delete(self, video_id: str) -> bool:
+        return bool(await self._call(self._r.delete(self.key(video_id))))
+
+    async def incr_counter(self, name: str, amount: int = 1) -> int:
+        return int(await self._call(self._r.hincrby(f"{self._prefix}:counters", name, amount)))
+
+    async def counters(self) -> dict[str, int]:
+        raw = await self._call(self._r.hgetall(f"{self._prefix}:counters"))
+        return {k.decode(): int(v) for k, v in raw.items()}
+
+    async def ping(self) -> None:
+        try:
+            await self._r.ping()
+        except Exception as exc:  # noqa: BLE001 - any failure means "not reachable"
+            raise _unavailable(exc) from exc
+
+    async def close(self) -> None:
+        await self._r.aclose()

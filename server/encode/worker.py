@@ -1,0 +1,242 @@
+"""The encode worker: takes a job, decodes the sampled frames, runs the encoder once, writes the
+per-frame latents to the store and publishes the video.
+
+The same class runs inside the API process (embedded mode, in-memory queue) and as
+``fourrc worker`` processes on a Redis Streams consumer group.  Failures are classified:
+
+- the video itself is bad (an :class:`~fourrc.server.errors.APIError`, e.g. undecodable): the
+  job ends ``failed`` at once with that message;
+- anything else (store unreachable, frames evicted while written, a crash): the job is handed
+  back and retried, at most ``job_max_attempts`` times in all, then ends ``failed`` with the
+  last error.  A worker that dies mid-job counts as an attempt too (the next worker sees the
+  attempt counter).
+"""
+
+from __future__ import annotations
+
+import asyncio
+import logging
+import os
+import time
+import uuid
+from pathlib import Path
+from typing import Protocol
+
+import numpy as np
+
+from fourrc.server.encode.jobs import ACTIVE, JobRecord, JobStore
+from fourrc.server.encode.queue import Delivery, JobQueue
+from fourrc.server.errors import APIError
+from fourrc.server.ingest.decode import Sampling, decode
+from fourrc.server.store.base import LatentStore, VideoMeta
+
+log = logging.getLogger("fourrc.worker")
+
+ENCODER_RUNS = "encoder_runs"  # deployment-wide counter in the job store
+
+
+class EncodedVideo(Protocol):
+    frames: list[bytes]  # serialised FrameLatent per frame, in frame order
+    camera_tokens: bytes  # all frames' camera tokens (extra blob "cams")
+    reference_view: int
+    patch_grid: tuple[int, int]
+    image_size: tuple[int, int]
+    has_time_token: bool
+
+
+class VideoEncoder(Protocol):
+    """What the worker needs from the model (see :mod:`fourrc.server.encode.encoder`)."""
+
+    model_hash: str
+    preset: str
+
+    def frame_transform(self, resolution: int): ...
+
+    def encode(self, frames: np.ndarray, timestamps: np.ndarray, dtype: str, progress=None) -> EncodedVideo: ...
+
+
+class EncodeWorker:
+    def __init__(
+        self,
+        encoder: VideoEncoder,
+        jobs: JobStore,
+        queue: JobQueue,
+        store: LatentStore,
+        *,
+        latent_dtype: str = "float16",
+        video_ttl_s: int = 86400,
+        max_attempts: int = 3,
+        heartbeat_ms: int = 5000,
+        max_scan_frames: int | None = None,
+        name: str | None = None,
+        metrics=None,
+    ):
+        self.encoder = encoder
+        self.jobs = jobs
+        self.queue = queue
+        self.store = store
+        self.latent_dtype = latent_dtype
+        self.video_ttl_s = video_ttl_s
+        self.max_attempts = max_attempts
+        self.heartbeat_s = heartbeat_ms / 1000
+        self.max_scan_frames = max_scan_frames
+        self.name = name or f"worker-{os.getpid()}-{uuid.uuid4().hex[:6]}"
+        self.metrics = metrics
+        self.current: Delivery | None = None
+
+    # -- the loop ----------------------------------------------------------------------------
+    async def run(self, stop: asyncio.Event, grace_s: float = 30.0) -> None:
+        """Process jobs until ``stop`` is set.  A job in progress at stop gets ``grace_s`` to
+        finish; after that it is handed back to the queue for another worker."""
+        while not stop.is_set():
+            try:
+                delivery = await self.queue.receive(self.name, block_ms=500)
+            except Exception as exc:  # noqa: BLE001 - e.g. Redis down: wait and retry
+                log.warning("job queue unavailable: %s", exc)
+                await _sleep_or_stop(stop, 1.0)
+                continue
+            if delivery is None:
+                continue
+            self.current = delivery
+            task = asyncio.create_task(self.process(delivery))
+            stopper = asyncio.create_task(stop.wait())
+            done, _ = await asyncio.wait({task, stopper}, return_when=asyncio.FIRST_COMPLETED)
+            if task not in done:
+                try:
+                    await asyncio.wait_for(asyncio.shield(task), grace_s)
+                except asyncio.TimeoutError:
+                    task.cancel()
+                    log.info("handing job back on shutdown", extra={"video_id": delivery.video_id})
+                    await self._hand_back(delivery)
+            stopper.cancel()
+            self.current = None
+
+    async def _hand_back(self, delivery: Delivery) -> None:
+        try:
+            record = await self.jobs.get(delivery.video_id)
+            if record and record.generation == delivery.generation and record.status in ACTIVE:
+                # not counted as a failed attempt: the job was interrupted by our shutdown
+                await self.jobs.update(delivery.video_id, delivery.generation, status="queued",
+                                       stage="queued", attempts=max(record.attempts - 1, 0))
+            await self.queue.requeue(delivery)
+        except Exception as exc:  # noqa: BLE001
+            log.error("could not hand job back: %s (it will be reclaimed after the idle timeout)", exc)
+
+    # -- one job -----------------------------------------------------------------------------
+    async def process(self, delivery: Delivery) -> None:
+        vid = delivery.video_id
+        record = await self.jobs.get(vid)
+        if record is None or record.generation != delivery.generation or record.status not in ACTIVE:
+            await self.queue.ack(delivery)  # deleted, replaced, or a duplicate delivery
+            return
+        attempt = record.attempts + 1
+        if attempt > self.max_attempts:
+            await self._fail(delivery, record, record.error or f"encoding was interrupted {record.attempts} times")
+            return
+        record = await self.jobs.update(vid, record.generation, status="encoding", stage="decoding",
+                                        progress=0.0, attempts=attempt)
+        if record is None:
+            await self.queue.ack(delivery)
+            return
+        heartbeat = asyncio.create_task(self._heartbeat(delivery))
+        try:
+            await self._encode(delivery, record, attempt)
+        except asyncio.CancelledError:
+            raise
+        except APIError as exc:  # the video itself is bad: no retry
+            log.info("video rejected: %s", exc.message, extra={"video_id": vid})
+            await self._fail(delivery, record, exc.message)
+        except Exception as exc:  # noqa: BLE001 - transient or unknown: retry within the budget
+            log.exception("encode attempt %d failed", attempt, extra={"video_id": vid})
+            message = f"{type(exc).__name__}: {exc}"
+            if attempt >= self.max_attempts:
+                await self._fail(delivery, record, message)
+            else:
+                await self.jobs.update(vid, record.generation, status="queued", stage="queued", error=message)
+                await self.queue.requeue(delivery)
+        finally:
+            heartbeat.cancel()
+
+    async def _heartbeat(self, delivery: Delivery) -> None:
+        while True:
+            await asyncio.sleep(self.heartbeat_s)
+            try:
+                await self.queue.heartbeat(delivery, self.name)
+            except Exception as exc:  # noqa: BLE001
+                log.warning("heartbeat failed: %s", exc)
+
+    async def _progress(self, record: JobRecord, stage: str, progress: float) -> None:
+        await self.jobs.update(record.video_id, record.generation, stage=stage, progress=round(progress, 4))
+
+    async def _encode(self, delivery: Delivery, record: JobRecord, attempt: int) -> None:
+        vid, started = record.video_id, time.monotonic()
+        sampling = Sampling(**record.sampling)
+        transform = self.encoder.frame_transform(record.resolution)
+        video = await asyncio.to_thread(decode, Path(record.upload_path), sampling, transform, self.max_scan_frames)
+        await self.jobs.update(vid, record.generation, stage="encoding", progress=0.3,
+                               frame_count=int(len(video.frames)), timestamps=video.timestamps.tolist(),
+                               source_size=list(video.source_size))
+        loop = asyncio.get_running_loop()
+
+        def on_progress(fraction: float) -> None:  # called from the encoder thread
+            asyncio.run_coroutine_threadsafe(self._progress(record, "encoding", 0.3 + 0.6 * fraction), loop)
+
+        await self.jobs.incr_counter(ENCODER_RUNS)
+        if self.metrics is not None:
+            self.metrics.encoder_runs.inc()
+        encoded = await asyncio.to_thread(
+            self.encoder.encode, video.frames, video.timestamps, self.latent_dtype, on_progress
+        )
+        current = await self.jobs.get(vid)
+        if current is None or current.generation != record.generation:
+            await self.queue.ack(delivery)  # deleted or replaced while encoding
+            return
+        await self._progress(record, "storing", 0.9)
+        generation = f"{record.generation}.{attempt}"
+        batch: dict[int, bytes] = {}
+        for index, blob in enumerate(encoded.frames):
+            batch[index] = blob
+            if len(batch) == 8:
+                await self.store.write_frames(vid, batch, generation=generation)
+                batch = {}
+        if batch:
+            await self.store.write_frames(vid, batch, generation=generation)
+        await self.store.write_extra(vid, "cams", encoded.camera_tokens, generation=generation)
+        meta = VideoMeta(
+            video_id=vid, n_frames=len(encoded.frames), timestamps=video.timestamps.tolist(),
+            image_size=tuple(encoded.image_size), patch_grid=tuple(encoded.patch_grid),
+            source_size=tuple(video.source_size), source_indices=video.source_indices.tolist(),
+            model_hash=self.encoder.model_hash, preset=self.encoder.preset, dtype=self.latent_dtype,
+            frame_nbytes=len(encoded.frames[0]), reference_view=int(encoded.reference_view),
+            has_time_token=bool(encoded.has_time_token), created_at=time.time(), generation=generation,
+            sampling=record.sampling, tenant=record.tenant, extras=["cams"],
+        )
+        await self.store.commit(meta, ttl_s=self.video_ttl_s)
+        seconds = time.monotonic() - started
+        done = await self.jobs.update(
+            vid, record.generation, ttl_s=self.video_ttl_s, status="ready", stage="done", progress=1.0,
+            error=None, image_size=list(encoded.image_size), patch_grid=list(encoded.patch_grid),
+            expires_at=time.time() + self.video_ttl_s, encode_seconds=round(seconds, 3),
+        )
+        if done is None:  # deleted during the commit: do not leave latents behind
+            await self.store.delete(vid)
+        if self.metrics is not None:
+            self.metrics.encodes.labels(status="ready").inc()
+            self.metrics.encode_seconds.observe(seconds)
+        log.info("encoded %d frames in %.2fs", len(encoded.frames), seconds, extra={"video_id": vid})
+        await self.queue.ack(delivery)
+        Path(record.upload_path).unlink(missing_ok=True)
+
+    async def _fail(self, delivery: Delivery, record: JobRecord, message: str) -> None:
+        await self.jobs.update(record.video_id, record.generation, status="failed", stage="failed", error=message)
+        if self.metrics is not None:
+            self.metrics.encodes.labels(status="failed").inc()
+        await self.queue.ack(delivery)
+        Path(record.upload_path).unlink(missing_ok=True)
+
+
+async def _sleep_or_stop(stop: asyncio.Event, seconds: float) -> None:
+    try:
+        await asyncio.wait_for(stop.wait(), seconds)
+    except asyncio.TimeoutError:
+        pass

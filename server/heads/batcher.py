@@ -1,0 +1,126 @@
+"""Micro-batching of head calls.
+
+Requests that arrive while a call is running (or within ``max_wait_ms`` of an idle head) are
+merged into one ONNX Runtime call when their inputs have the same trailing shapes (same patch
+grid), up to ``max_batch`` items.  At most one call per head runs at a time: on CPU one call
+already uses every core, so concurrency comes from batching, not from parallel calls.  When
+``max_queue`` items are waiting, new requests are refused with :class:`Overloaded` (503).
+"""
+
+from __future__ import annotations
+
+import asyncio
+import time
+from collections import deque
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+class Overloaded(Exception):
+    """The head's queue is full."""
+
+
+@dataclass
+class _Pending:
+    feeds: dict[str, np.ndarray]
+    n: int
+    key: tuple
+    future: asyncio.Future
+    enqueued: float = field(default_factory=time.monotonic)
+
+
+class HeadBatcher:
+    def __init__(
+        self,
+        name: str,
+        run: Callable[[dict[str, np.ndarray]], dict[str, np.ndarray]],
+        *,
+        max_batch: int = 8,
+        max_wait_ms: float = 2.0,
+        max_queue: int = 64,
+        metrics=None,
+    ):
+        self.name = name
+        self._run = run
+        self.max_batch = max_batch
+        self.max_wait_s = max_wait_ms / 1000
+        self.max_queue = max_queue
+        self.metrics = metrics
+        self._queue: deque[_Pending] = deque()
+        self._queued_items = 0
+        self._drainer: asyncio.Task | None = None
+        self.calls = 0  # ONNX Runtime calls made (tests and benchmarks read it)
+
+    @property
+    def depth(self) -> int:
+        return self._queued_items
+
+    async def __call__(self, feeds: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+        """Run the head on ``feeds`` (each with the same leading batch size n >= 1)."""
+        n = next(iter(feeds.values())).shape[0]
+        if self._queued_items + n > self.max_queue and self._queued_items > 0:
+            raise Overloaded(f"{self.name} head queue is full ({self._queued_items} waiting)")
+        key = tuple((k, v.shape[1:], v.dtype.str) for k, v in sorted(feeds.items()))
+        future = asyncio.get_running_loop().create_future()
+        self._queue.append(_Pending(feeds, n, key, future))
+        self._queued_items += n
+        self._gauge()
+        if self._drainer is None or self._drainer.done():
+            self._drainer = asyncio.create_task(self._drain())
+        return await future
+
+    def _gauge(self) -> None:
+        if self.metrics is not None:
+            self.metrics.head_queue_depth.labels(head=self.name).set(self._queued_items)
+
+    def _take_batch(self) -> list[_Pending]:
+        first = self._queue.popleft()
+        batch, items = [first], first.n
+        rest = deque()
+        while self._queue:
+            p = self._queue.popleft()
+            if p.key == first.key and items + p.n <= self.max_batch:
+                batch.append(p)
+                items += p.n
+            else:
+                rest.append(p)
+        self._queue.extendleft(reversed(rest))
+        return batch
+
+    async def _drain(self) -> None:
+        idle = True
+        while self._queue:
+            if idle and self._queued_items < self.max_batch and self.max_wait_s > 0:
+                await asyncio.sleep(self.max_wait_s)  # give companions a moment to arrive
+            batch = self._take_batch()
+            n = sum(p.n for p in batch)
+            self._queued_items -= n
+            self._gauge()
+            feeds = (
+                batch[0].feeds
+                if len(batch) == 1
+                else {k: np.concatenate([p.feeds[k] for p in batch]) for k in batch[0].feeds}
+            )
+            started = time.perf_counter()
+            try:
+                outputs = await asyncio.to_thread(self._run, feeds)
+            except Exception as exc:  # noqa: BLE001 - delivered to every waiting request
+                for p in batch:
+                    if not p.future.done():
+                        p.future.set_exception(exc)
+                idle = False
+                continue
+            self.calls += 1
+            if self.metrics is not None:
+                self.metrics.head_calls.labels(head=self.name).inc()
+                self.metrics.head_seconds.labels(head=self.name).observe(time.perf_counter() - started)
+                self.metrics.head_batch_size.labels(head=self.name).observe(n)
+            offset = 0
+            for p in batch:
+                part = {k: v[offset : offset + p.n] for k, v in outputs.items()}
+                offset += p.n
+                if not p.future.done():  # the client may have gone away
+                    p.future.set_result(part)
+            idle = False

@@ -1,0 +1,217 @@
+"""Probe and decode uploaded videos with OpenCV, sampling frames by their real timestamps.
+
+Container frame counts and frame rates are not trusted: a first pass reads every frame's
+presentation timestamp (``grab`` only, no colour conversion), the frames to keep are chosen from
+those timestamps, and a second pass retrieves just those.  Memory holds only the kept frames
+(optionally already resized by ``frame_transform``), never the whole video.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from fourrc.server.errors import Unprocessable
+
+
+class UndecodableVideo(Unprocessable):
+    code = "undecodable_video"
+
+
+@dataclass(frozen=True)
+class Sampling:
+    """How frames are chosen from a video.
+
+    - default (neither ``stride`` nor ``fps``): ``max_frames`` frames spread uniformly over
+      [start, end] by timestamp;
+    - ``stride=k``: every k-th decoded frame from ``start``, at most ``max_frames``;
+    - ``fps=f``: the first frame at or after each multiple of 1/f seconds from ``start``, at
+      most ``max_frames``.
+    """
+
+    max_frames: int = 32
+    stride: int | None = None
+    fps: float | None = None
+    start: float = 0.0
+    end: float | None = None
+
+    def __post_init__(self):
+        if self.max_frames < 1:
+            raise Unprocessable("max_frames must be >= 1", code="invalid_sampling")
+        if self.stride is not None and self.fps is not None:
+            raise Unprocessable("give stride or fps, not both", code="invalid_sampling")
+        if self.stride is not None and self.stride < 1:
+            raise Unprocessable("stride must be >= 1", code="invalid_sampling")
+        if self.fps is not None and not (self.fps > 0 and math.isfinite(self.fps)):
+            raise Unprocessable("fps must be a positive number", code="invalid_sampling")
+        if self.start < 0 or not math.isfinite(self.start):
+            raise Unprocessable("start must be >= 0 seconds", code="invalid_sampling")
+        if self.end is not None and not self.end > self.start:
+            raise Unprocessable("end must be after start", code="invalid_sampling")
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+
+@dataclass
+class Probe:
+    width: int
+    height: int
+    frame_count: int  # frames that really decode
+    duration_s: float  # last timestamp - first timestamp
+
+
+@dataclass
+class DecodedVideo:
+    frames: np.ndarray  # (S, H, W, 3) uint8 RGB (after frame_transform)
+    timestamps: np.ndarray  # (S,) float64 seconds from the start of the video
+    source_indices: np.ndarray  # (S,) index of each kept frame among all decoded frames
+    source_size: tuple[int, int]  # (H0, W0) of the decoded video
+    decoded_frames: int  # how many frames the video really has
+
+
+# FFmpeg "decodes" some non-video files as video: its tty demuxer renders any text file as
+# ANSI art.  Those codecs are refused.
+TEXT_CODECS = {b"ansi"}
+
+
+def _open(path: Path) -> cv2.VideoCapture:
+    cap = cv2.VideoCapture(str(path), cv2.CAP_FFMPEG)
+    if not cap.isOpened():
+        raise UndecodableVideo("the upload is not a video OpenCV can decode (unknown or truncated container)")
+    fourcc = (int(cap.get(cv2.CAP_PROP_FOURCC)) & 0xFFFFFFFF).to_bytes(4, "little")
+    if fourcc in TEXT_CODECS:
+        cap.release()
+        raise UndecodableVideo("the upload is not a video (it decodes only as text)")
+    return cap
+
+
+def probe(path: Path, max_scan_frames: int | None = None) -> Probe:
+    """Validate an upload before accepting it: the container opens, the first frame decodes,
+    and every frame's packet can be read (a file cut short decodes fewer frames than its
+    container announces).  Reads timestamps only; frames are not converted or kept."""
+    cap = _open(path)
+    try:
+        announced = cap.get(cv2.CAP_PROP_FRAME_COUNT)
+        ok, frame = cap.read()
+        if not ok or frame is None or frame.ndim != 3:
+            raise UndecodableVideo("the upload has no decodable video frame")
+        first = cap.get(cv2.CAP_PROP_POS_MSEC) / 1000.0
+        last, count = first, 1
+        while cap.grab():
+            count += 1
+            last = cap.get(cv2.CAP_PROP_POS_MSEC) / 1000.0
+            if max_scan_frames is not None and count > max_scan_frames:
+                raise Unprocessable(f"the video has more than {max_scan_frames} frames", code="video_too_long")
+    finally:
+        cap.release()
+    if announced and announced > 0 and count < 0.9 * announced - 1:
+        raise UndecodableVideo(
+            f"the video is truncated: {count} of the {int(announced)} frames its container announces decode",
+            code="truncated_video",
+        )
+    return Probe(width=int(frame.shape[1]), height=int(frame.shape[0]), frame_count=count,
+                 duration_s=max(last - first, 0.0))
+
+
+def _timestamps(path: Path) -> np.ndarray:
+    cap = _open(path)
+    stamps = []
+    try:
+        while cap.grab():
+            stamps.append(cap.get(cv2.CAP_PROP_POS_MSEC) / 1000.0)
+    finally:
+        cap.release()
+    ts = np.asarray(stamps, dtype=np.float64)
+    if ts.size and not np.all(np.diff(ts) > 0):
+        # Some containers report no or repeated timestamps: fall back to monotone spacing
+        # at the container's rate (the only information left), keeping the first timestamp.
+        fps = _container_fps(path)
+        ts = ts[0] + np.arange(ts.size) / fps
+    return ts
+
+
+def _container_fps(path: Path) -> float:
+    cap = cv2.VideoCapture(str(path), cv2.CAP_FFMPEG)
+    fps = cap.get(cv2.CAP_PROP_FPS)
+    cap.release()
+    return fps if fps and math.isfinite(fps) and fps > 0 else 30.0
+
+
+def select_frames(timestamps: np.ndarray, sampling: Sampling) -> np.ndarray:
+    """Indices (into ``timestamps``) of the frames to keep, in order.  Pure function."""
+    t = np.asarray(timestamps, dtype=np.float64)
+    end = np.inf if sampling.end is None else sampling.end
+    window = np.flatnonzero((t >= sampling.start - 1e-9) & (t <= end + 1e-9))
+    if window.size == 0:
+        return window
+    if sampling.stride is not None:
+        picked = window[:: sampling.stride]
+    elif sampling.fps is not None:
+        slot = np.floor((t[window] - t[window[0]]) * sampling.fps + 1e-6).astype(np.int64)
+        first_of_slot = np.concatenate([[True], slot[1:] != slot[:-1]])
+        picked = window[first_of_slot]
+    else:
+        if window.size <= sampling.max_frames:
+            return window
+        # nearest frame to each of max_frames evenly spaced times; duplicates cannot occur
+        # because there are more frames than targets and positions are strictly increasing
+        pos = np.floor(np.linspace(0, window.size - 1, sampling.max_frames) + 0.5).astype(np.int64)
+        picked = window[pos]
+    return picked[: sampling.max_frames]
+
+
+def decode(
+    path: Path,
+    sampling: Sampling,
+    frame_transform: Callable[[np.ndarray], np.ndarray] | None = None,
+    max_scan_frames: int | None = None,
+) -> DecodedVideo:
+    """Decode the sampled frames of ``path`` as RGB uint8, each passed through ``frame_transform``."""
+    stamps = _timestamps(path)
+    if max_scan_frames is not None and stamps.size > max_scan_frames:
+        raise Unprocessable(
+            f"the video has {stamps.size} frames, more than the limit of {max_scan_frames}",
+            code="video_too_long",
+        )
+    if stamps.size == 0:
+        raise UndecodableVideo("the upload has no decodable video frame")
+    keep = select_frames(stamps, sampling)
+    if keep.size == 0:
+        raise Unprocessable(
+            f"no frame between start={sampling.start}s and end={sampling.end}s "
+            f"(the video spans {stamps[0]:.3f}-{stamps[-1]:.3f}s)",
+            code="empty_sampling",
+        )
+    wanted = set(keep.tolist())
+    frames: list[np.ndarray] = []
+    size = None
+    cap = _open(path)
+    try:
+        index = 0
+        last = int(keep[-1])
+        while index <= last and cap.grab():
+            if index in wanted:
+                ok, bgr = cap.retrieve()
+                if not ok:
+                    break
+                size = size or (int(bgr.shape[0]), int(bgr.shape[1]))
+                rgb = cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB)
+                frames.append(frame_transform(rgb) if frame_transform else rgb)
+            index += 1
+    finally:
+        cap.release()
+    if len(frames) != keep.size:
+        raise UndecodableVideo(f"decoding stopped after {len(frames)} of {keep.size} sampled frames")
+    return DecodedVideo(
+        frames=np.ascontiguousarray(np.stack(frames)),
+        timestamps=stamps[keep],
+        source_indices=keep.astype(np.int64),
+        source_size=size,
+        decoded_frames=int(stamps.size),
+    )

@@ -1,0 +1,236 @@
+"""The query service: reads only the cached frames a request needs and runs only the heads.
+
+The encoder never runs here.  Frames come from the hot-frame cache or the latent store (one
+round trip for all frames of a request); head calls go through the per-head batchers, so
+concurrent requests share ONNX Runtime calls.
+"""
+
+from __future__ import annotations
+
+import asyncio
+from dataclasses import dataclass
+
+import msgpack
+import numpy as np
+
+from fourrc.model.latent import FrameLatent, LatentFormatError
+from fourrc.server.encode.jobs import ACTIVE, JobStore
+from fourrc.server.errors import NotFound, NotReady, Unavailable, Unprocessable, video_gone
+from fourrc.server.heads.batcher import HeadBatcher, Overloaded
+from fourrc.server.query.fields import GEOMETRY_FIELDS, MOTION_FIELDS
+from fourrc.server.query.sampling import bilinear
+from fourrc.server.store import HotFrameCache, LatentStore, StoreUnavailable, VideoGone, VideoMeta
+
+
+def pack_array(a: np.ndarray) -> bytes:
+    """A small self-describing array blob (used for per-video extras such as camera tokens)."""
+    a = np.ascontiguousarray(a)
+    return msgpack.packb({"dtype": a.dtype.str, "shape": list(a.shape), "data": a.tobytes()})
+
+
+def unpack_array(blob: bytes) -> np.ndarray:
+    d = msgpack.unpackb(blob)
+    return np.frombuffer(d["data"], dtype=np.dtype(d["dtype"])).reshape(d["shape"])
+
+
+@dataclass
+class Heads:
+    """The batchers of the heads a deployment has (motion is None for a geometry-only model)."""
+
+    geometry: HeadBatcher
+    camera: HeadBatcher
+    motion: HeadBatcher | None
+
+
+class QueryService:
+    def __init__(self, store: LatentStore, jobs: JobStore, heads: Heads, hot_cache: HotFrameCache,
+                 metrics=None, max_track_points: int = 4096, max_batch_pairs: int = 256):
+        self.store = store
+        self.jobs = jobs
+        self.heads = heads
+        self.hot = hot_cache
+        self.metrics = metrics
+        self.max_track_points = max_track_points
+        self.max_batch_pairs = max_batch_pairs
+
+    # -- the video and its frames ------------------------------------------------------------
+    async def meta(self, video_id: str) -> VideoMeta:
+        """The committed video, or the documented miss: 404 unknown, 409 not ready, 410 gone."""
+        try:
+            meta = await self.store.get_meta(video_id)
+            if meta is not None:
+                return meta
+            record = await self.jobs.get(video_id)
+        except StoreUnavailable as exc:
+            raise Unavailable(str(exc), retry_after_s=2) from exc
+        if self.metrics is not None:
+            self.metrics.cache_misses.inc()
+        if record is None:
+            raise NotFound(f"no video with id {video_id}", video_id=video_id)
+        if record.status in ACTIVE:
+            raise NotReady(f"video {video_id} is {record.status} ({record.progress:.0%}); wait until it is ready",
+                           video_id=video_id, status=record.status)
+        if record.status == "failed":
+            raise NotReady(f"video {video_id} failed to encode: {record.error}", code="encode_failed",
+                           video_id=video_id, status="failed")
+        raise video_gone(video_id)
+
+    def frame_index(self, meta: VideoMeta, index: int, what: str = "frame") -> int:
+        if not 0 <= index < meta.n_frames:
+            raise Unprocessable(f"{what} {index} is out of range: the video has frames 0..{meta.n_frames - 1}",
+                                code="frame_out_of_range")
+        return index
+
+    def nearest_frame(self, meta: VideoMeta, seconds: float) -> int:
+        ts = np.asarray(meta.timestamps)
+        if not (ts[0] - 0.5 <= seconds <= ts[-1] + 0.5):  # half a second of slack at either end
+            raise Unprocessable(f"target_time {seconds}s is outside the video ({ts[0]:.3f}-{ts[-1]:.3f}s)",
+                                code="frame_out_of_range")
+        return int(np.argmin(np.abs(ts - seconds)))
+
+    async def frames(self, meta: VideoMeta, indices: list[int]) -> dict[int, FrameLatent]:
+        out: dict[int, FrameLatent] = {}
+        missing = []
+        for i in dict.fromkeys(indices):
+            hit = self.hot.get(meta.video_id, meta.generation, i)
+            if hit is not None:
+                out[i] = hit
+            else:
+                missing.append(i)
+        if self.metrics is not None and len(out):
+            self.metrics.cache_hits.labels(tier="hot").inc(len(out))
+        if missing:
+            try:
+                blobs = await self.store.read_frames(meta, missing)
+            except VideoGone as exc:
+                raise video_gone(meta.video_id) from exc
+            except StoreUnavailable as exc:
+                raise Unavailable(str(exc), retry_after_s=2) from exc
+            for i, blob in zip(missing, blobs):
+                try:
+                    frame = FrameLatent.from_bytes(blob)
+                except LatentFormatError as exc:  # corrupt in the store: a miss, never wrong numbers
+                    await self.store.delete(meta.video_id)
+                    raise video_gone(meta.video_id) from exc
+                self.hot.put(meta.video_id, meta.generation, i, frame, len(blob))
+                out[i] = frame
+            if self.metrics is not None:
+                self.metrics.cache_hits.labels(tier="store").inc(len(missing))
+                self.metrics.hot_cache_bytes.set(self.hot.nbytes)
+        return out
+
+    async def _call(self, head: HeadBatcher, feeds: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+        try:
+            return await head(feeds)
+        except Overloaded as exc:
+            raise Unavailable(f"{exc}; retry shortly", retry_after_s=1) from exc
+
+    # -- head calls --------------------------------------------------------------------------
+    async def geometry(self, frames: list[FrameLatent]) -> dict[str, np.ndarray]:
+        feeds = {
+            "patch_tokens": np.stack([f.patch_tokens for f in frames]).astype(np.float32),
+            "camera_token": np.stack([f.camera_token for f in frames]).astype(np.float32),
+        }
+        return await self._call(self.heads.geometry, feeds)
+
+    async def motion(self, sources: list[FrameLatent], targets: list[FrameLatent]) -> dict[str, np.ndarray]:
+        if self.heads.motion is None or any(t.time_token is None for t in targets):
+            raise Unprocessable("this model has no motion head (a geometry-only checkpoint): motion queries "
+                                "are not available", code="motion_unavailable")
+        feeds = {
+            "source_tokens": np.stack([f.patch_tokens for f in sources]).astype(np.float32),
+            "target_tokens": np.stack([f.patch_tokens for f in targets]).astype(np.float32),
+            "target_time_token": np.stack([f.time_token for f in targets]).astype(np.float32),
+        }
+        return await self._call(self.heads.motion, feeds)
+
+    # -- queries -----------------------------------------------------------------------------
+    async def query_pairs(self, meta: VideoMeta, pairs: list[tuple[int, int]], fields: tuple[str, ...]) -> list[dict]:
+        """Answers for (source, target) frame pairs, computed with batched head calls: one
+        geometry call over the distinct sources and one motion call over the moving pairs."""
+        moving = [k for k, (s, t) in enumerate(pairs) if s != t]
+        want_motion = any(f in MOTION_FIELDS for f in fields)
+        sources = sorted({s for s, _ in pairs})
+        needed_geo = any(f in GEOMETRY_FIELDS for f in fields) or "points_target" in fields or (
+            want_motion and len(moving) < len(pairs))  # motion_conf at tau = t_i is depth_conf
+        needed = set(sources) | ({t for k, (_, t) in enumerate(pairs) if k in moving} if want_motion else set())
+        frames = await self.frames(meta, sorted(needed))
+        geo_task = self.geometry([frames[s] for s in sources]) if needed_geo else None
+        mot_task = (self.motion([frames[pairs[k][0]] for k in moving], [frames[pairs[k][1]] for k in moving])
+                    if want_motion and moving else None)
+        geo, mot = await asyncio.gather(geo_task or _none(), mot_task or _none())
+        row_of = {s: r for r, s in enumerate(sources)}
+        motion_row = {k: r for r, k in enumerate(moving)}
+        results = []
+        for k, (s, t) in enumerate(pairs):
+            out: dict[str, np.ndarray] = {}
+            if geo is not None:
+                g = {name: v[row_of[s]] for name, v in geo.items()}
+                out.update({f: g[f] for f in fields if f in GEOMETRY_FIELDS})
+            if want_motion:
+                if s == t:  # zero by definition (paper §3.1); the head is not run
+                    delta = np.zeros((*meta.image_size, 3), np.float32)
+                    conf = g["depth_conf"]
+                else:
+                    delta = mot["motion"][motion_row[k]]
+                    conf = mot["motion_conf"][motion_row[k]]
+                if "motion" in fields:
+                    out["motion"] = delta
+                if "motion_conf" in fields:
+                    out["motion_conf"] = conf
+                if "points_target" in fields:
+                    out["points_target"] = g["points"] + delta
+            results.append({"source": s, "target": t, "target_time": meta.timestamps[t], "fields": out})
+        return results
+
+    async def tracks(self, meta: VideoMeta, source: int, xy: np.ndarray, targets: list[int], chunk: int = 8) -> dict:
+        """3D trajectories of pixels ``xy`` (K, 2) of frame ``source`` at each target frame,
+        in world coordinates: (T, K, 3), with confidence (T, K)."""
+        H, W = meta.image_size
+        if xy.shape[0] > self.max_track_points:
+            raise Unprocessable(f"{xy.shape[0]} points requested; the limit is {self.max_track_points}",
+                                code="too_many_points")
+        if xy.size and (xy.min() < 0 or (xy[:, 0] > W - 1).any() or (xy[:, 1] > H - 1).any()):
+            raise Unprocessable(f"points must lie inside the processed frame: 0 <= x <= {W - 1}, 0 <= y <= {H - 1}",
+                                code="point_out_of_range")
+        frames = await self.frames(meta, sorted({source, *targets}))
+        geo = await self.geometry([frames[source]])
+        base = bilinear(geo["points"], xy)[0]  # (K, 3)
+        base_conf = bilinear(geo["depth_conf"], xy)[0]
+        tracks = np.empty((len(targets), xy.shape[0], 3), np.float32)
+        conf = np.empty((len(targets), xy.shape[0]), np.float32)
+        moving = [r for r, t in enumerate(targets) if t != source]
+        for r, t in enumerate(targets):
+            if t == source:
+                tracks[r], conf[r] = base, base_conf
+        # dense motion per target, sampled and dropped chunk by chunk (memory stays bounded)
+        calls = []
+        for c in range(0, len(moving), chunk):
+            rows = moving[c : c + chunk]
+            calls.append((rows, self.motion([frames[source]] * len(rows), [frames[targets[r]] for r in rows])))
+        outs = await asyncio.gather(*(call for _, call in calls))
+        for (rows, _), out in zip(calls, outs):
+            tracks[rows] = base[None] + bilinear(out["motion"], xy)
+            conf[rows] = bilinear(out["motion_conf"], xy)
+        return {"source": source, "targets": targets, "target_times": [meta.timestamps[t] for t in targets],
+                "points": xy.astype(np.float32), "tracks": tracks, "confidence": conf}
+
+    async def cameras(self, meta: VideoMeta) -> dict:
+        cached = self.hot.get(meta.video_id, meta.generation, -1)
+        if cached is None:
+            try:
+                blob = await self.store.read_extra(meta, "cams")
+            except VideoGone as exc:
+                raise video_gone(meta.video_id) from exc
+            except StoreUnavailable as exc:
+                raise Unavailable(str(exc), retry_after_s=2) from exc
+            tokens = unpack_array(blob).astype(np.float32)
+            size = np.asarray(meta.image_size, np.int64)
+            cached = await self._call(self.heads.camera, {"camera_token": tokens, "image_size": np.broadcast_to(size, (len(tokens), 2)).copy()})
+            self.hot.put(meta.video_id, meta.generation, -1, cached, sum(v.nbytes for v in cached.values()))
+        return {"extrinsics": cached["extrinsics"], "intrinsics": cached["intrinsics"],
+                "timestamps": np.asarray(meta.timestamps, np.float64), "reference_view": meta.reference_view}
+
+
+async def _none():
+    return None

@@ -1,0 +1,166 @@
+"""The services of one API process, created in the app's lifespan and injected into the routers.
+
+Start-up is split in two: the stores come up at once (so /healthz answers and /readyz can say
+what is missing), then a background task loads the model, exports (or reuses) its ONNX heads,
+opens the ONNX Runtime sessions and, in embedded mode, starts the in-process encode worker.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import hashlib
+import logging
+from pathlib import Path
+
+from fourrc.server.api.schemas import ModelInfo
+from fourrc.server.encode.jobs import JobStore, MemoryJobStore, RedisJobStore
+from fourrc.server.encode.queue import JobQueue, MemoryJobQueue, RedisJobQueue
+from fourrc.server.encode.worker import ENCODER_RUNS, EncodeWorker
+from fourrc.server.heads.batcher import HeadBatcher
+from fourrc.server.limits import NoLimits
+from fourrc.server.metrics import Metrics, SharedStateCollector
+from fourrc.server.query.service import Heads, QueryService
+from fourrc.server.settings import Settings
+from fourrc.server.store import HotFrameCache, LatentStore
+from fourrc.server.store.memory import MemoryLatentStore
+from fourrc.server.store.redis import RedisLatentStore
+
+log = logging.getLogger("fourrc.server")
+
+
+def build_stores(settings: Settings) -> tuple[LatentStore, JobStore, JobQueue]:
+    """The latent store, job store and job queue of the configured mode (one code path after)."""
+    if settings.uses_redis:
+        store = RedisLatentStore.from_url(settings.redis_url, prefix=settings.key_prefix,
+                                          part_bytes=settings.redis_part_bytes)
+        jobs = RedisJobStore.from_url(settings.state_url, prefix=settings.key_prefix)
+        queue = RedisJobQueue.from_url(settings.state_url, prefix=settings.key_prefix,
+                                       claim_idle_ms=settings.job_claim_idle_ms)
+    else:
+        store = MemoryLatentStore(capacity_bytes=settings.memory_store_bytes)
+        jobs, queue = MemoryJobStore(), MemoryJobQueue()
+    return store, jobs, queue
+
+
+def load_model(settings: Settings):
+    """(model, checkpoint info) of the configured checkpoint, or the shipped default."""
+    from fourrc.model.checkpoint import load_checkpoint
+    from fourrc.model.default import load_default_model
+
+    if settings.checkpoint is not None:
+        return load_checkpoint(settings.checkpoint)
+    return load_default_model()
+
+
+def build_worker(settings: Settings, model, info, jobs, queue, store, metrics=None, name=None) -> EncodeWorker:
+    from fourrc.server.encode.encoder import ModelEncoder
+
+    return EncodeWorker(
+        ModelEncoder(model, info, threads=settings.torch_threads), jobs, queue, store,
+        latent_dtype=settings.latent_dtype, video_ttl_s=settings.video_ttl_s,
+        max_attempts=settings.job_max_attempts, heartbeat_ms=settings.job_heartbeat_ms,
+        name=name, metrics=metrics,
+    )
+
+
+class Services:
+    events_poll_s = 0.25
+
+    def __init__(self, settings: Settings):
+        self.settings = settings
+        self.metrics = Metrics()
+        self.metrics.registry.register(SharedStateCollector(self))
+        self.store, self.jobs, self.queue = build_stores(settings)
+        self.hot_cache = HotFrameCache(settings.hot_cache_bytes)
+        self.limits = NoLimits()
+        self.auth = None
+        self.model_info: ModelInfo | None = None
+        self.default_resolution = settings.default_resolution or 0
+        self.query: QueryService | None = None
+        self.heads = None
+        self.worker: EncodeWorker | None = None
+        self.init_state = "starting"
+        self.shared_snapshot: dict | None = None
+        self._stop = asyncio.Event()
+        self._tasks: list[asyncio.Task] = []
+
+    # -- lifecycle ---------------------------------------------------------------------------
+    async def start(self) -> None:
+        self._tasks.append(asyncio.create_task(self._init(), name="fourrc-init"))
+
+    async def _init(self) -> None:
+        try:
+            self.init_state = "loading model"
+            model, info = await asyncio.to_thread(load_model, self.settings)
+            self.model_info = ModelInfo(hash=info.hash, preset=info.preset, trained=bool(getattr(info, "trained", True)),
+                                        motion=model.motion_head is not None)
+            if not self.model_info.trained:
+                log.warning("serving an UNTRAINED model: answers have the right shapes but no meaning")
+            self.default_resolution = self.settings.default_resolution or model.config.default_resolution or 252
+            self.init_state = "exporting heads"
+            from fourrc.export import ensure_export, load_heads
+
+            export_dir = await asyncio.to_thread(ensure_export, model, info, self.settings.onnx_cache_dir)
+            self.init_state = "loading ONNX sessions"
+            self.heads = await asyncio.to_thread(load_heads, Path(export_dir), info.hash, self.settings.ort_threads)
+            s = self.settings
+            mk = lambda name, sess: HeadBatcher(name, sess.run, max_batch=s.batch_max_size,  # noqa: E731
+                                                max_wait_ms=s.batch_max_wait_ms, max_queue=s.query_queue_max,
+                                                metrics=self.metrics)
+            batchers = Heads(geometry=mk("geometry", self.heads.geometry), camera=mk("camera", self.heads.camera),
+                             motion=mk("motion", self.heads.motion) if self.heads.motion is not None else None)
+            self.query = QueryService(self.store, self.jobs, batchers, self.hot_cache, self.metrics,
+                                      max_track_points=s.max_track_points, max_batch_pairs=s.max_batch_pairs)
+            if s.runs_embedded_worker:
+                self.worker = build_worker(s, model, info, self.jobs, self.queue, self.store, self.metrics,
+                                           name="embedded")
+                self._tasks.append(asyncio.create_task(self.worker.run(self._stop), name="fourrc-worker"))
+            else:
+                del model  # the API answers with ONNX Runtime only
+            self.init_state = "ready"
+            log.info("ready: model %s (%s), heads from %s", info.preset, info.hash[:12], export_dir)
+        except Exception as exc:  # noqa: BLE001 - reported by /readyz, the process stays up
+            self.init_state = f"failed: {type(exc).__name__}: {exc}"
+            log.exception("start-up failed")
+
+    async def stop(self, grace_s: float = 30.0) -> None:
+        self._stop.set()
+        for task in self._tasks:
+            if task.get_name() == "fourrc-worker":
+                try:
+                    await asyncio.wait_for(task, grace_s + 5)
+                except asyncio.TimeoutError:
+                    task.cancel()
+            elif not task.done():
+                task.cancel()
+        for closeable in (self.store, self.jobs, self.queue):
+            try:
+                await closeable.close()
+            except Exception:  # noqa: BLE001
+                pass
+
+    # -- helpers used by the routers ---------------------------------------------------------
+    def tenant_salt(self, tenant: str) -> str:
+        return "" if not tenant else hashlib.sha256(f"fourrc-tenant:{tenant}".encode()).hexdigest()
+
+    async def readiness(self) -> dict[str, str]:
+        checks = {"model": "ok" if self.query is not None else self.init_state}
+        for name, component in (("latent_store", self.store), ("job_store", self.jobs)):
+            try:
+                await asyncio.wait_for(component.ping(), 2)
+                checks[name] = "ok"
+            except Exception as exc:  # noqa: BLE001
+                checks[name] = f"unreachable: {exc}"
+        return checks
+
+    async def refresh_shared_snapshot(self) -> None:
+        snap: dict = {}
+        try:
+            snap["encoder_runs"] = (await self.jobs.counters()).get(ENCODER_RUNS, 0)
+            snap["queue_depth"] = await self.queue.depth()
+            stats = await self.store.stats()
+            snap["store_videos"], snap["store_bytes"] = stats.videos, stats.bytes
+        except Exception as exc:  # noqa: BLE001 - a scrape must not fail because Redis is down
+            log.warning("metrics: shared state unavailable: %s", exc)
+        self.shared_snapshot = snap
+        self.metrics.hot_cache_bytes.set(self.hot_cache.nbytes)

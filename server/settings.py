@@ -1,0 +1,98 @@
+"""All server settings, read from ``FOURRC_*`` environment variables (one pydantic-settings class).
+
+``fourrc serve --help`` and the README's configuration table are generated from this class, so a
+setting documented here is documented everywhere.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Literal
+
+from pydantic import Field, field_validator
+from pydantic_settings import BaseSettings, SettingsConfigDict
+
+MiB = 1024 * 1024
+
+
+class Settings(BaseSettings):
+    model_config = SettingsConfigDict(env_prefix="FOURRC_", extra="ignore")
+
+    # --- deployment -------------------------------------------------------------------------
+    host: str = Field("127.0.0.1", description="address `fourrc serve` binds")
+    port: int = Field(8000, description="port `fourrc serve` binds")
+    redis_url: str | None = Field(
+        None,
+        description="Redis for latents (and job state unless FOURRC_STATE_REDIS_URL is set); "
+        "unset = embedded in-memory store and in-process encode worker",
+    )
+    state_redis_url: str | None = Field(
+        None, description="Redis for job state and the job stream (noeviction); defaults to FOURRC_REDIS_URL"
+    )
+    embedded_worker: bool | None = Field(
+        None, description="run an encode worker inside the API process (default: only without Redis)"
+    )
+    key_prefix: str = Field("fourrc", description="prefix of every Redis key this deployment writes")
+
+    # --- model ------------------------------------------------------------------------------
+    checkpoint: Path | None = Field(None, description="model checkpoint directory (default: the shipped model)")
+    onnx_cache_dir: Path = Field(
+        Path.home() / ".cache" / "fourrc" / "onnx",
+        description="where the ONNX heads are exported on first start, keyed by checkpoint hash",
+    )
+    ort_threads: int = Field(0, ge=0, description="ONNX Runtime intra-op threads per session (0 = all cores)")
+    torch_threads: int = Field(0, ge=0, description="torch threads for the encoder (0 = torch's default)")
+
+    # --- upload and pre-processing ----------------------------------------------------------
+    upload_dir: Path = Field(
+        Path("/tmp/fourrc-uploads"), description="where uploads are streamed (shared with workers)"
+    )
+    max_upload_bytes: int = Field(512 * MiB, gt=0, description="largest accepted upload (413 above)")
+    default_max_frames: int = Field(32, gt=0, description="frames sampled from a video when the upload names none")
+    max_frames: int = Field(64, gt=0, description="most frames a video may be encoded with (422 above)")
+    default_resolution: int | None = Field(
+        None, description="long side of the processed frames (default: the checkpoint's training resolution)"
+    )
+    max_resolution: int = Field(518, gt=0, description="largest resolution an upload may ask for (422 above)")
+
+    # --- latent store -----------------------------------------------------------------------
+    latent_dtype: Literal["float16", "float32"] = Field("float16", description="dtype of cached latents")
+    video_ttl_s: int = Field(24 * 3600, gt=0, description="how long an encoded video stays cached")
+    memory_store_bytes: int = Field(2048 * MiB, gt=0, description="embedded store capacity (LRU by bytes)")
+    hot_cache_bytes: int = Field(256 * MiB, ge=0, description="in-process LRU of hot frames in front of Redis")
+    redis_part_bytes: int = Field(
+        4 * MiB - 512,
+        gt=1024,
+        description="largest Redis hash value; frames above are split (just under a jemalloc size class)",
+    )
+
+    # --- encode jobs ------------------------------------------------------------------------
+    job_max_attempts: int = Field(3, gt=0, description="deliveries of a job before it ends failed")
+    job_claim_idle_ms: int = Field(
+        60_000, gt=0, description="a job unacknowledged and without heartbeat this long is claimed by another worker"
+    )
+    job_heartbeat_ms: int = Field(5_000, gt=0, description="how often a worker refreshes its claim on a running job")
+
+    # --- queries ----------------------------------------------------------------------------
+    batch_max_size: int = Field(8, gt=0, description="most requests merged into one head call")
+    batch_max_wait_ms: float = Field(2.0, ge=0, description="how long a head call waits for companions")
+    query_queue_max: int = Field(64, gt=0, description="queued head requests before 503 + Retry-After")
+    max_track_points: int = Field(4096, gt=0, description="pixels per /tracks request (422 above)")
+    max_batch_pairs: int = Field(256, gt=0, description="pairs per POST /query (422 above)")
+
+    @field_validator("redis_url", "state_redis_url", mode="before")
+    @classmethod
+    def _empty_is_none(cls, v):
+        return v or None
+
+    @property
+    def uses_redis(self) -> bool:
+        return self.redis_url is not None
+
+    @property
+    def state_url(self) -> str | None:
+        return self.state_redis_url or self.redis_url
+
+    @property
+    def runs_embedded_worker(self) -> bool:
+        return (not self.uses_redis) if self.embedded_worker is None else self.embedded_worker

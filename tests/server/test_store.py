@@ -1,0 +1,194 @@
+"""The latent store contract on both backends, plus Redis-specific layout and eviction behaviour."""
+
+from __future__ import annotations
+
+import os
+import time
+import uuid
+
+import msgpack
+import pytest
+import redis as redis_sync
+
+from fourrc.server.store import HotFrameCache, IncompleteVideo, VideoGone, VideoMeta
+from fourrc.server.store.memory import MemoryLatentStore
+from fourrc.server.store.redis import RedisLatentStore, part_count
+
+pytestmark = pytest.mark.anyio
+
+
+def make_meta(video_id: str, n: int, nbytes: int, generation: str, extras=()) -> VideoMeta:
+    return VideoMeta(
+        video_id=video_id, n_frames=n, timestamps=[i / 10 for i in range(n)], image_size=(28, 42),
+        patch_grid=(2, 3), source_size=(30, 40), source_indices=list(range(n)), model_hash="m",
+        preset="tiny", dtype="float16", frame_nbytes=nbytes, reference_view=0, has_time_token=True,
+        created_at=time.time(), generation=generation, extras=list(extras),
+    )
+
+
+def frames_of(n: int, nbytes: int, seed: int = 0) -> dict[int, bytes]:
+    return {i: os.urandom(nbytes) if seed else bytes([(i * 7 + k) % 251 for k in range(64)]) * (nbytes // 64)
+            for i in range(n)}
+
+
+@pytest.fixture(params=["memory", "redis"])
+async def store(request, redis_url, key_prefix):
+    if request.param == "memory":
+        yield MemoryLatentStore(capacity_bytes=64 << 20)
+    else:
+        s = RedisLatentStore.from_url(redis_url, prefix=key_prefix, part_bytes=1000)
+        yield s
+        await s.close()
+
+
+async def test_invisible_until_commit_then_reads_exact_frames(store):
+    vid, gen = uuid.uuid4().hex, "g1"
+    frames = frames_of(5, 2560, seed=1)
+    await store.write_frames(vid, {i: frames[i] for i in (0, 1, 2)}, generation=gen)
+    assert await store.get_meta(vid) is None
+    await store.write_frames(vid, {i: frames[i] for i in (3, 4)}, generation=gen)
+    await store.write_extra(vid, "cams", b"camera-tokens", generation=gen)
+    meta = make_meta(vid, 5, 2560, gen, extras=["cams"])
+    await store.commit(meta, ttl_s=60)
+    got = await store.get_meta(vid)
+    assert got == meta
+    blobs = await store.read_frames(got, [4, 0, 2])
+    assert [bytes(b) for b in blobs] == [frames[4], frames[0], frames[2]]
+    assert await store.read_extra(got, "cams") == b"camera-tokens"
+
+
+async def test_commit_refuses_missing_frames_and_publishes_nothing(store):
+    vid = uuid.uuid4().hex
+    await store.write_frames(vid, frames_of(2, 128), generation="g")
+    with pytest.raises(IncompleteVideo):
+        await store.commit(make_meta(vid, 3, 128, "g"), ttl_s=60)
+    assert await store.get_meta(vid) is None
+    with pytest.raises(IncompleteVideo):  # extras are part of the video too
+        await store.commit(make_meta(vid, 2, 128, "g", extras=["cams"]), ttl_s=60)
+
+
+async def test_new_generation_replaces_a_half_written_encode(store):
+    vid = uuid.uuid4().hex
+    await store.write_frames(vid, {0: b"old" * 100, 1: b"old" * 100}, generation="crashed")
+    await store.write_frames(vid, {0: b"new" * 100}, generation="retry")
+    with pytest.raises(IncompleteVideo):  # frame 1 of the crashed encode must not count
+        await store.commit(make_meta(vid, 2, 300, "retry"), ttl_s=60)
+    await store.write_frames(vid, {1: b"new" * 100}, generation="retry")
+    meta = make_meta(vid, 2, 300, "retry")
+    await store.commit(meta, ttl_s=60)
+    assert [bytes(b) for b in await store.read_frames(meta, [0, 1])] == [b"new" * 100] * 2
+
+
+async def test_delete_and_stale_meta_are_clean_misses(store):
+    vid = uuid.uuid4().hex
+    await store.write_frames(vid, frames_of(2, 128), generation="g")
+    meta = make_meta(vid, 2, 128, "g")
+    await store.commit(meta, ttl_s=60)
+    assert await store.delete(vid)
+    assert await store.get_meta(vid) is None
+    with pytest.raises(VideoGone):
+        await store.read_frames(meta, [0])
+    assert not await store.delete(vid)
+
+
+async def test_expiry_is_a_clean_miss(store):
+    vid = uuid.uuid4().hex
+    await store.write_frames(vid, frames_of(1, 128), generation="g")
+    meta = make_meta(vid, 1, 128, "g")
+    await store.commit(meta, ttl_s=1)
+    assert await store.get_meta(vid) is not None
+    if isinstance(store, MemoryLatentStore):
+        store._clock = lambda: time.time() + 5
+    else:
+        time.sleep(1.2)
+    assert await store.get_meta(vid) is None
+    with pytest.raises(VideoGone):
+        await store.read_frames(meta, [0])
+
+
+async def test_memory_store_evicts_whole_least_recently_used_videos():
+    store = MemoryLatentStore(capacity_bytes=10_000)
+    for name in ("a", "b"):
+        await store.write_frames(name, {i: bytes(1000) for i in range(4)}, generation="g")
+        await store.commit(make_meta(name, 4, 1000, "g"), ttl_s=60)
+    await store.get_meta("a")  # a is now more recent than b
+    await store.write_frames("c", {i: bytes(1000) for i in range(4)}, generation="g")
+    await store.commit(make_meta("c", 4, 1000, "g"), ttl_s=60)
+    assert await store.get_meta("b") is None  # evicted whole
+    assert await store.get_meta("a") is not None and await store.get_meta("c") is not None
+    stats = await store.stats()
+    assert stats.videos == 2 and stats.bytes == 8000 <= stats.capacity_bytes
+
+
+async def test_memory_store_video_evicted_while_written_fails_commit():
+    store = MemoryLatentStore(capacity_bytes=5_000)
+    await store.write_frames("a", {0: bytes(3000)}, generation="g")
+    await store.write_frames("b", {0: bytes(3000)}, generation="g")  # evicts a (pending)
+    with pytest.raises(IncompleteVideo):
+        await store.commit(make_meta("a", 1, 3000, "g"), ttl_s=60)
+    assert await store.get_meta("a") is None
+
+
+async def test_redis_layout_parts_just_under_a_size_class(redis_url, key_prefix):
+    store = RedisLatentStore.from_url(redis_url, prefix=key_prefix)  # default part size
+    nbytes = 9 * 1024 * 1024  # larger than a part: split
+    frame = os.urandom(nbytes)
+    await store.write_frames("v", {0: frame}, generation="g")
+    meta = make_meta("v", 1, nbytes, "g")
+    await store.commit(meta, ttl_s=120)
+    r = redis_sync.Redis.from_url(redis_url)
+    key = store.key("v")
+    fields = sorted(f.decode() for f in r.hkeys(key))
+    assert fields == ["f0.0", "f0.1", "f0.2", "gen", "meta"]
+    assert part_count(nbytes, store.part_bytes) == 3
+    assert r.hstrlen(key, "f0.0") == 4 * 1024 * 1024 - 512
+    assert 0 < r.ttl(key) <= 120
+    layout = msgpack.unpackb(r.hget(key, "meta"))
+    assert layout["parts"] == 3 and layout["meta"]["video_id"] == "v"
+    assert bytes((await store.read_frames(meta, [0]))[0]) == frame
+    # a frame part 512 B under 4 MiB is charged ~4 MiB, not the next (5 MiB) class
+    r.hset(key_prefix + ":probe", "a", bytes(4 * 1024 * 1024 - 512))
+    r.hset(key_prefix + ":probe2", "a", bytes(4 * 1024 * 1024))
+    under = r.memory_usage(key_prefix + ":probe")
+    exact = r.memory_usage(key_prefix + ":probe2")
+    assert under < 4.05 * 1024 * 1024 < 5 * 1024 * 1024 <= exact
+    r.close()
+    await store.close()
+
+
+async def test_redis_eviction_removes_whole_videos(redis_server_factory):
+    server = redis_server_factory("--maxmemory", "24mb", "--maxmemory-policy", "allkeys-lru")
+    store = RedisLatentStore.from_url(server.url, prefix="ev", part_bytes=1 << 20)
+    metas = []
+    for k in range(12):  # 12 videos x 4 MB >> 24 MB
+        vid = f"v{k}"
+        await store.write_frames(vid, {i: os.urandom(1 << 20) for i in range(4)}, generation="g")
+        meta = make_meta(vid, 4, 1 << 20, "g")
+        try:
+            await store.commit(meta, ttl_s=600)
+            metas.append(meta)
+        except IncompleteVideo:
+            pass
+    present = 0
+    for meta in metas:
+        if await store.get_meta(meta.video_id) is None:
+            with pytest.raises(VideoGone):
+                await store.read_frames(meta, [0, 1, 2, 3])
+        else:
+            present += 1
+            blobs = await store.read_frames(meta, [0, 1, 2, 3])  # all or nothing
+            assert all(len(b) == 1 << 20 for b in blobs)
+    assert 0 < present < 12
+    await store.close()
+
+
+def test_hot_cache_is_bounded_and_generation_keyed():
+    cache = HotFrameCache(capacity_bytes=250)
+    cache.put("v", "g1", 0, "a", 100)
+    cache.put("v", "g1", 1, "b", 100)
+    assert cache.get("v", "g1", 0) == "a"  # 0 is now most recent
+    cache.put("v", "g1", 2, "c", 100)  # evicts 1
+    assert cache.get("v", "g1", 1) is None and cache.get("v", "g1", 0) == "a"
+    assert cache.get("v", "g2", 0) is None  # another encode never hits
+    cache.drop_video("v")
+    assert cache.nbytes == 0 and cache.get("v", "g1", 2) is None
