@@ -59,7 +59,7 @@ def build_worker(settings: Settings, model, info, jobs, queue, store, metrics=No
         ModelEncoder(model, info, threads=settings.torch_threads), jobs, queue, store,
         latent_dtype=settings.latent_dtype, video_ttl_s=settings.video_ttl_s,
         max_attempts=settings.job_max_attempts, heartbeat_ms=settings.job_heartbeat_ms,
-        name=name, metrics=metrics,
+        max_scan_frames=settings.max_source_frames, name=name, metrics=metrics,
     )
 
 

@@ -53,6 +53,9 @@ class Settings(BaseSettings):
     default_resolution: int | None = Field(
         None, description="long side of the processed frames (default: the checkpoint's training resolution)"
     )
+    max_source_frames: int = Field(
+        100_000, gt=0, description="frames a video may have before sampling (422 above); bounds decode time"
+    )
     max_resolution: int = Field(518, gt=0, description="largest resolution an upload may ask for (422 above)")
 
     # --- latent store -----------------------------------------------------------------------

@@ -104,7 +104,7 @@ async def upload_video(
     upload = await receive_upload(request, settings.upload_dir, settings.max_upload_bytes)
     try:
         try:
-            await asyncio.to_thread(probe, upload.path)
+            await asyncio.to_thread(probe, upload.path, settings.max_source_frames)
         except UndecodableVideo:
             services.metrics.uploads.labels(outcome="undecodable").inc()
             raise

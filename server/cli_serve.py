@@ -1,0 +1,29 @@
+"""``fourrc serve``: the API server.  With no configuration it runs everything in one process
+(embedded in-memory store and encode worker); with FOURRC_REDIS_URL it is one of any number of
+stateless API replicas in front of Redis and ``fourrc worker`` processes."""
+
+from __future__ import annotations
+
+import argparse
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    from fourrc.server.cli_settings import add_settings_arguments
+
+    parser.add_argument("--log-level", default="info", help="uvicorn log level")
+    add_settings_arguments(parser)
+
+
+def run(args: argparse.Namespace) -> int:
+    import uvicorn
+
+    from fourrc.server.app import create_app
+    from fourrc.server.cli_settings import settings_from_args
+
+    settings = settings_from_args(args)
+    app = create_app(settings)
+    # timeout_graceful_shutdown: in-flight requests get this long after SIGTERM; the embedded
+    # worker then finishes or hands back its job (Services.stop).
+    uvicorn.run(app, host=settings.host, port=settings.port, log_level=args.log_level,
+                timeout_graceful_shutdown=30)
+    return 0

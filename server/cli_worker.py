@@ -1,0 +1,62 @@
+"""``fourrc worker``: an encode worker on the Redis job stream (run any number, on any host).
+
+SIGTERM/SIGINT stop it gracefully: the job in progress gets FOURRC_WORKER_GRACE_S (default
+30 s) to finish, then it is handed back to the stream for another worker.
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import logging
+import os
+import signal
+
+log = logging.getLogger("fourrc.worker")
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    from fourrc.server.cli_settings import add_settings_arguments
+
+    parser.add_argument("--name", default=None, help="consumer name in the job stream (default: host-pid)")
+    parser.add_argument("--grace", type=float, default=float(os.environ.get("FOURRC_WORKER_GRACE_S", 30)),
+                        help="seconds a running job gets to finish on shutdown")
+    add_settings_arguments(parser, only={
+        "redis_url", "state_redis_url", "key_prefix", "checkpoint", "torch_threads", "latent_dtype",
+        "video_ttl_s", "redis_part_bytes", "job_max_attempts", "job_claim_idle_ms", "job_heartbeat_ms",
+        "max_source_frames", "upload_dir",
+    })
+
+
+async def _main(args: argparse.Namespace) -> int:
+    import socket
+
+    from fourrc.server.cli_settings import settings_from_args
+    from fourrc.server.log import configure
+    from fourrc.server.services import build_stores, build_worker, load_model
+
+    configure()
+    settings = settings_from_args(args)
+    if not settings.uses_redis:
+        log.error("fourrc worker needs FOURRC_REDIS_URL (the embedded server runs its own worker)")
+        return 2
+    model, info = await asyncio.to_thread(load_model, settings)
+    store, jobs, queue = build_stores(settings)
+    name = args.name or f"{socket.gethostname()}-{os.getpid()}"
+    worker = build_worker(settings, model, info, jobs, queue, store, name=name)
+    stop = asyncio.Event()
+    loop = asyncio.get_running_loop()
+    for sig in (signal.SIGTERM, signal.SIGINT):
+        loop.add_signal_handler(sig, stop.set)
+    log.info("worker %s ready: model %s (%s)", name, info.preset, info.hash[:12])
+    try:
+        await worker.run(stop, grace_s=args.grace)
+    finally:
+        for c in (store, jobs, queue):
+            await c.close()
+    log.info("worker %s stopped", name)
+    return 0
+
+
+def run(args: argparse.Namespace) -> int:
+    return asyncio.run(_main(args))

@@ -1,0 +1,106 @@
+"""Job state (compare-and-set on the generation) and the job queue (at-least-once, claiming of
+abandoned jobs) against a real Redis, and the in-memory equivalents."""
+
+from __future__ import annotations
+
+import asyncio
+import time
+
+import pytest
+
+from fourrc.server.encode.jobs import JobRecord, MemoryJobStore, RedisJobStore
+from fourrc.server.encode.queue import MemoryJobQueue, RedisJobQueue
+
+pytestmark = pytest.mark.anyio
+
+
+@pytest.fixture(params=["memory", "redis"])
+async def jobs(request, redis_url, key_prefix):
+    if request.param == "memory":
+        yield MemoryJobStore()
+    else:
+        store = RedisJobStore.from_url(redis_url, prefix=key_prefix)
+        yield store
+        await store.close()
+
+
+async def test_create_is_compare_and_set_on_generation(jobs):
+    first = JobRecord(video_id="v", generation="g1", sampling={"max_frames": 4}, timestamps=None)
+    assert await jobs.create(first, replace_generation=None, ttl_s=60)
+    assert not await jobs.create(JobRecord(video_id="v", generation="g2"), replace_generation=None, ttl_s=60)
+    assert not await jobs.create(JobRecord(video_id="v", generation="g3"), replace_generation="wrong", ttl_s=60)
+    assert await jobs.create(JobRecord(video_id="v", generation="g4"), replace_generation="g1", ttl_s=60)
+    assert (await jobs.get("v")).generation == "g4"
+
+
+async def test_update_only_for_the_current_generation_and_round_trips_fields(jobs):
+    await jobs.create(JobRecord(video_id="v", generation="g", sampling={"stride": None}), replace_generation=None, ttl_s=60)
+    rec = await jobs.update("v", "g", status="ready", progress=1.0, timestamps=[], image_size=[28, 42], error=None)
+    assert rec.status == "ready" and rec.timestamps == [] and rec.image_size == [28, 42]
+    got = await jobs.get("v")
+    assert got.timestamps == [] and got.sampling == {"stride": None} and got.error is None
+    assert await jobs.update("v", "other", status="failed") is None
+    assert (await jobs.get("v")).status == "ready"
+
+
+async def test_counters_are_shared(jobs):
+    assert await jobs.incr_counter("encoder_runs") == 1
+    assert await jobs.incr_counter("encoder_runs", 2) == 3
+    assert (await jobs.counters())["encoder_runs"] == 3
+
+
+async def test_redis_queue_at_least_once_and_claims_abandoned_jobs(redis_url, key_prefix):
+    q1 = RedisJobQueue.from_url(redis_url, prefix=key_prefix, claim_idle_ms=300)
+    q2 = RedisJobQueue.from_url(redis_url, prefix=key_prefix, claim_idle_ms=300)
+    await q1.submit("a", "ga")
+    await q1.submit("b", "gb")
+    assert await q1.depth() == 2
+    d1 = await q1.receive("worker-1", block_ms=100)
+    assert (d1.video_id, d1.generation) == ("a", "ga")
+    # worker-1 "dies" holding job a; worker-2 gets b first, then a once it has been idle
+    d2 = await q2.receive("worker-2", block_ms=100)
+    assert d2.video_id == "b"
+    await q2.ack(d2)
+    assert await q2.receive("worker-2", block_ms=100) is None  # a is not idle long enough yet
+    await asyncio.sleep(0.4)
+    again = await q2.receive("worker-2", block_ms=100)
+    assert again is not None and again.video_id == "a" and again.message_id == d1.message_id
+    await q2.ack(again)
+    assert await q2.depth() == 0
+    assert await q1.receive("worker-1", block_ms=100) is None
+    await q1.close()
+    await q2.close()
+
+
+async def test_redis_queue_heartbeat_keeps_a_running_job(redis_url, key_prefix):
+    q = RedisJobQueue.from_url(redis_url, prefix=key_prefix, claim_idle_ms=300)
+    await q.submit("a", "g")
+    d = await q.receive("w1", block_ms=100)
+    for _ in range(4):
+        await asyncio.sleep(0.15)
+        await q.heartbeat(d, "w1")
+    assert await q.receive("w2", block_ms=50) is None  # never idle for 300 ms
+    await q.requeue(d)  # handed back: delivered again at once, to anyone
+    again = await q.receive("w2", block_ms=100)
+    assert again.video_id == "a" and again.message_id != d.message_id
+    await q.ack(again)
+    await q.close()
+
+
+async def test_memory_queue():
+    q = MemoryJobQueue()
+    await q.submit("a", "g")
+    d = await q.receive("w", block_ms=10)
+    assert d.video_id == "a" and await q.depth() == 1
+    await q.requeue(d)
+    d = await q.receive("w", block_ms=10)
+    await q.ack(d)
+    assert await q.depth() == 0 and await q.receive("w", block_ms=10) is None
+
+
+async def test_memory_job_store_expiry():
+    now = [time.time()]
+    jobs = MemoryJobStore(clock=lambda: now[0])
+    await jobs.create(JobRecord(video_id="v", generation="g"), replace_generation=None, ttl_s=10)
+    now[0] += 11
+    assert await jobs.get("v") is None
