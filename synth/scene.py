@@ -32,6 +32,13 @@ META_NAME = "meta.json"
 _ARRAY_FIELDS = ("rgb", "depth", "object_id", "local", "poses", "intrinsics", "extrinsics", "times")
 
 
+def _apply_poses(poses: np.ndarray, pts: np.ndarray) -> np.ndarray:
+    """poses (K, 4, 4), points (n, 3) -> (K, n, 3): every pose applied to every point, one GEMM."""
+    k = len(poses)
+    rot = poses[:, :3, :3].transpose(2, 0, 1).reshape(3, 3 * k)  # [R_0^T | R_1^T | ...]
+    return (pts @ rot).reshape(len(pts), k, 3).transpose(1, 0, 2) + poses[:, None, :3, 3]
+
+
 @dataclass
 class Scene:
     rgb: np.ndarray
@@ -88,8 +95,7 @@ class Scene:
             if o < 0:
                 continue
             m = ids == o
-            pose = self.poses[o][targets]  # (K, 4, 4)
-            out[:, m] = np.einsum("kij,nj->kni", pose[:, :3, :3], pts[m]) + pose[:, None, :3, 3]
+            out[:, m] = _apply_poses(self.poses[o][targets], pts[m])
         return out.reshape(len(targets), self.height, self.width, 3).astype(dtype, copy=False)
 
     def positions(self, src: int, tgt: int, dtype=np.float32) -> np.ndarray:
@@ -219,8 +225,7 @@ class Scene:
             if o < 0:
                 continue
             m = ids == o
-            pose = self.poses[o][targets]
-            out[:, m] = np.einsum("kij,nj->kni", pose[:, :3, :3], pts[m]) + pose[:, None, :3, 3]
+            out[:, m] = _apply_poses(self.poses[o][targets], pts[m])
         return out.astype(dtype, copy=False)
 
     def track_visibility(
