@@ -53,6 +53,15 @@ class Preset:
         """2C: width of the out-layer features [local ‖ global]."""
         return 2 * self.embed_dim
 
+    # Aliases read by the heads (``GeometryHead.from_preset``).
+    @property
+    def head_features(self) -> int:
+        return self.dpt_features
+
+    @property
+    def head_out_channels(self) -> tuple[int, int, int, int]:
+        return self.dpt_out_channels
+
     @property
     def head_dim(self) -> int:
         return self.embed_dim // self.num_heads

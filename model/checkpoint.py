@@ -1,0 +1,259 @@
+"""Checkpoints: our format and DA3's any-view format.
+
+**Ours** (``format: fourrc``): a directory with
+
+- ``config.json``: ``{"format": "fourrc", "version": 1, "model": <ModelConfig dict>}``;
+- ``model.safetensors``: the ``FourRC`` state dict (prefixes ``encoder.``, ``geometry_head.dpt.``,
+  ``geometry_head.camera.``, ``camera_encoder.``, ``motion_head.``), fp32 or fp16.  Tensors that
+  share storage (DualDPT's one aux LayerNorm) are stored once under their first name, as
+  safetensors' ``save_model`` and DA3's files do.
+
+**DA3** (any-view models ``da3-small|base|large|giant``): a directory with ``config.json``
+``{"model_name": "da3-small"}`` and ``model.safetensors`` with ``model.``-prefixed keys
+(``model.backbone.pretrained.*``, ``model.head.*``, ``model.cam_dec.*``, ``model.cam_enc.*``, and
+for the giant ``model.gs_head.*``, which we do not build and skip).  The file holds only
+``...output_conv2_aux.0.2.*`` of the shared aux LayerNorm; DualDPT's load hook fills the other
+three names.  Such a model has no time token and no motion head: it answers geometry and refuses
+motion (``MotionUnavailableError``).
+
+Key checking is strict otherwise: a missing or unexpected key is a :class:`CheckpointError`
+naming the keys.  Floating tensors are loaded into fp32 whatever their stored dtype.
+
+``CheckpointInfo.hash``: sha256 (hex) over the weight file's bytes followed by the canonical JSON
+of ``{"format", "model"}``; stable across loads and machines.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import logging
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import torch
+
+from .config import ModelConfig
+from .presets import DA3_NAMES
+
+log = logging.getLogger("fourrc.model")
+
+FORMAT = "fourrc"
+VERSION = 1
+CONFIG_FILE = "config.json"
+WEIGHTS_FILE = "model.safetensors"
+
+# DA3 key prefix -> ours.  Order matters only for readability (prefixes are disjoint).
+DA3_PREFIXES: tuple[tuple[str, str], ...] = (
+    ("model.backbone.pretrained.", "encoder."),
+    ("model.head.", "geometry_head.dpt."),
+    ("model.cam_dec.", "geometry_head.camera."),
+    ("model.cam_enc.", "camera_encoder."),
+)
+DA3_SKIPPED = ("model.gs_head.",)  # the giant's 3DGS head: not part of 4RC
+
+
+class CheckpointError(ValueError):
+    """A checkpoint that cannot be loaded (unknown format, wrong keys, unsupported model)."""
+
+
+@dataclass
+class CheckpointInfo:
+    """What was loaded.  ``format``: "fourrc" | "da3" | "random"; ``missing_parts``: 4RC parts the
+    checkpoint lacks ("time_token", "motion_head", "camera_encoder"); ``trained``: False only for
+    the seeded random fallback of ``load_default_model``."""
+
+    hash: str
+    format: str
+    preset: str
+    config: ModelConfig
+    missing_parts: list[str] = field(default_factory=list)
+    path: str | None = None
+    trained: bool = True
+    skipped_keys: list[str] = field(default_factory=list)
+
+
+def missing_parts(config: ModelConfig) -> list[str]:
+    parts = []
+    if not config.time_token:
+        parts.append("time_token")
+    if not config.motion_head:
+        parts.append("motion_head")
+    if not config.camera_encoder:
+        parts.append("camera_encoder")
+    return parts
+
+
+def _config_digest(fmt: str, config: ModelConfig) -> bytes:
+    return json.dumps({"format": fmt, "model": config.to_dict()}, sort_keys=True, separators=(",", ":")).encode()
+
+
+def _file_hash(weights: Path, fmt: str, config: ModelConfig) -> str:
+    h = hashlib.sha256()
+    with open(weights, "rb") as f:
+        for chunk in iter(lambda: f.read(1 << 22), b""):
+            h.update(chunk)
+    h.update(_config_digest(fmt, config))
+    return h.hexdigest()
+
+
+def state_hash(model: torch.nn.Module, config: ModelConfig, fmt: str = "random") -> str:
+    """Hash of an in-memory model (no weight file): names, dtypes, shapes and bytes of the
+    de-duplicated state dict, then the config."""
+    h = hashlib.sha256()
+    for name, t in _dedup_state_dict(model.state_dict()).items():
+        t = t.detach().to("cpu").contiguous()
+        h.update(f"{name}|{t.dtype}|{tuple(t.shape)}|".encode())
+        h.update(t.view(torch.uint8).numpy().tobytes() if t.numel() else b"")
+    h.update(_config_digest(fmt, config))
+    return h.hexdigest()
+
+
+def _dedup_state_dict(sd: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
+    """Drop later names of tensors sharing storage (keeps the first, e.g. ``output_conv2_aux.0.2``)."""
+    seen: set[tuple[int, int, tuple[int, ...]]] = set()
+    out = {}
+    for k, v in sd.items():
+        key = (v.untyped_storage().data_ptr(), v.storage_offset(), tuple(v.shape)) if v.device.type != "meta" else (id(v), 0, ())
+        if key in seen:
+            continue
+        seen.add(key)
+        out[k] = v
+    return out
+
+
+def save_checkpoint(model, directory: str | Path, dtype: torch.dtype = torch.float32) -> CheckpointInfo:
+    """Write ``model`` (a ``FourRC``) to ``directory`` in our format; floating tensors stored as
+    ``dtype`` (fp32 or fp16).  Returns the info ``load_checkpoint`` will report (same hash)."""
+    from safetensors.torch import save_file
+
+    if dtype not in (torch.float32, torch.float16, torch.bfloat16):
+        raise ValueError(f"unsupported storage dtype {dtype}")
+    directory = Path(directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    config: ModelConfig = model.config
+    tensors = {
+        k: (v.detach().to("cpu", dtype if v.is_floating_point() else v.dtype)).contiguous()
+        for k, v in _dedup_state_dict(model.state_dict()).items()
+    }
+    save_file(tensors, str(directory / WEIGHTS_FILE), metadata={"format": "pt", "fourrc_version": str(VERSION)})
+    (directory / CONFIG_FILE).write_text(
+        json.dumps({"format": FORMAT, "version": VERSION, "model": config.to_dict()}, indent=2, sort_keys=True) + "\n"
+    )
+    return CheckpointInfo(
+        hash=_file_hash(directory / WEIGHTS_FILE, FORMAT, config),
+        format=FORMAT,
+        preset=config.preset,
+        config=config,
+        missing_parts=missing_parts(config),
+        path=str(directory),
+    )
+
+
+def _resolve(path: str | Path) -> Path:
+    p = Path(path)
+    if p.is_file():
+        p = p.parent
+    if not (p / CONFIG_FILE).is_file() or not (p / WEIGHTS_FILE).is_file():
+        raise CheckpointError(f"{p}: a checkpoint is a directory with {CONFIG_FILE} and {WEIGHTS_FILE}")
+    return p
+
+
+def _short(keys: list[str], n: int = 8) -> str:
+    keys = sorted(keys)
+    more = f" ... (+{len(keys) - n} more)" if len(keys) > n else ""
+    return ", ".join(keys[:n]) + more
+
+
+def _load_strict(model: torch.nn.Module, sd: dict[str, torch.Tensor], where: str) -> None:
+    res = model.load_state_dict(sd, strict=False)
+    problems = []
+    if res.missing_keys:
+        problems.append(f"{len(res.missing_keys)} missing keys: {_short(res.missing_keys)}")
+    if res.unexpected_keys:
+        problems.append(f"{len(res.unexpected_keys)} unexpected keys: {_short(res.unexpected_keys)}")
+    if problems:
+        raise CheckpointError(f"{where}: weights do not match the model ({model.config.preset}): " + "; ".join(problems))
+
+
+def _read_weights(weights: Path) -> dict[str, torch.Tensor]:
+    from safetensors.torch import load_file
+
+    sd = load_file(str(weights))
+    # fp16/bf16-stored checkpoints (the shipped tiny one) load into fp32 parameters.
+    return {k: (v.float() if v.is_floating_point() else v) for k, v in sd.items()}
+
+
+def load_checkpoint(path: str | Path, device: str | torch.device = "cpu"):
+    """Load a checkpoint directory (ours or DA3's) -> ``(FourRC in eval mode, CheckpointInfo)``."""
+    from .fourrc import FourRC
+
+    root = _resolve(path)
+    try:
+        meta = json.loads((root / CONFIG_FILE).read_text())
+    except json.JSONDecodeError as exc:
+        raise CheckpointError(f"{root / CONFIG_FILE}: not JSON ({exc})") from exc
+    weights = root / WEIGHTS_FILE
+
+    if meta.get("format") == FORMAT:
+        if meta.get("version") != VERSION:
+            raise CheckpointError(f"{root}: fourrc checkpoint version {meta.get('version')}, this code reads {VERSION}")
+        try:
+            config = ModelConfig.from_dict(meta["model"])
+        except (KeyError, TypeError, ValueError) as exc:
+            raise CheckpointError(f"{root}: bad model config: {exc}") from exc
+        model = FourRC(config)
+        _load_strict(model, _read_weights(weights), str(root))
+        info = CheckpointInfo(
+            hash=_file_hash(weights, FORMAT, config), format=FORMAT, preset=config.preset, config=config,
+            missing_parts=missing_parts(config), path=str(root),
+        )
+    elif "model_name" in meta:
+        model, info = _load_da3(root, meta["model_name"], weights)
+    else:
+        raise CheckpointError(f"{root / CONFIG_FILE}: neither a fourrc checkpoint (format) nor a DA3 one (model_name)")
+    model.checkpoint_hash = info.hash
+    return model.to(device).eval(), info
+
+
+def convert_da3_state_dict(sd: dict[str, torch.Tensor]) -> tuple[dict[str, torch.Tensor], list[str]]:
+    """DA3 keys -> ours.  Returns (converted, skipped keys).  Unknown keys raise."""
+    out, skipped, unknown = {}, [], []
+    for k, v in sd.items():
+        if k.startswith(DA3_SKIPPED):
+            skipped.append(k)
+            continue
+        for src, dst in DA3_PREFIXES:
+            if k.startswith(src):
+                out[dst + k[len(src):]] = v
+                break
+        else:
+            unknown.append(k)
+    if unknown:
+        raise CheckpointError(f"DA3 checkpoint has {len(unknown)} keys outside the any-view network: {_short(unknown)}")
+    return out, skipped
+
+
+def _load_da3(root: Path, model_name: str, weights: Path):
+    from .fourrc import FourRC
+
+    if model_name not in DA3_NAMES:
+        raise CheckpointError(
+            f"{root}: DA3 model {model_name!r} is not supported; only the any-view models "
+            f"{', '.join(sorted(DA3_NAMES))} share 4RC's encoder and geometry head"
+        )
+    sd, skipped = convert_da3_state_dict(_read_weights(weights))
+    has_cam_enc = any(k.startswith("camera_encoder.") for k in sd)
+    config = ModelConfig(preset=DA3_NAMES[model_name], time_token=False, motion_head=False, camera_encoder=has_cam_enc)
+    model = FourRC(config)
+    _load_strict(model, sd, str(root))
+    parts = missing_parts(config)
+    log.warning(
+        "loaded DA3 checkpoint %s (%s): it has no 4RC %s; geometry works, motion queries are refused%s",
+        root, model_name, " / ".join(parts), f" ({len(skipped)} gs_head keys skipped)" if skipped else "",
+    )
+    info = CheckpointInfo(
+        hash=_file_hash(weights, "da3", config), format="da3", preset=config.preset, config=config,
+        missing_parts=parts, path=str(root), skipped_keys=skipped,
+    )
+    return model, info
