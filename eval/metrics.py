@@ -62,7 +62,9 @@ from fourrc.eval.tracking import (
     tapvid3d_metrics,
     worldtrack_all,
     worldtrack_dynamic_mask,
+    worldtrack_gt_in_frame0,
     worldtrack_metrics,
+    worldtrack_sample_queries,
     worldtrack_scores,
 )
 
@@ -99,6 +101,8 @@ __all__ = [
     "umeyama",
     "worldtrack_all",
     "worldtrack_dynamic_mask",
+    "worldtrack_gt_in_frame0",
     "worldtrack_metrics",
+    "worldtrack_sample_queries",
     "worldtrack_scores",
 ]

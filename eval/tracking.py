@@ -76,6 +76,35 @@ def worldtrack_dynamic_mask(gt: np.ndarray, min_path: float = WORLDTRACK_DYNAMIC
     return np.linalg.norm(gt[1:] - gt[:-1], axis=-1).sum(axis=0) > min_path
 
 
+def worldtrack_gt_in_frame0(tracks_cam: np.ndarray, extrinsics_w2c: np.ndarray) -> np.ndarray:
+    """WorldTrack GT loading: re-base the extrinsics so that frame 0's camera is the world
+    (w2c_t <- w2c_t w2c_0^-1) and move the per-frame camera-coordinate tracks (T, N, 3) there.
+    extrinsics_w2c: (T, 4, 4) or (T, 3, 4).  Returns (T, N, 3) in frame-0 camera coordinates."""
+    e = np.asarray(extrinsics_w2c, dtype=np.float64)
+    if e.shape[1:] == (3, 4):
+        e = np.concatenate([e, np.broadcast_to([0.0, 0.0, 0.0, 1.0], (len(e), 1, 4))], axis=1)
+    rebased = e @ np.linalg.inv(e[0])
+    c2w = np.linalg.inv(rebased)
+    cam = np.asarray(tracks_cam, dtype=np.float64)
+    return np.einsum("tij,tnj->tni", c2w[:, :3, :3], cam) + c2w[:, None, :3, 3]
+
+
+def worldtrack_sample_queries(
+    pred_pointmaps: np.ndarray, query_uv: np.ndarray, gt_size: tuple[int, int]
+) -> tuple[np.ndarray, np.ndarray]:
+    """St4RTrack's query sampling: the frame-0 GT projections ``query_uv`` (M, 2) = (u, v) in GT
+    pixels of an image of size ``gt_size`` = (H, W) are rescaled to the prediction resolution,
+    out-of-bounds queries dropped, and the predicted point maps (T, h, w, 3) read at the truncated
+    integer pixel (no interpolation).  Returns the predicted tracks (T, M', 3) and the kept mask
+    (M,) (apply it to the GT tracks too)."""
+    pred = np.asarray(pred_pointmaps)
+    h, w = pred.shape[1:3]
+    uv = np.asarray(query_uv, dtype=np.float64) * np.array([w, h]) / np.array([gt_size[1], gt_size[0]])
+    keep = (uv[:, 0] >= 0) & (uv[:, 0] < w) & (uv[:, 1] >= 0) & (uv[:, 1] < h)
+    uv = uv[keep]
+    return pred[:, uv[:, 1].astype(int), uv[:, 0].astype(int)], keep
+
+
 def worldtrack_metrics(
     pred: np.ndarray,
     gt: np.ndarray,

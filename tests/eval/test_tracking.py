@@ -139,3 +139,35 @@ def test_tapvid3d_median_scaling_and_jaccard_occlusion_accuracy():
     assert r.aj == pytest.approx(np.mean(list(r.jaccard.values())))
     # APD ignores the predicted visibility
     assert r.pts_within == M.tapvid3d_metrics(pred, gt, vis, np.eye(3) * 256, (256, 256), scaling="none").pts_within
+
+
+def test_worldtrack_query_sampling_and_frame0_rebase():
+    pm = np.arange(2 * 4 * 6 * 3, dtype=np.float64).reshape(2, 4, 6, 3)  # T=2, h=4, w=6
+    uv = np.array([[0.0, 0.0], [11.9, 7.9], [5.0, 3.0], [12.0, 0.0], [-0.5, 1.0]])  # GT image 8 x 12
+    tracks, keep = M.worldtrack_sample_queries(pm, uv, (8, 12))
+    assert keep.tolist() == [True, True, True, False, False]  # u = 6.0 and u < 0 are out of bounds
+    np.testing.assert_array_equal(tracks, pm[:, [0, 3, 1], [0, 5, 2]])  # truncated, no interpolation
+    # GT in frame-0 coordinates: a world point seen by two cameras maps to one frame-0 point
+    from fourrc.synth import geometry
+
+    w2c = np.stack([geometry.look_at(np.array([5.0, 1, 2]), np.zeros(3)),
+                    geometry.look_at(np.array([-3.0, 4, 1]), np.zeros(3))])
+    world = np.array([[0.3, -0.2, 0.5], [1.0, 1.0, 0.0]])
+    cam = np.stack([geometry.transform_points(e, world) for e in w2c])
+    out = M.worldtrack_gt_in_frame0(cam, w2c)
+    np.testing.assert_allclose(out[0], cam[0], atol=1e-12)
+    np.testing.assert_allclose(out[1], cam[0], atol=1e-12)
+
+
+def test_dense_tracking_on_a_synthetic_scene_end_to_end():
+    """GT from fourrc.synth in the reference camera's frame, a prediction off by a similarity:
+    the RANSAC Sim(3) protocol undoes it, the global median scale cannot undo the rotation."""
+    from fourrc.synth import generate_scene
+
+    scene = generate_scene(7, 6, 24, 32).in_camera_frame(0)
+    gt = scene.positions_multi(3, range(6), dtype=np.float64).reshape(6, -1, 3)  # query = middle view
+    rot = np.array([[np.cos(0.3), -np.sin(0.3), 0], [np.sin(0.3), np.cos(0.3), 0], [0, 0, 1]])
+    pred = Sim3(0.5, rot, np.array([0.2, 0.0, -0.1])).apply(gt)
+    r = M.worldtrack_metrics(pred, gt, alignment="sim3", seed=0)
+    assert r.apd == 1.0 and r.epe < 1e-9
+    assert M.worldtrack_metrics(pred, gt, alignment="global").apd < 0.9
