@@ -10,7 +10,8 @@ GT < max_depth:
 - ``median``: s = median(d) / median(d̂) (CUT3R's default when no flag is set).
 - ``metric``: no alignment.
 
-Medians are torch.median's (the lower middle element for an even count), as in the reference.
+Medians are torch.median's (the lower middle element for an even count), as in the reference;
+arithmetic is float64 except the Adam fit, which runs in the inputs' dtype like the reference.
 Then optional clipping of the aligned prediction (``post_clip_min``/``post_clip_max``, e.g. 70 on
 Sintel); AbsRel = mean |d̂ - d| / d; the prediction is clamped to >= 1e-5 before the log and ratio
 metrics; δ<1.25^k = mean [max(d̂/d, d/d̂) < 1.25^k].  Sequences are aggregated with a

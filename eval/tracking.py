@@ -16,6 +16,7 @@ TAPVid-3D (tracks in each frame's camera coordinates):
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -142,15 +143,14 @@ def worldtrack_metrics(
         params = Sim3(scale, np.eye(3), np.zeros(3)).to_dict()
     elif alignment == "per_traj":
         eps = 1e-12
-        aligned = np.full_like(pred, np.nan)
-        scales = np.ones(pred.shape[1])
-        for n in range(pred.shape[1]):  # loop over tracks (few), not points
-            f = finite[:, n]
-            if f.any():
-                gn = np.maximum(np.linalg.norm(gt[f, n], axis=-1), eps)
-                pn = np.maximum(np.linalg.norm(pred[f, n], axis=-1), eps)
-                scales[n] = np.median(gn) / max(float(np.median(pn)), eps)
-            aligned[:, n] = pred[:, n] * scales[n]
+        gn = np.where(finite, np.maximum(np.linalg.norm(gt, axis=-1), eps), np.nan)
+        pn = np.where(finite, np.maximum(np.linalg.norm(pred, axis=-1), eps), np.nan)
+        has = finite.any(axis=0)
+        with np.errstate(invalid="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN tracks: scale 1 below
+            scales = np.nanmedian(gn, axis=0) / np.maximum(np.nanmedian(pn, axis=0), eps)
+        scales = np.where(has, scales, 1.0)
+        aligned = pred * scales[None, :, None]
         params = {"per_track_scale": scales.tolist()}
     else:
         src, dst = pred[finite], gt[finite]

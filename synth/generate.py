@@ -11,7 +11,6 @@ of the same seed extends a shorter one frame for frame.
 from __future__ import annotations
 
 import colorsys
-import time as _time
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -268,7 +267,6 @@ def generate_scene(seed: int, frames: int, height: int, width: int, **options):
     if "fov_range" in options:
         options["fov_range"] = tuple(float(x) for x in options["fov_range"])
     opts = Options(**options)  # TypeError on an unknown option
-    t0 = _time.perf_counter()
     layout = sample_layout(int(seed), opts)
     times = np.arange(frames, dtype=np.float64) / opts.fps
     poses = layout.poses(times)
@@ -299,7 +297,6 @@ def generate_scene(seed: int, frames: int, height: int, width: int, **options):
         "fov_deg": fov,
         "light_dir": layout.light_dir.tolist(),
         "world": "synth",
-        "render_seconds": _time.perf_counter() - t0,
     }
     return Scene(
         rgb=rgb,
