@@ -339,7 +339,7 @@ def recover_camera_from_rays(
     sample_size: int = RAY_RANSAC_SAMPLE,
     top_ratio: float = RAY_RANSAC_TOP_RATIO,
     inlier_threshold: float = RAY_RANSAC_INLIER_THRESHOLD,
-    chunk_size: int = 8,
+    chunk_size: int = 2,
 ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, torch.Tensor]:
     """Camera from a ray map (DA3 ``camray_to_caminfo``), batched over frames.
 
@@ -365,8 +365,9 @@ def recover_camera_from_rays(
     5. T = confidence-weighted mean of the origins (weights after the z-mask, as DA3, whose in-place
        zeroing reaches the translation too).
 
-    Frames are processed in chunks of ``chunk_size`` to bound the (chunk, n_hypotheses, h·w)
-    scoring tensor.
+    Frames are processed in chunks of ``chunk_size`` (2, as DA3) to bound the
+    (chunk, n_hypotheses, h·w, 3) scoring tensor: ~100 MB per frame for a 288 x 288 ray map
+    (504 x 504 input).
     """
     lead = rays.shape[:-3]
     h, w = rays.shape[-3], rays.shape[-2]

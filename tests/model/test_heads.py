@@ -85,7 +85,7 @@ def test_dualdpt_output_shapes_at_non_square_grids(head, h, w):
     assert out["ray_conf"].shape == (2, 8 * h, 8 * w)
     assert (out["depth"] > 0).all() and (out["depth_conf"] > 1).all() and (out["ray_conf"] > 1).all()
     for k in out:
-        assert out[k].is_contiguous() or k == "depth"  # channel slices of (B, 2, H, W)
+        assert out[k].is_contiguous(), k
         torch.testing.assert_close(out[k], out_list[k], atol=0, rtol=0)
 
 
@@ -157,7 +157,7 @@ def test_geometry_head_outputs_and_point_map_consistency(head):
         "depth": (3, H, W), "depth_conf": (3, H, W), "rays": (3, 8 * h, 8 * w, 6), "ray_conf": (3, 8 * h, 8 * w),
         "extrinsics": (3, 3, 4), "intrinsics": (3, 3, 3), "points": (3, H, W, 3),
     }
-    assert all(v.dtype == torch.float32 for v in out.values())
+    assert all(v.dtype == torch.float32 and v.is_contiguous() for v in out.values())
     w2c, K = G.pose_encoding_to_extri_intri(enc, (H, W))
     torch.testing.assert_close(out["extrinsics"], w2c)
     torch.testing.assert_close(out["intrinsics"], K)
@@ -191,14 +191,14 @@ def test_geometry_head_batch_equals_per_frame(head):
 
 def test_geometry_head_runs_in_fp32_under_autocast(head):
     feats, cam = _inputs(1, 2, 2, seed=3)
+    feats, cam = feats.bfloat16(), cam.bfloat16()
     with torch.no_grad():
-        ref = head(feats, cam)
+        ref = head(feats.float(), cam.float())
         with torch.autocast("cpu", dtype=torch.bfloat16):
-            out = head(feats.bfloat16(), cam.bfloat16())
-    ref_bf = head(feats.bfloat16().float(), cam.bfloat16().float())
+            out = head(feats, cam)
     for k in ref:
         assert out[k].dtype == torch.float32, k
-        torch.testing.assert_close(out[k], ref_bf[k].detach(), atol=1e-5, rtol=1e-5)
+        torch.testing.assert_close(out[k], ref[k], atol=1e-5, rtol=1e-5)
 
 
 def test_geometry_head_from_preset():
