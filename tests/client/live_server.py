@@ -1,0 +1,111 @@
+"""Start and stop a real fourrc server (uvicorn subprocess, embedded mode) for tests.
+
+Reusable outside tests/client::
+
+    from live_server import LiveServer          # tests/client on sys.path (see its conftest)
+
+    with LiveServer(tmp_path, env={"FOURRC_MAX_UPLOAD_BYTES": "65536"}) as server:
+        httpx.get(server.url + "/readyz")
+
+Every ``FOURRC_*`` variable of the calling environment is dropped (so a developer's
+FOURRC_REDIS_URL cannot turn it into Redis mode); ``env`` adds the test's own.  The ONNX heads
+are exported into ``onnx_cache_dir`` (default ``$FOURRC_TEST_ONNX_CACHE_DIR`` or a folder under
+``tmp_dir``); pass the same folder to several servers to export once.
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import httpx
+
+from support import ROOT, free_port
+
+
+class ServerFailed(RuntimeError):
+    pass
+
+
+class LiveServer:
+    def __init__(self, tmp_dir: Path, env: dict[str, str] | None = None, *, onnx_cache_dir: Path | None = None,
+                 port: int | None = None, startup_timeout_s: float = 240.0, threads: int = 1):
+        self.tmp_dir = Path(tmp_dir)
+        self.port = port or free_port()
+        self.url = f"http://127.0.0.1:{self.port}"
+        self.startup_timeout_s = startup_timeout_s
+        cache = onnx_cache_dir or os.environ.get("FOURRC_TEST_ONNX_CACHE_DIR") or self.tmp_dir / "onnx"
+        self.env = {k: v for k, v in os.environ.items() if not k.startswith("FOURRC_")}
+        self.env.update({
+            "FOURRC_ONNX_CACHE_DIR": str(cache),
+            "FOURRC_UPLOAD_DIR": str(self.tmp_dir / "uploads"),
+            "FOURRC_ORT_THREADS": str(threads),
+            "FOURRC_TORCH_THREADS": str(threads),
+            "OMP_NUM_THREADS": str(threads),
+            "PYTHONUNBUFFERED": "1",
+            **(env or {}),
+        })
+        self.log_path = self.tmp_dir / f"server-{self.port}.log"
+        self.proc: subprocess.Popen | None = None
+
+    def start(self) -> LiveServer:
+        self.tmp_dir.mkdir(parents=True, exist_ok=True)
+        log = open(self.log_path, "wb")
+        cmd = [sys.executable, "-m", "uvicorn", "--factory", "fourrc.server.app:create_app",
+               "--host", "127.0.0.1", "--port", str(self.port), "--log-level", "warning"]
+        self.proc = subprocess.Popen(cmd, cwd=ROOT, env=self.env, stdout=log, stderr=subprocess.STDOUT)
+        log.close()
+        return self
+
+    def log_tail(self, n: int = 60) -> str:
+        try:
+            return "\n".join(self.log_path.read_text(errors="replace").splitlines()[-n:])
+        except OSError:
+            return ""
+
+    def wait_ready(self) -> LiveServer:
+        """Poll /readyz until 200; raise ServerFailed (with the log) if the process dies, start-up
+        fails or the timeout passes."""
+        deadline = time.monotonic() + self.startup_timeout_s
+        last = "no answer"
+        with httpx.Client(timeout=5) as http:
+            while time.monotonic() < deadline:
+                if self.proc is None or self.proc.poll() is not None:
+                    raise ServerFailed(f"fourrc server exited ({self.proc and self.proc.returncode}):\n{self.log_tail()}")
+                try:
+                    r = http.get(self.url + "/readyz")
+                    if r.status_code == 200:
+                        return self
+                    last = r.text
+                    checks = r.json().get("checks", {}) if r.headers.get("content-type", "").startswith(
+                        "application/json") else {}
+                    if str(checks.get("model", "")).startswith("failed"):
+                        raise ServerFailed(f"fourrc server start-up failed: {checks['model']}\n{self.log_tail()}")
+                except httpx.TransportError as exc:
+                    last = repr(exc)
+                time.sleep(0.25)
+        raise ServerFailed(f"fourrc server not ready after {self.startup_timeout_s} s ({last}):\n{self.log_tail()}")
+
+    def stop(self) -> None:
+        if self.proc is not None and self.proc.poll() is None:
+            self.proc.terminate()
+            try:
+                self.proc.wait(20)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait(10)
+        self.proc = None
+
+    def __enter__(self) -> LiveServer:
+        self.start()
+        try:
+            return self.wait_ready()
+        except BaseException:
+            self.stop()
+            raise
+
+    def __exit__(self, *exc) -> None:
+        self.stop()
