@@ -171,3 +171,17 @@ def test_dense_tracking_on_a_synthetic_scene_end_to_end():
     r = M.worldtrack_metrics(pred, gt, alignment="sim3", seed=0)
     assert r.apd == 1.0 and r.epe < 1e-9
     assert M.worldtrack_metrics(pred, gt, alignment="global").apd < 0.9
+
+
+def test_tapvid3d_per_trajectory_scaling_uses_each_query_frame():
+    pred, gt, vis = _tapvid_case()
+    pred = gt.copy()
+    pred[:, 0] *= 0.5
+    pred[:, 1] *= 4.0  # per-track depth scale errors that one global factor cannot fix
+    per = M.tapvid3d_metrics(pred, gt, vis, np.eye(3) * 256, (256, 256), scaling="per_trajectory",
+                             query_frames=np.array([0, 1, 0, 0]))
+    assert per.protocol == "tapvid3d/per-trajectory-depth-adaptive" and per.apd == 1.0
+    np.testing.assert_allclose(per.scale, [2.0, 0.25, 1.0, 1.0])
+    assert M.tapvid3d_metrics(pred, gt, vis, np.eye(3) * 256, (256, 256)).apd < 1.0
+    with pytest.raises(ValueError):
+        M.tapvid3d_metrics(pred, gt, vis, np.eye(3) * 256, (256, 256), scaling="per_trajectory")
