@@ -53,34 +53,35 @@ class Texture:
         )
 
 
-def _hash01(i: np.ndarray, j: np.ndarray, k: np.ndarray, seed: int) -> np.ndarray:
-    """Integer lattice coordinates (N,) int64 -> pseudo-random values in [0, 1), float32."""
-    h = (
-        i.astype(np.uint32) * np.uint32(0x8DA6B343)
-        ^ j.astype(np.uint32) * np.uint32(0xD8163841)
-        ^ k.astype(np.uint32) * np.uint32(0xCB1AB31F)
-        ^ np.uint32(seed & 0xFFFFFFFF)
-    )
-    h ^= h >> np.uint32(13)
+_PRIMES = (np.uint32(0x8DA6B343), np.uint32(0xD8163841), np.uint32(0xCB1AB31F))
+
+
+def _mix01(h: np.ndarray) -> np.ndarray:
+    """Finalise a uint32 lattice hash -> pseudo-random values in [0, 1), float32."""
+    h = h ^ (h >> np.uint32(13))
     h *= np.uint32(0x5BD1E995)
     h ^= h >> np.uint32(15)
     return (h >> np.uint32(8)).astype(np.float32) * np.float32(1.0 / (1 << 24))
 
 
 def value_noise(p: np.ndarray, seed: int) -> np.ndarray:
-    """Trilinearly interpolated lattice noise with smoothstep fade.  p (N, 3) -> (N,) in [0, 1)."""
+    """Trilinearly interpolated lattice noise with smoothstep fade.  p (N, 3) -> (N,) in [0, 1).
+    The corner hash is mix((i*P0) ^ (j*P1) ^ (k*P2) ^ seed) on uint32 lattice coordinates."""
     base = np.floor(p)
     f = (p - base).astype(np.float32)
     f = f * f * (3.0 - 2.0 * f)
-    b = base.astype(np.int64)
+    b = base.astype(np.int64).astype(np.uint32)  # wraps negative coordinates (a fixed bijection)
+    # per-axis products for the two lattice planes of each cell, shared by the 8 corners
+    axis_h = [[(b[:, a] + np.uint32(d)) * _PRIMES[a] for d in (0, 1)] for a in range(3)]
+    axis_w = [[1.0 - f[:, a], f[:, a]] for a in range(3)]
+    seed_h = np.uint32(seed & 0xFFFFFFFF)
     out = np.zeros(len(p), dtype=np.float32)
     for dx in (0, 1):
-        wx = f[:, 0] if dx else 1.0 - f[:, 0]
         for dy in (0, 1):
-            wy = f[:, 1] if dy else 1.0 - f[:, 1]
+            hxy = axis_h[0][dx] ^ axis_h[1][dy] ^ seed_h
+            wxy = axis_w[0][dx] * axis_w[1][dy]
             for dz in (0, 1):
-                wz = f[:, 2] if dz else 1.0 - f[:, 2]
-                out += wx * wy * wz * _hash01(b[:, 0] + dx, b[:, 1] + dy, b[:, 2] + dz, seed)
+                out += wxy * axis_w[2][dz] * _mix01(hxy ^ axis_h[2][dz])
     return out
 
 
