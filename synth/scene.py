@@ -39,7 +39,7 @@ def _apply_poses(poses: np.ndarray, pts: np.ndarray) -> np.ndarray:
     return (pts @ rot).reshape(len(pts), k, 3).transpose(1, 0, 2) + poses[:, None, :3, 3]
 
 
-@dataclass
+@dataclass(eq=False)  # arrays: compare fields explicitly
 class Scene:
     rgb: np.ndarray
     depth: np.ndarray
