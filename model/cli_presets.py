@@ -62,7 +62,7 @@ def run(args: argparse.Namespace) -> int:
     for name, p in PRESETS.items():
         c = rows[name]
         print(
-            f"{name:7s} {p.embed_dim:5d} {p.depth:5d} {p.num_heads:5d} {str(tuple(p.out_layers)):>14s} "
+            f"{name:7s} {p.embed_dim:5d} {p.depth:5d} {p.num_heads:5d} {','.join(map(str, p.out_layers)):>14s} "
             f"{c['encoder'] / M:9.2f} {c['time_token'] / M:7.2f} {c['geometry_head'] / M:9.2f} "
             f"{c['dualdpt'] / M:7.2f} {c['camera_decoder'] / M:8.2f} {c['camera_encoder'] / M:8.2f} "
             f"{c['motion_head'] / M:8.2f} {c['total'] / M:9.2f}   {p.da3_name or '-'}"
