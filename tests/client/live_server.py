@@ -10,7 +10,9 @@ Reusable outside tests/client::
 Every ``FOURRC_*`` variable of the calling environment is dropped (so a developer's
 FOURRC_REDIS_URL cannot turn it into Redis mode); ``env`` adds the test's own.  The ONNX heads
 are exported into ``onnx_cache_dir`` (default ``$FOURRC_TEST_ONNX_CACHE_DIR`` or a folder under
-``tmp_dir``); pass the same folder to several servers to export once.
+``tmp_dir``); pass the same folder to several servers to export once, or set
+``FOURRC_TEST_ONNX_CACHE_DIR=.cache/test-onnx`` to keep the export between runs (the server keys
+it by checkpoint hash).  ``$FOURRC_TEST_SERVER_STARTUP_S`` (default 600) bounds the start-up.
 """
 
 from __future__ import annotations
@@ -32,11 +34,12 @@ class ServerFailed(RuntimeError):
 
 class LiveServer:
     def __init__(self, tmp_dir: Path, env: dict[str, str] | None = None, *, onnx_cache_dir: Path | None = None,
-                 port: int | None = None, startup_timeout_s: float = 240.0, threads: int = 1):
+                 port: int | None = None, startup_timeout_s: float | None = None, threads: int = 1):
         self.tmp_dir = Path(tmp_dir)
         self.port = port or free_port()
         self.url = f"http://127.0.0.1:{self.port}"
-        self.startup_timeout_s = startup_timeout_s
+        # the first start exports the ONNX heads: minutes on two busy cores
+        self.startup_timeout_s = startup_timeout_s or float(os.environ.get("FOURRC_TEST_SERVER_STARTUP_S", 600))
         cache = onnx_cache_dir or os.environ.get("FOURRC_TEST_ONNX_CACHE_DIR") or self.tmp_dir / "onnx"
         self.env = {k: v for k, v in os.environ.items() if not k.startswith("FOURRC_")}
         self.env.update({

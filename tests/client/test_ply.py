@@ -3,38 +3,10 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 
 from fourrc.client import PointMap, Tracks, pixel_grid
-
-_TYPES = {"float": "<f4", "double": "<f8", "int": "<i4", "uint": "<u4", "uchar": "u1", "char": "i1",
-          "short": "<i2", "ushort": "<u2"}
-
-
-def read_ply(path: Path) -> tuple[dict[str, np.ndarray], list[str]]:
-    """{element: structured array} and the header lines of a binary little-endian PLY."""
-    raw = Path(path).read_bytes()
-    end = raw.index(b"end_header\n") + len(b"end_header\n")
-    header = raw[:end].decode("ascii").splitlines()
-    assert header[0] == "ply" and header[1] == "format binary_little_endian 1.0", header[:2]
-    elements: list[tuple[str, int, list]] = []
-    for line in header[2:]:
-        parts = line.split()
-        if parts[0] == "element":
-            elements.append((parts[1], int(parts[2]), []))
-        elif parts[0] == "property":
-            assert parts[1] != "list"
-            elements[-1][2].append((parts[2], _TYPES[parts[1]]))
-    out, offset = {}, end
-    for name, count, props in elements:
-        dt = np.dtype(props)
-        out[name] = np.frombuffer(raw, dtype=dt, count=count, offset=offset)
-        offset += count * dt.itemsize
-    assert offset == len(raw), "trailing bytes after the last element"
-    return out, header
-
+from helpers import read_ply
 
 def test_point_map_ply_round_trip_skips_non_finite(tmp_path):
     rng = np.random.default_rng(0)
