@@ -30,6 +30,16 @@ from .heads.geometry_head import GeometryHead
 from .latent import VideoLatent
 
 
+def _chunked(fn, n: int, chunk_size: int) -> dict[str, torch.Tensor]:
+    """``fn(slice)`` over ``range(n)`` in chunks, outputs concatenated along dim 0."""
+    if chunk_size < 1:
+        raise ValueError("chunk_size must be >= 1")
+    outs = [fn(slice(i, min(i + chunk_size, n))) for i in range(0, n, chunk_size)]
+    if len(outs) == 1:
+        return outs[0]
+    return {k: torch.cat([o[k] for o in outs]) for k in outs[0]}
+
+
 class MotionUnavailableError(RuntimeError):
     """Motion was asked of a model without a motion head / time token (e.g. a DA3 checkpoint)."""
 
@@ -105,7 +115,10 @@ class FourRC(nn.Module):
         B, S, _, H, W = x.shape
         device = self.device
         x = x.to(device=device, dtype=self.encoder.pos_embed.dtype)
-        ts = torch.as_tensor(timestamps, dtype=torch.float64).reshape(B, S)
+        ts = torch.as_tensor(timestamps, dtype=torch.float64).cpu()
+        if ts.numel() == S and B > 1:
+            ts = ts.reshape(1, S).expand(B, S)  # one set of timestamps for every clip of the batch
+        ts = ts.reshape(B, S)
         if (extrinsics is None) != (intrinsics is None):
             raise ValueError("pass both extrinsics and intrinsics, or neither")
         cam_tokens = None
@@ -136,16 +149,22 @@ class FourRC(nn.Module):
 
     # ------------------------------------------------------------------ decode
     @torch.inference_mode()
-    def decode_geometry(self, latent: VideoLatent, use_ray_pose: bool = False) -> dict[str, torch.Tensor]:
+    def decode_geometry(self, latent: VideoLatent, use_ray_pose: bool = False, chunk_size: int = 8) -> dict[str, torch.Tensor]:
         """Geometry of every frame in ``latent`` (batch B = its frames): ``depth`` (B, H, W),
         ``depth_conf``, ``rays`` (B, 8h, 8w, 6), ``ray_conf``, ``extrinsics`` (B, 3, 4)
-        world-to-camera, ``intrinsics`` (B, 3, 3), ``points`` (B, H, W, 3) world."""
+        world-to-camera, ``intrinsics`` (B, 3, 3), ``points`` (B, H, W, 3) world.
+
+        Frames are decoded independently, ``chunk_size`` at a time (as DA3's head does): the
+        full-resolution DPT maps of a long clip would not fit in memory at once."""
         dev = self.device
-        return self.geometry_head(latent.patch_tokens.to(dev), latent.camera_tokens.to(dev), use_ray_pose=use_ray_pose)
+        pt, ct = latent.patch_tokens, latent.camera_tokens
+        return _chunked(
+            lambda sl: self.geometry_head(pt[sl].to(dev), ct[sl].to(dev), use_ray_pose=use_ray_pose), len(latent), chunk_size
+        )
 
     @torch.inference_mode()
     def decode_motion(
-        self, source: VideoLatent, target: VideoLatent, source_depth_conf: torch.Tensor | None = None
+        self, source: VideoLatent, target: VideoLatent, source_depth_conf: torch.Tensor | None = None, chunk_size: int = 8
     ) -> dict[str, torch.Tensor]:
         """ΔP for B (source frame, target frame) pairs, ``source[k]`` -> time of ``target[k]``:
         ``motion`` (B, H, W, 3) world displacement, ``motion_conf`` (B, H, W).
@@ -168,19 +187,18 @@ class FourRC(nn.Module):
         H, W = h * self.preset.patch_size, w * self.preset.patch_size
         motion = torch.zeros(n, H, W, 3, device=dev)
         conf = torch.empty(n, H, W, device=dev)
-        same = torch.as_tensor(source.timestamps, dtype=torch.float64) == torch.as_tensor(target.timestamps, dtype=torch.float64)
+        same = source.timestamps.detach().cpu().double() == target.timestamps.detach().cpu().double()
         run = torch.nonzero(~same).flatten()
         still = torch.nonzero(same).flatten()
         if run.numel():
-            out = self.motion_head(
-                source.patch_tokens[run].to(dev), target.patch_tokens[run].to(dev), target.time_tokens[run].to(dev)
-            )
+            sp, tp, tt = source.patch_tokens[run], target.patch_tokens[run], target.time_tokens[run]
+            out = _chunked(lambda sl: self.motion_head(sp[sl].to(dev), tp[sl].to(dev), tt[sl].to(dev)), run.numel(), chunk_size)
             motion[run.to(dev)] = out["motion"].float()
             conf[run.to(dev)] = out["motion_conf"].float()
         if still.numel():
             if source_depth_conf is None:
-                tok = source.patch_tokens[still].to(dev)
-                source_conf = self.geometry_head.dpt(tok.float())["depth_conf"]
+                tok = source.patch_tokens[still]
+                source_conf = _chunked(lambda sl: self.geometry_head.dpt(tok[sl].to(dev).float()), still.numel(), chunk_size)["depth_conf"]
             else:
                 source_conf = source_depth_conf[still].to(dev)
             conf[still.to(dev)] = source_conf.float()

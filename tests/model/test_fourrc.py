@@ -76,12 +76,16 @@ def test_per_frame_latent_round_trip_equals_end_to_end(model, images):
     for k in ("depth", "depth_conf", "rays", "ray_conf", "extrinsics", "intrinsics", "points"):
         # same numbers; a tolerance only for batch-size dependent kernels
         torch.testing.assert_close(geo[k], full[k][[2, 0]], atol=1e-5, rtol=1e-5, msg=k)
+    # frames are decoded independently: chunking changes nothing
+    chunked = model.decode_geometry(lat, chunk_size=1)
+    for k in ("depth", "rays", "extrinsics", "points"):
+        torch.testing.assert_close(chunked[k], full[k], atol=1e-5, rtol=1e-5, msg=k)
     # motion from decoded records == motion from the in-memory latent
     src = VideoLatent.from_frames([frames[0], frames[0], frames[1]])
     tgt = VideoLatent.from_frames([frames[1], frames[2], frames[2]])
-    ref = model.decode_motion(lat.select([0, 0, 1]), lat.select([1, 2, 2]))
+    ref = model.decode_motion(lat.select([0, 0, 1]), lat.select([1, 2, 2]), chunk_size=2)
     got = model.decode_motion(src, tgt)
-    torch.testing.assert_close(got["motion"], ref["motion"], atol=0, rtol=0)
+    torch.testing.assert_close(got["motion"], ref["motion"], atol=1e-6, rtol=1e-5)
     # and from the end-to-end forward (source 0 to every frame)
     e2e = model(images, TS, motion_source=0)
     torch.testing.assert_close(got["motion"][:2], e2e["motion"][1:], atol=1e-5, rtol=1e-5)
