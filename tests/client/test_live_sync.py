@@ -228,3 +228,27 @@ def test_upload_errors(client):
     with pytest.raises(BadRequestError) as info:
         client.upload(b"x" * 100, resolution=10)  # below the minimum: the server's own validation
     assert info.value.code == "invalid_request"
+
+
+# -- examples ---------------------------------------------------------------------------------
+@pytest.mark.parametrize("script", ["quickstart.py", "batch_motion.py"])
+def test_examples_run(fourrc_server, sample_video, video, tmp_path, script):
+    import subprocess
+    import sys
+
+    from support import ROOT
+
+    cmd = [sys.executable, str(ROOT / "examples" / script), str(sample_video), "--url", fourrc_server.url,
+           "--max-frames", str(FRAMES), "--resolution", str(RESOLUTION), "--out", str(tmp_path)]
+    if script == "quickstart.py":
+        cmd += ["--grid", "4"]
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    written = sorted(tmp_path.glob("*.ply"))
+    assert written, proc.stdout
+    for path in written:
+        elements, _ = read_ply(path)
+        assert len(elements["vertex"]) > 0
+    if script == "quickstart.py":
+        assert {p.name for p in written} == {"frame0_points.ply", "frame0_tracks.ply"}
+        assert len(read_ply(tmp_path / "frame0_tracks.ply")[0]["edge"]) > 0
