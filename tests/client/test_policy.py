@@ -26,6 +26,7 @@ VIDEO_DOC = {
     "upload_bytes": 10, "created_at": 1.0, "updated_at": 2.0, "expires_at": None, "encode_seconds": 0.1,
 }
 BUSY = Answer(503, {"error": "unavailable", "message": "busy"}, {"Retry-After": "1"})
+BUSY_NOW = Answer(503, {"error": "unavailable", "message": "busy"}, {"Retry-After": "0"})
 
 
 def test_retry_on_503_honours_retry_after():
@@ -81,7 +82,7 @@ def test_replayable_upload_is_retried_with_the_whole_body(tmp_path):
     path.write_bytes(data)
     for source in (data, path, io.BytesIO(data)):
         seen = []
-        with ScriptedServer([BUSY, Answer(202, VIDEO_DOC)]) as srv, Client(srv.url) as client:
+        with ScriptedServer([BUSY_NOW, Answer(202, VIDEO_DOC)]) as srv, Client(srv.url) as client:
             client.upload(source, max_frames=2, chunk_size=4096, on_progress=lambda s, t: seen.append((s, t)))
         assert srv.attempts == 2
         assert [r.body for r in srv.received] == [data, data]
@@ -93,7 +94,7 @@ def test_replayable_upload_is_retried_with_the_whole_body(tmp_path):
 
 def test_one_shot_upload_is_not_retried():
     chunks = [b"a" * 1000, b"b" * 1000]
-    with ScriptedServer([BUSY, Answer(202, VIDEO_DOC)]) as srv, Client(srv.url) as client:
+    with ScriptedServer([BUSY_NOW, Answer(202, VIDEO_DOC)]) as srv, Client(srv.url) as client:
         with pytest.raises(ServerUnavailableError):
             client.upload(iter(chunks))
     assert srv.attempts == 1
