@@ -54,8 +54,8 @@ class Video(VideoStatus):
         self._update(self._client._run(self._client._refresh_call(self.id)))
         return self
 
-    def wait(self, timeout: float | None = None, *, on_progress: Callable[[Video], Any] | None = None,
-             poll_interval: float = DEFAULT_POLL_INTERVAL_S, use_events: bool = True) -> Video:
+    def wait(self, timeout: float | None = None, on_progress: Callable[[Video], Any] | None = None,
+             poll_interval: float = DEFAULT_POLL_INTERVAL_S, *, use_events: bool = True) -> Video:
         """Block until the video is ready; returns self (updated).
 
         Follows the server-sent event stream ``GET /videos/{id}/events`` and falls back to
@@ -337,8 +337,8 @@ class AsyncVideo(VideoStatus):
         self._update(await self._client._run(self._client._refresh_call(self.id)))
         return self
 
-    async def wait(self, timeout: float | None = None, *, on_progress: Callable[[AsyncVideo], Any] | None = None,
-                   poll_interval: float = DEFAULT_POLL_INTERVAL_S, use_events: bool = True) -> AsyncVideo:
+    async def wait(self, timeout: float | None = None, on_progress: Callable[[AsyncVideo], Any] | None = None,
+                   poll_interval: float = DEFAULT_POLL_INTERVAL_S, *, use_events: bool = True) -> AsyncVideo:
         """See :meth:`Video.wait`.  Example: ``await video.wait(timeout=600)``."""
         w = _Waiter(self, timeout, on_progress)
         if self.is_terminal and w.update(self.raw):
