@@ -1,0 +1,70 @@
+"""``fourrc export --checkpoint PATH --out DIR [--fp16]``: write the head models and manifest.json.
+
+Without ``--checkpoint`` the default model is exported (``fourrc.model.load_default_model``: the
+shipped checkpoint or ``$FOURRC_CHECKPOINT``, else the seeded random tiny model, with a warning).
+The export is written into a temporary folder beside DIR and swapped in when complete; DIR may be
+absent, empty or a previous export (anything else is refused).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+import sys
+import tempfile
+from pathlib import Path
+
+from .manifest import MANIFEST_NAME
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--checkpoint", type=Path, default=None,
+                        help="checkpoint directory (fourrc or DA3 format); default: the default model")
+    parser.add_argument("--out", type=Path, required=True, help="output folder (created)")
+    parser.add_argument("--fp16", action="store_true",
+                        help="half-precision heavy layers, fp32 I/O (for CUDA/TensorRT; slower on CPU)")
+    parser.add_argument("--opset", type=int, default=None, help="ONNX opset (default: the pinned one)")
+
+
+def run(args: argparse.Namespace) -> int:
+    from . import exporter
+
+    if args.checkpoint is not None:
+        from fourrc.model.checkpoint import load_checkpoint
+
+        model, info = load_checkpoint(args.checkpoint)
+    else:
+        from fourrc.model.default import load_default_model
+
+        model, info = load_default_model()
+
+    out: Path = args.out
+    if out.exists() and (not out.is_dir() or (any(out.iterdir()) and not (out / MANIFEST_NAME).exists())):
+        print(f"fourrc export: {out} exists and is not an export folder; refusing to overwrite it", file=sys.stderr)
+        return 2
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.tmp-", dir=out.parent))
+    try:
+        manifest = exporter.export_heads(model, tmp, checkpoint_hash=info.hash, preset=info.preset,
+                                         fp16=args.fp16, opset=args.opset or exporter.OPSET)
+        if out.exists():
+            old = Path(tempfile.mkdtemp(prefix=f".{out.name}.old-", dir=out.parent))
+            out.rename(old / out.name)
+            tmp.rename(out)
+            shutil.rmtree(old, ignore_errors=True)
+        else:
+            tmp.rename(out)
+    finally:
+        if tmp.exists():
+            shutil.rmtree(tmp, ignore_errors=True)
+    summary = {
+        "out": str(out),
+        "checkpoint": info.hash,
+        "preset": info.preset,
+        "heads": manifest["heads"],
+        "absent": manifest["absent"],
+        "parity_worst_ratio": {n: e["parity"]["worst_ratio"] for n, e in manifest["models"].items() if e},
+    }
+    print(json.dumps(summary, indent=2))
+    return 0
