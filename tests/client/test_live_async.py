@@ -54,8 +54,6 @@ async def test_async_every_method(anyio_backend, fourrc_server, sample_video, vi
         tr = await v.tracks(1, [(3, 4), (W - 1, H - 1)], targets=[1, 4])
         assert isinstance(tr, Tracks) and tr.tracks.shape == (2, 2, 3)
         np.testing.assert_allclose(tr.tracks[1], p.points[[4, H - 1], [3, W - 1]], **TOL)
-        cams = await v.cameras()
-        assert isinstance(cams, Cameras) and cams.extrinsics.shape == (6, 3, 4)
 
         with pytest.raises(BadRequestError) as info:
             await v.geometry(0, fields=["nope"])
@@ -73,9 +71,19 @@ async def test_async_every_method(anyio_backend, fourrc_server, sample_video, vi
         with pytest.raises(NotFoundError):
             await client.get_video(v.id)
         with pytest.raises(NotFoundError):
-            await v.cameras()
+            await v.tracks(0, [(1, 1)])
     assert not http.is_closed  # injected: not ours to close
     await http.aclose()
+
+
+@pytest.mark.anyio
+async def test_async_cameras(anyio_backend, fourrc_server, video):
+    async with AsyncClient(fourrc_server.url) as client:
+        v = await client.get_video(video.id)
+        cams = await v.cameras()
+    assert isinstance(cams, Cameras) and cams.extrinsics.shape == (FRAMES, 3, 4)
+    assert cams.intrinsics.shape == (FRAMES, 3, 3) and cams.image_size == video.image_size
+    np.testing.assert_allclose(cams.timestamps, video.timestamps)
 
 
 @pytest.mark.anyio
