@@ -18,6 +18,7 @@ Encode once, query any time:
 
 from __future__ import annotations
 
+from contextlib import nullcontext
 from typing import Any
 
 import torch
@@ -128,7 +129,8 @@ class FourRC(nn.Module):
             ext = extrinsics.to(device).reshape(B, S, *extrinsics.shape[-2:])
             ixt = intrinsics.to(device).reshape(B, S, 3, 3)
             cam_tokens = self.camera_encoder(ext, ixt, (H, W))
-        with torch.autocast(device_type=device.type, dtype=autocast_dtype or torch.float32, enabled=autocast_dtype is not None):
+        amp = torch.autocast(device_type=device.type, dtype=autocast_dtype) if autocast_dtype is not None else nullcontext()
+        with amp:
             out: EncoderOutput = self.encoder(x, ts.to(device), cam_tokens, ref_view_strategy=ref_view_strategy)
         idx = torch.arange(S) if frame_indices is None else torch.as_tensor(frame_indices, dtype=torch.long).reshape(S)
         latents = [self._latent(out, b, ts[b], idx, (H, W)) for b in range(B)]

@@ -161,7 +161,7 @@ def ensure_venv() -> Path:
     probe = [str(py), "-c", "import depth_anything_3, einops, omegaconf, addict, safetensors, torch"]
     if py.exists() and subprocess.run(probe, capture_output=True).returncode == 0:
         return py
-    print(f"creating the reference venv {VENV.relative_to(ROOT)} (a few minutes)", flush=True)
+    print(f"creating the reference venv {os.path.relpath(VENV, ROOT)} (a few minutes)", flush=True)
     subprocess.run([sys.executable, "-m", "venv", str(VENV)], check=True)
     pip = [str(VENV / "bin" / "pip"), "install", "--quiet"]
     torch_spec = os.environ.get("TORCH_SPEC", "torch==2.13.0")
@@ -195,7 +195,7 @@ def compare(preset: str, out_dir: Path, tol: float) -> bool:
     torch.set_num_threads(2)
     model, info = load_checkpoint(out_dir)
     model.eval()
-    print(f"loaded {out_dir.relative_to(ROOT)}: format={info.format} preset={info.preset} "
+    print(f"loaded {os.path.relpath(out_dir, ROOT)}: format={info.format} preset={info.preset} "
           f"missing_parts={info.missing_parts}")
     ok = True
     for case in CASES:
