@@ -1,0 +1,155 @@
+"""The manifest (contents, reproducibility), the export cache (reuse, atomic publish, lost races)
+and the geometry-only (DA3-style) checkpoint exported with ``fourrc export``."""
+
+from __future__ import annotations
+
+import os
+import shutil
+
+import numpy as np
+import onnxruntime
+import pytest
+import torch
+
+from fourrc.export import ensure_export, export_heads, load_heads, read_manifest
+from fourrc.export.exporter import TOLERANCE_FP32, cache_key, publish_export
+from fourrc.export.manifest import MANIFEST_NAME, check_export
+
+pytestmark = pytest.mark.slow
+
+
+def _snapshot(folder):
+    return {p.name: (p.stat().st_ino, p.stat().st_mtime_ns) for p in sorted(folder.iterdir())}
+
+
+def test_manifest_contents(fp32_export, tiny_model):
+    _, info = tiny_model
+    m = read_manifest(fp32_export)
+    assert m["format_version"] == 1
+    assert m["checkpoint"]["hash"] == info.hash and m["checkpoint"]["preset"] == "tiny"
+    assert m["exporter"] == "dynamo" and m["opset"] == 20
+    assert m["versions"]["torch"] == torch.__version__
+    assert m["versions"]["onnxruntime"] == onnxruntime.__version__
+    assert set(m["versions"]) >= {"torch", "onnx", "onnxruntime", "onnxscript"}
+    assert m["options"] == {"fp16": False}
+    assert m["heads"] == ["camera", "geometry", "motion"] and m["absent"] == {}
+    assert m["per_shape"] is False
+    assert m["dims"]["h"]["min"] == 3 and m["dims"]["batch"]["min"] == 1
+
+    geo, cam, mot = (m["models"][k] for k in ("geometry", "camera", "motion"))
+    assert geo["inputs"] == [
+        {"name": "patch_tokens", "dtype": "float32", "shape": ["batch", 4, "h", "w", 384]},
+        {"name": "camera_token", "dtype": "float32", "shape": ["batch", 384]},
+    ]
+    shapes = {o["name"]: o["shape"] for o in geo["outputs"]}
+    assert shapes == {
+        "depth": ["batch", "14*h", "14*w"], "depth_conf": ["batch", "14*h", "14*w"],
+        "rays": ["batch", "8*h", "8*w", 6], "ray_conf": ["batch", "8*h", "8*w"],
+        "extrinsics": ["batch", 3, 4], "intrinsics": ["batch", 3, 3], "points": ["batch", "14*h", "14*w", 3],
+    }
+    assert cam["inputs"][1] == {"name": "image_size", "dtype": "int64", "shape": [2]}
+    assert "image_size" in cam["notes"]
+    assert [i["shape"] for i in mot["inputs"]] == [["batch", 4, "h", "w", 384]] * 2 + [["batch", 384]]
+    assert {o["name"]: o["shape"] for o in mot["outputs"]} == {
+        "motion": ["batch", "14*h", "14*w", 3], "motion_conf": ["batch", "14*h", "14*w"]}
+
+    for name, entry in m["models"].items():
+        par = entry["parity"]
+        assert (par["atol"], par["rtol"]) == TOLERANCE_FP32
+        assert 0 < par["worst_ratio"] <= 1, name
+        assert set(par["max_abs_err"]) == {o["name"] for o in entry["outputs"]}
+        assert all(0 <= e < par["atol"] * 10 for e in par["max_abs_err"].values()), par
+        # One self-contained file per model (tiny: far below 2 GB), listed with size and digest.
+        assert list(entry["files"]) == [entry["file"]] == [f"{name}.onnx"]
+    check_export(fp32_export, info.hash, verify_digests=True)
+    # No machine paths, no timestamps.
+    text = (fp32_export / MANIFEST_NAME).read_text()
+    assert str(fp32_export.parent) not in text and os.path.expanduser("~") + "/" not in text
+
+
+def test_ensure_export_reuses_the_cache(fp32_export, export_cache, tiny_model):
+    model, info = tiny_model
+    assert fp32_export == export_cache / info.hash
+    before = _snapshot(fp32_export)
+    assert ensure_export(model, info, export_cache) == fp32_export
+    assert _snapshot(fp32_export) == before  # nothing rewritten
+    assert not [p for p in export_cache.iterdir() if ".tmp-" in p.name]  # no leftovers
+
+
+def test_fp16_cache_entry(fp16_export, export_cache, tiny_model):
+    _, info = tiny_model
+    assert fp16_export == export_cache / cache_key(info.hash, fp16=True) == export_cache / f"{info.hash}-fp16"
+    m = check_export(fp16_export, info.hash, fp16=True)
+    assert m["options"] == {"fp16": True}
+    assert "fp16" in m["models"]["geometry"]["precision"] and m["models"]["camera"]["precision"] == "fp32"
+    assert m["models"]["geometry"]["parity"]["worst_ratio"] <= 1
+
+
+def test_publish_when_another_process_won(fp32_export, tmp_path, tiny_model):
+    """Two processes exported the same checkpoint; the loser's rename fails on the non-empty
+    final folder and it uses the winner's export instead of failing."""
+    _, info = tiny_model
+    final = tmp_path / info.hash
+    shutil.copytree(fp32_export, final)
+    before = _snapshot(final)
+    loser = tmp_path / f".{info.hash}.tmp-1"
+    shutil.copytree(fp32_export, loser)
+    assert publish_export(loser, final, info.hash, fp16=False) == final
+    assert not loser.exists()
+    assert _snapshot(final) == before
+
+
+def test_publish_replaces_a_broken_entry(fp32_export, tmp_path, tiny_model):
+    _, info = tiny_model
+    final = tmp_path / info.hash
+    shutil.copytree(fp32_export, final)
+    (final / "motion.onnx").unlink()
+    fresh = tmp_path / f".{info.hash}.tmp-2"
+    shutil.copytree(fp32_export, fresh)
+    assert publish_export(fresh, final, info.hash, fp16=False) == final
+    check_export(final, info.hash)
+    assert sorted(p.name for p in tmp_path.iterdir()) == [info.hash]  # the broken one is gone
+
+
+# ---------------------------------------------------------------------------- DA3-style model
+
+
+def test_geometry_only_checkpoint_exports_geometry_and_camera(da3_export, da3_checkpoint, make_latents):
+    _, model, info = da3_checkpoint
+    assert model.motion_head is None
+    m = read_manifest(da3_export)
+    assert m["checkpoint"]["hash"] == info.hash
+    assert m["heads"] == ["camera", "geometry"]
+    assert m["models"]["motion"] is None and "motion head" in m["absent"]["motion"]
+    assert sorted(p.name for p in da3_export.iterdir()) == ["camera.onnx", "geometry.onnx", MANIFEST_NAME]
+    heads = load_heads(da3_export, checkpoint_hash=info.hash, threads=2)
+    assert heads.motion is None and not heads.has_motion
+    lat = make_latents(3, 5, 3, seed=5)
+    got = heads.geometry.run({"patch_tokens": lat["patch_tokens"], "camera_token": lat["camera_token"]})
+    with torch.inference_mode():
+        ref = model.geometry_head(torch.from_numpy(lat["patch_tokens"]), torch.from_numpy(lat["camera_token"]))
+    for k, v in ref.items():
+        np.testing.assert_allclose(got[k], v.numpy(), atol=1e-4, rtol=1e-3, err_msg=k)
+
+
+def test_manifest_identical_across_two_exports(da3_export, da3_checkpoint, tmp_path):
+    """The CLI export and a second, independent export of the same checkpoint agree byte for byte
+    (manifest, hence every model file's sha256)."""
+    _, model, info = da3_checkpoint
+    again = tmp_path / "again"
+    export_heads(model, again, checkpoint_hash=info.hash, preset=info.preset)
+    assert (again / MANIFEST_NAME).read_bytes() == (da3_export / MANIFEST_NAME).read_bytes()
+    for name in ("geometry.onnx", "camera.onnx"):
+        assert (again / name).read_bytes() == (da3_export / name).read_bytes()
+
+
+def test_cli_refuses_to_overwrite_a_foreign_folder(tmp_path, da3_checkpoint, capsys):
+    from fourrc.cli import main
+
+    path, _, _ = da3_checkpoint
+    out = tmp_path / "busy"
+    out.mkdir()
+    (out / "notes.txt").write_text("not an export")
+    assert main(["export", "--checkpoint", str(path), "--out", str(out)]) == 2
+    assert "not an export folder" in capsys.readouterr().err
+    assert sorted(p.name for p in out.iterdir()) == ["notes.txt"]
