@@ -16,7 +16,7 @@ from fourrc.server.api.schemas import ModelInfo
 from fourrc.server.encode.jobs import JobStore, MemoryJobStore, RedisJobStore
 from fourrc.server.encode.queue import JobQueue, MemoryJobQueue, RedisJobQueue
 from fourrc.server.encode.worker import ENCODER_RUNS, EncodeWorker
-from fourrc.server.heads.batcher import HeadBatcher
+from fourrc.server.heads.batcher import DirectHead, HeadBatcher
 from fourrc.server.limits import NoLimits
 from fourrc.server.metrics import Metrics, SharedStateCollector
 from fourrc.server.query.service import Heads, QueryService
@@ -107,7 +107,8 @@ class Services:
             mk = lambda name, sess: HeadBatcher(name, sess.run, max_batch=s.batch_max_size,  # noqa: E731
                                                 max_wait_ms=s.batch_max_wait_ms, max_queue=s.query_queue_max,
                                                 metrics=self.metrics)
-            batchers = Heads(geometry=mk("geometry", self.heads.geometry), camera=mk("camera", self.heads.camera),
+            batchers = Heads(geometry=mk("geometry", self.heads.geometry),
+                             camera=DirectHead("camera", self.heads.camera.run, self.metrics),
                              motion=mk("motion", self.heads.motion) if self.heads.motion is not None else None)
             self.query = QueryService(self.store, self.jobs, batchers, self.hot_cache, self.metrics,
                                       max_track_points=s.max_track_points, max_batch_pairs=s.max_batch_pairs)

@@ -124,3 +124,25 @@ class HeadBatcher:
                 if not p.future.done():  # the client may have gone away
                     p.future.set_result(part)
             idle = False
+
+
+class DirectHead:
+    """A head called without batching (e.g. the camera decoder, whose ``image_size`` input is a
+    value, not a shape, so calls of different videos cannot be merged)."""
+
+    def __init__(self, name: str, run: Callable[[dict[str, np.ndarray]], dict[str, np.ndarray]], metrics=None):
+        self.name = name
+        self._run = run
+        self.metrics = metrics
+        self.calls = 0
+        self.depth = 0
+
+    async def __call__(self, feeds: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+        started = time.perf_counter()
+        outputs = await asyncio.to_thread(self._run, feeds)
+        self.calls += 1
+        if self.metrics is not None:
+            self.metrics.head_calls.labels(head=self.name).inc()
+            self.metrics.head_seconds.labels(head=self.name).observe(time.perf_counter() - started)
+            self.metrics.head_batch_size.labels(head=self.name).observe(next(iter(feeds.values())).shape[0])
+        return outputs

@@ -16,7 +16,7 @@ import numpy as np
 from fourrc.model.latent import FrameLatent, LatentFormatError
 from fourrc.server.encode.jobs import ACTIVE, JobStore
 from fourrc.server.errors import NotFound, NotReady, Unavailable, Unprocessable, video_gone
-from fourrc.server.heads.batcher import HeadBatcher, Overloaded
+from fourrc.server.heads.batcher import DirectHead, HeadBatcher, Overloaded
 from fourrc.server.query.fields import GEOMETRY_FIELDS, MOTION_FIELDS
 from fourrc.server.query.sampling import bilinear
 from fourrc.server.store import HotFrameCache, LatentStore, StoreUnavailable, VideoGone, VideoMeta
@@ -38,7 +38,7 @@ class Heads:
     """The batchers of the heads a deployment has (motion is None for a geometry-only model)."""
 
     geometry: HeadBatcher
-    camera: HeadBatcher
+    camera: DirectHead
     motion: HeadBatcher | None
 
 
@@ -225,8 +225,8 @@ class QueryService:
             except StoreUnavailable as exc:
                 raise Unavailable(str(exc), retry_after_s=2) from exc
             tokens = unpack_array(blob).astype(np.float32)
-            size = np.asarray(meta.image_size, np.int64)
-            cached = await self._call(self.heads.camera, {"camera_token": tokens, "image_size": np.broadcast_to(size, (len(tokens), 2)).copy()})
+            size = np.asarray(meta.image_size, np.int64)  # (2,) [H, W], one value for the whole video
+            cached = await self._call(self.heads.camera, {"camera_token": tokens, "image_size": size})
             self.hot.put(meta.video_id, meta.generation, -1, cached, sum(v.nbytes for v in cached.values()))
         return {"extrinsics": cached["extrinsics"], "intrinsics": cached["intrinsics"],
                 "timestamps": np.asarray(meta.timestamps, np.float64), "reference_view": meta.reference_view}
