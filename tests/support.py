@@ -60,3 +60,29 @@ class RedisServer:
         self.proc = None
 
 
+
+
+def write_synthetic_video(path: Path, seed: int = 3, frames: int = 6, height: int = 96, width: int = 128,
+                          fps: float = 12.0) -> Path:
+    """A short rendered dynamic scene (fourrc.synth) as an mp4 (OpenCV, mp4v)."""
+    import cv2
+
+    from fourrc.synth import generate_scene
+
+    scene = generate_scene(seed, frames, height, width)
+    writer = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*"mp4v"), fps, (width, height))
+    assert writer.isOpened()
+    for rgb in scene.rgb:
+        writer.write(cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR))
+    writer.release()
+    return path
+
+
+def metric_value(text: str, name: str, labels: str = "") -> float:
+    """A sample of a Prometheus text exposition (0 when absent)."""
+    prefix = name + (("{" + labels + "}") if labels else "")
+    total = 0.0
+    for line in text.splitlines():
+        if line.startswith(prefix + " ") or (not labels and line.startswith(name + "{")):
+            total += float(line.rsplit(" ", 1)[1])
+    return total

@@ -55,7 +55,9 @@ class ModelEncoder:
                 progress(1.0)
             records = latent.split()
         blobs = [r.to_bytes(dtype=dtype) for r in records]
-        cams = np.stack([r.camera_token for r in records]).astype(np.float32)
+        # The camera tokens of all frames, in the latent dtype: /cameras then decodes exactly the
+        # values a per-frame geometry query reads from the frame records.
+        cams = np.stack([r.camera_token for r in records]).astype(dtype)
         first = records[0]
         return Encoded(
             frames=blobs,

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))  # helpers, live_server, scripted_server
+sys.path.insert(0, str(Path(__file__).resolve().parent))  # helpers, scripted_server
 
 from helpers import FRAMES, MAX_UPLOAD_BYTES, RESOLUTION, make_video  # noqa: E402
 from live_server import LiveServer  # noqa: E402

@@ -2,7 +2,7 @@
 
 Reusable outside tests/client::
 
-    from live_server import LiveServer          # tests/client on sys.path (see its conftest)
+    from live_server import LiveServer          # tests/ is on pytest's pythonpath
 
     with LiveServer(tmp_path, env={"FOURRC_MAX_UPLOAD_BYTES": "65536"}) as server:
         httpx.get(server.url + "/readyz")
@@ -112,3 +112,50 @@ class LiveServer:
 
     def __exit__(self, *exc) -> None:
         self.stop()
+
+
+class LiveWorker:
+    """A ``fourrc worker`` subprocess (Redis mode), with the same environment rules as LiveServer."""
+
+    def __init__(self, tmp_dir: Path, env: dict[str, str], *, name: str, threads: int = 1):
+        self.tmp_dir = Path(tmp_dir)
+        self.name = name
+        self.env = {k: v for k, v in os.environ.items() if not k.startswith("FOURRC_")}
+        self.env.update({"FOURRC_TORCH_THREADS": str(threads), "OMP_NUM_THREADS": str(threads),
+                         "PYTHONUNBUFFERED": "1", **env})
+        self.log_path = self.tmp_dir / f"worker-{name}.log"
+        self.proc: subprocess.Popen | None = None
+
+    def start(self) -> "LiveWorker":
+        self.tmp_dir.mkdir(parents=True, exist_ok=True)
+        log = open(self.log_path, "ab")
+        cmd = [sys.executable, "-m", "fourrc.cli", "worker", "--name", self.name]
+        self.proc = subprocess.Popen(cmd, cwd=ROOT, env=self.env, stdout=log, stderr=subprocess.STDOUT)
+        log.close()
+        return self
+
+    def wait_started(self, timeout_s: float = 120.0) -> "LiveWorker":
+        deadline = time.monotonic() + timeout_s
+        while time.monotonic() < deadline:
+            if self.proc.poll() is not None:
+                raise ServerFailed(f"worker {self.name} exited:\n{self.log_path.read_text(errors='replace')}")
+            if f"worker {self.name} ready" in self.log_path.read_text(errors="replace"):
+                return self
+            time.sleep(0.1)
+        raise ServerFailed(f"worker {self.name} not ready after {timeout_s} s")
+
+    def kill(self) -> None:
+        """SIGKILL: the worker dies mid-job without handing anything back."""
+        if self.proc is not None and self.proc.poll() is None:
+            self.proc.kill()
+            self.proc.wait(10)
+
+    def stop(self) -> None:
+        if self.proc is not None and self.proc.poll() is None:
+            self.proc.terminate()
+            try:
+                self.proc.wait(40)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait(10)
+        self.proc = None

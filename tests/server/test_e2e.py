@@ -1,0 +1,292 @@
+"""The server end to end over real HTTP (uvicorn subprocesses, httpx), on the embedded store and
+on a real Redis with separate worker processes.
+
+Each mode uploads a short synthetic video once, waits until it is encoded, then runs every kind
+of query and checks shapes, dtypes, consistency between endpoints, and that the encoder ran
+exactly once however many queries followed.
+"""
+
+from __future__ import annotations
+
+import time
+import uuid
+
+import httpx
+import msgpack
+import numpy as np
+import pytest
+
+from live_server import LiveServer, LiveWorker
+from support import metric_value, write_synthetic_video
+
+RESOLUTION = 112  # processed frames 84 x 112 (patch grid 6 x 8) from 96 x 128 video
+FRAMES = 6
+MSGPACK = {"Accept": "application/msgpack"}
+
+
+def arrays(doc):
+    if isinstance(doc, dict) and set(doc) == {"dtype", "shape", "data"}:
+        return np.frombuffer(doc["data"], dtype=np.dtype(doc["dtype"])).reshape(doc["shape"])
+    if isinstance(doc, dict):
+        return {k: arrays(v) for k, v in doc.items()}
+    if isinstance(doc, list):
+        return [arrays(v) for v in doc]
+    return doc
+
+
+def get_mp(http: httpx.Client, url: str, **kw):
+    r = http.get(url, headers=MSGPACK, **kw)
+    assert r.status_code == 200, r.text
+    assert r.headers["content-type"].startswith("application/msgpack")
+    return arrays(msgpack.unpackb(r.content))
+
+
+def post_mp(http: httpx.Client, url: str, json: dict):
+    r = http.post(url, json=json, headers=MSGPACK)
+    assert r.status_code == 200, r.text
+    return arrays(msgpack.unpackb(r.content))
+
+
+def wait_ready(http: httpx.Client, video_id: str, timeout: float = 300) -> dict:
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        doc = http.get(f"/videos/{video_id}").json()
+        if doc["status"] == "ready":
+            return doc
+        assert doc["status"] != "failed", doc
+        time.sleep(0.2)
+    raise AssertionError(f"video {video_id} not ready: {doc}")
+
+
+def upload(http: httpx.Client, path, **params) -> httpx.Response:
+    with open(path, "rb") as f:
+        return http.post("/videos", params=params, content=f.read(), headers={"Content-Type": "video/mp4"})
+
+
+@pytest.fixture(scope="session")
+def synthetic_video(tmp_path_factory):
+    return write_synthetic_video(tmp_path_factory.mktemp("video") / "scene.mp4", frames=FRAMES)
+
+
+@pytest.fixture(scope="session")
+def embedded_server(tmp_path_factory):
+    with LiveServer(tmp_path_factory.mktemp("embedded"), env={"FOURRC_MAX_UPLOAD_BYTES": "200000"}) as server:
+        yield server
+
+
+class RedisDeployment:
+    """Two API replicas and workers on one Redis, under a key prefix of their own."""
+
+    def __init__(self, tmp, redis_url: str):
+        self.tmp = tmp
+        self.prefix = f"fourrc-e2e-{uuid.uuid4().hex[:8]}"
+        self.env = {"FOURRC_REDIS_URL": redis_url, "FOURRC_KEY_PREFIX": self.prefix,
+                    "FOURRC_UPLOAD_DIR": str(tmp / "uploads"),  # shared by API and workers
+                    "FOURRC_JOB_CLAIM_IDLE_MS": "2000", "FOURRC_JOB_HEARTBEAT_MS": "300"}
+        self.apis = [LiveServer(tmp / f"api{i}", env=dict(self.env)) for i in range(2)]
+        self.workers: list[LiveWorker] = []
+
+    def worker(self, name: str) -> LiveWorker:
+        w = LiveWorker(self.tmp, env=dict(self.env), name=name)
+        self.workers.append(w)
+        return w.start()
+
+    def __enter__(self):
+        for api in self.apis:
+            api.start()
+        self.worker("w1").wait_started()
+        for api in self.apis:
+            api.wait_ready()
+        return self
+
+    def __exit__(self, *exc):
+        for p in [*self.apis, *self.workers]:
+            p.stop()
+        import redis
+
+        r = redis.Redis.from_url(self.env["FOURRC_REDIS_URL"])
+        keys = list(r.scan_iter(match=f"{self.prefix}:*"))
+        if keys:
+            r.delete(*keys)
+        r.close()
+
+
+@pytest.fixture(scope="session")
+def redis_deployment(tmp_path_factory, redis_url):
+    with RedisDeployment(tmp_path_factory.mktemp("redis-mode"), redis_url) as deployment:
+        yield deployment
+
+
+@pytest.fixture(scope="session", params=["embedded", "redis"])
+def deployment(request):
+    """(upload URL, query URL): the same process in embedded mode, two replicas with Redis."""
+    if request.param == "embedded":
+        server = request.getfixturevalue("embedded_server")
+        return server.url, server.url
+    d = request.getfixturevalue("redis_deployment")
+    return d.apis[0].url, d.apis[1].url
+
+
+def test_encode_once_then_query_everything(deployment, synthetic_video):
+    upload_url, query_url = deployment
+    with httpx.Client(base_url=upload_url, timeout=120) as up, httpx.Client(base_url=query_url, timeout=120) as q:
+        runs_before = metric_value(q.get("/metrics").text, "fourrc_encoder_runs_total")
+        r = upload(up, synthetic_video, max_frames=FRAMES, resolution=RESOLUTION)
+        assert r.status_code == 202, r.text
+        vid = r.json()["id"]
+        assert r.headers["location"] == f"/videos/{vid}"
+        status = wait_ready(q, vid)  # status read through the other replica
+        assert status["frame_count"] == FRAMES and status["image_size"] == [84, 112]
+        assert status["patch_grid"] == [6, 8] and status["source_size"] == [96, 128]
+        assert np.allclose(status["timestamps"], np.arange(FRAMES) / 12.0, atol=1e-3)
+        assert status["expires_at"] > time.time()
+        H, W = status["image_size"]
+
+        geo = get_mp(q, "/query", params={"video_id": vid, "source": 2, "fields": "all"})
+        f = geo["fields"]
+        assert geo["source"] == 2 and geo["target"] == 2
+        assert f["depth"].shape == (H, W) and f["depth"].dtype == np.float32 and (f["depth"] > 0).all()
+        assert f["depth_conf"].shape == (H, W) and (f["depth_conf"] >= 1).all()
+        assert f["rays"].shape == (48, 64, 6) and f["ray_conf"].shape == (48, 64)
+        assert f["extrinsics"].shape == (3, 4) and f["intrinsics"].shape == (3, 3)
+        assert f["points"].shape == (H, W, 3) and np.isfinite(f["points"]).all()
+        assert not f["motion"].any() and np.array_equal(f["points_target"], f["points"])  # tau = t_i
+
+        # the point map is the unprojected depth: z of points in the frame's camera == depth
+        R, t = f["extrinsics"][:, :3], f["extrinsics"][:, 3]
+        cam = f["points"] @ R.T + t
+        assert np.allclose(cam[..., 2], f["depth"], rtol=1e-3, atol=1e-4)
+
+        mot = get_mp(q, "/query", params={"video_id": vid, "source": 2, "target_time": 0.33})
+        assert mot["target"] == 4 and mot["requested_time"] == 0.33
+        assert abs(mot["target_time"] - 4 / 12.0) < 1e-3
+        m = mot["fields"]
+        assert set(m) == {"depth", "depth_conf", "extrinsics", "intrinsics", "points", "motion", "motion_conf",
+                          "points_target"}
+        assert m["motion"].shape == (H, W, 3) and m["motion_conf"].shape == (H, W)
+        assert np.allclose(m["points_target"], m["points"] + m["motion"])
+        assert np.allclose(m["points"], f["points"])  # the same frame's geometry, whichever query
+
+        # JSON carries the same numbers as nested lists
+        js = q.get("/query", params={"video_id": vid, "source": 2, "target": 4, "fields": "motion,camera"})
+        assert js.status_code == 200 and js.headers["content-type"].startswith("application/json")
+        jf = js.json()["fields"]
+        assert set(jf) == {"motion", "extrinsics", "intrinsics"}
+        assert np.allclose(np.array(jf["motion"], np.float32), m["motion"], atol=1e-6)
+
+        batch = post_mp(q, "/query", {"video_id": vid, "pairs": [{"source": 2, "target": 4}, {"source": 0, "target": 5},
+                                                                  {"source": 3, "target_time": 0.25}],
+                                      "fields": ["motion", "points_target"]})
+        assert [(p["source"], p["target"]) for p in batch["results"]] == [(2, 4), (0, 5), (3, 3)]
+        assert np.allclose(batch["results"][0]["fields"]["motion"], m["motion"], atol=1e-5)
+        assert not batch["results"][2]["fields"]["motion"].any()
+
+        xy = [[10.0, 20.0], [55.5, 40.25], [111.0, 83.0]]
+        tracks = post_mp(q, f"/videos/{vid}/tracks", {"source": 2, "points": xy})
+        assert tracks["targets"] == list(range(FRAMES))
+        assert tracks["tracks"].shape == (FRAMES, 3, 3) and tracks["confidence"].shape == (FRAMES, 3)
+        # at integer pixels a track equals the dense point maps it was sampled from
+        assert np.allclose(tracks["tracks"][2, 0], f["points"][20, 10], atol=1e-5)
+        assert np.allclose(tracks["tracks"][4, 0], m["points_target"][20, 10], atol=1e-5)
+
+        cams = get_mp(q, f"/videos/{vid}/cameras")
+        assert cams["extrinsics"].shape == (FRAMES, 3, 4) and cams["intrinsics"].shape == (FRAMES, 3, 3)
+        assert np.allclose(cams["extrinsics"][2], f["extrinsics"], atol=1e-5)
+        assert 0 <= cams["reference_view"] < FRAMES
+
+        # the same upload again: the same id, answered from the cache, no second encode
+        again = upload(up, synthetic_video, max_frames=FRAMES, resolution=RESOLUTION)
+        assert again.status_code == 200 and again.json()["id"] == vid and again.json()["status"] == "ready"
+        other = upload(up, synthetic_video, max_frames=FRAMES - 1, resolution=RESOLUTION)
+        assert other.json()["id"] != vid  # other pre-processing, other video
+
+        metrics = q.get("/metrics").text
+        assert metric_value(metrics, "fourrc_encoder_runs_total") - runs_before in (1, 2)  # + the other one
+        wait_ready(q, other.json()["id"])
+        metrics = q.get("/metrics").text
+        assert metric_value(metrics, "fourrc_encoder_runs_total") - runs_before == 2
+        assert metric_value(metrics, "fourrc_head_batch_size_count", 'head="motion"') >= 1
+        assert 'fourrc_query_seconds_count{endpoint="tracks"}' in metrics
+
+        assert up.delete(f"/videos/{vid}").status_code == 204
+        assert q.get(f"/videos/{vid}").status_code == 404
+        assert q.get("/query", params={"video_id": vid, "source": 0}).status_code == 404
+
+
+def test_bad_input_gets_documented_errors_and_the_server_keeps_serving(embedded_server, synthetic_video, tmp_path):
+    with httpx.Client(base_url=embedded_server.url, timeout=60) as http:
+        def check(r: httpx.Response, status: int, code: str | None = None):
+            assert r.status_code == status, (r.status_code, r.text)
+            body = r.json()
+            assert set(body) >= {"error", "message"} and body["message"]
+            if code:
+                assert body["error"] == code, body
+
+        check(http.post("/videos", content=b"this is not a video\n" * 50), 422, "undecodable_video")
+        check(http.post("/videos", content=b""), 400, "empty_body")
+        data = synthetic_video.read_bytes()
+        check(http.post("/videos", content=data[: len(data) // 2]), 422, "undecodable_video")
+        check(http.post("/videos", content=b"\0" * 210_000), 413, "too_large")  # Content-Length > limit
+
+        def chunks():  # no Content-Length: the limit is enforced while streaming
+            for _ in range(30):
+                yield b"\0" * 10_000
+
+        check(http.post("/videos", content=chunks()), 413, "too_large")
+        check(http.post("/videos", json={"video": "x"}), 415, "unsupported_media_type")
+        check(http.post("/videos", params={"stride": 2, "fps": 3}, content=data), 422)
+        check(http.post("/videos", params={"max_frames": 10_000}, content=data), 422, "too_many_frames")
+        check(http.get("/videos/0123456789abcdef"), 404, "not_found")
+        check(http.get("/query", params={"video_id": "nope", "source": 0}), 404, "not_found")
+        # multipart works too
+        r = http.post("/videos", params={"max_frames": FRAMES, "resolution": RESOLUTION},
+                      files={"file": ("scene.mp4", data, "video/mp4")})
+        assert r.status_code in (200, 202), r.text
+        vid = r.json()["id"]
+        wait_ready(http, vid)
+        check(http.get("/query", params={"video_id": vid, "source": FRAMES}), 422, "frame_out_of_range")
+        check(http.get("/query", params={"video_id": vid, "source": 0, "target": 99}), 422, "frame_out_of_range")
+        check(http.get("/query", params={"video_id": vid, "source": 0, "target_time": 50.0}), 422, "frame_out_of_range")
+        check(http.get("/query", params={"video_id": vid, "source": -1}), 422, "invalid_request")
+        check(http.get("/query", params={"video_id": vid, "source": 0, "fields": "depth,colour"}), 422, "invalid_fields")
+        check(http.post("/query", json={"video_id": vid, "pairs": []}), 422, "invalid_request")
+        check(http.post("/query", content=b"{not json", headers={"Content-Type": "application/json"}), 422)
+        check(http.post(f"/videos/{vid}/tracks", json={"source": 0, "points": [[500, 5]]}), 422, "point_out_of_range")
+        check(http.get("/no/such/route"), 404)
+        # and it still answers
+        ok = http.get("/query", params={"video_id": vid, "source": 1, "fields": "depth"})
+        assert ok.status_code == 200 and len(ok.json()["fields"]["depth"]) == 84
+        assert http.get("/readyz").status_code == 200
+
+
+def test_redis_replica_restart_and_worker_killed_mid_job(redis_deployment, synthetic_video):
+    d = redis_deployment
+    with httpx.Client(base_url=d.apis[0].url, timeout=120) as a:
+        vid = upload(a, synthetic_video, max_frames=FRAMES, resolution=RESOLUTION, start=0.05).json()["id"]
+        wait_ready(a, vid)
+        before = get_mp(a, "/query", params={"video_id": vid, "source": 1, "target": 3})
+    # restart the replica that took the upload: latents and job state live in Redis
+    d.apis[0].stop()
+    d.apis[0].start().wait_ready()
+    with httpx.Client(base_url=d.apis[0].url, timeout=120) as a:
+        after = get_mp(a, "/query", params={"video_id": vid, "source": 1, "target": 3})
+        assert np.array_equal(after["fields"]["motion"], before["fields"]["motion"])
+
+        # a longer job, so that the only worker can be killed while it runs
+        from support import TEST_DATA
+
+        r = upload(a, TEST_DATA / "bikes.mp4", max_frames=48, resolution=252)
+        assert r.status_code == 202, r.text
+        vid = r.json()["id"]
+        deadline = time.monotonic() + 120
+        while a.get(f"/videos/{vid}").json()["status"] != "encoding":
+            assert time.monotonic() < deadline
+            time.sleep(0.05)
+        d.workers[0].kill()
+        time.sleep(0.5)
+        assert a.get(f"/videos/{vid}").json()["status"] == "encoding"  # nobody finished it
+        d.worker("w2").wait_started()  # claims the abandoned job once it has been idle for 2 s
+        status = wait_ready(a, vid, timeout=400)
+        assert status["attempts"] == 2 and status["frame_count"] == 48
+        q = get_mp(a, "/query", params={"video_id": vid, "source": 0, "target": 47, "fields": "motion"})
+        assert q["fields"]["motion"].shape == (status["image_size"][0], status["image_size"][1], 3)
