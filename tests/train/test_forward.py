@@ -1,0 +1,60 @@
+"""The differentiable training pass computes what the served model computes."""
+
+from __future__ import annotations
+
+import torch
+
+from fourrc.model import FourRC, ModelConfig, geometry
+from fourrc.train.forward import forward_train, init_for_training
+
+
+def _model(seed: int = 0) -> FourRC:
+    torch.manual_seed(seed)
+    m = FourRC(ModelConfig(preset="tiny")).eval()
+    init_for_training(m)
+    with torch.no_grad():  # a non-zero motion head (it is zero-initialised)
+        for p in m.motion_head.parameters():
+            p.add_(0.02 * torch.randn_like(p))
+    return m
+
+
+def test_forward_train_matches_encode_and_decode():
+    m = _model()
+    S, H, W = 4, 42, 56
+    g = torch.Generator().manual_seed(1)
+    images = torch.randn(S, 3, H, W, generator=g)
+    ts = torch.arange(S, dtype=torch.float64) / 12
+    q = 2
+    with torch.no_grad():
+        out = forward_train(m, images, ts, q)
+    latent = m.encode(images, ts)
+    geo = m.decode_geometry(latent)
+    assert out["reference_view"] == latent.reference_view
+    assert torch.allclose(out["depth"], geo["depth"], atol=1e-5)
+    assert torch.allclose(out["rays"], geo["rays"], atol=1e-5)
+    ext, K = geometry.pose_encoding_to_extri_intri(out["pose_enc"], (H, W))
+    assert torch.allclose(ext, geo["extrinsics"], atol=1e-5) and torch.allclose(K, geo["intrinsics"], atol=1e-4)
+    mot = m.decode_motion(latent.select([q] * S), latent)
+    assert out["targets"] == [0, 1, 3]
+    assert torch.allclose(out["motion"], mot["motion"][out["targets"]], atol=1e-5)
+    assert torch.allclose(out["motion_conf"], mot["motion_conf"][out["targets"]], atol=1e-4)
+    assert out["motion"].abs().max() > 0
+
+
+def test_forward_train_is_differentiable_end_to_end():
+    m = _model()
+    images = torch.randn(3, 3, 28, 42)
+    out = forward_train(m, images, torch.arange(3.0), 0)
+    (out["depth"].mean() + out["motion"].mean() + out["pose_enc"].sum()).backward()
+    assert m.encoder.patch_embed.proj.weight.grad.abs().sum() > 0
+    assert m.encoder.time_embed.base_token.grad.abs().sum() > 0  # time token reaches the motion head
+
+
+def test_camera_decoder_training_init_gives_identity_rotation_and_sane_fov():
+    m = _model()
+    with torch.no_grad():
+        enc = m.geometry_head.camera(torch.randn(5, m.preset.feature_dim))
+    ext, K = geometry.pose_encoding_to_extri_intri(enc, (84, 112))
+    assert torch.allclose(ext[:, :3, :3], torch.eye(3).expand(5, 3, 3), atol=0.2)
+    fov = enc[:, 7:]
+    assert (fov > 0.5).all() and (fov < 1.5).all()

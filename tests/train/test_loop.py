@@ -1,0 +1,108 @@
+"""The training loop: it learns on a fixed batch, resumes exactly, exports a loadable model."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+import torch
+
+from fourrc.cli import main
+from fourrc.model import load_checkpoint
+from fourrc.train.config import TrainConfig
+from fourrc.train.data import sample_clip
+from fourrc.train.forward import forward_train
+from fourrc.train.loop import build_model, build_optimizer, lr_factor, train
+from fourrc.train.losses import total_loss
+from fourrc.train.targets import build_targets
+
+SMOKE = Path(__file__).resolve().parents[2] / "configs" / "smoke.yaml"
+
+
+def _cfg(tmp_path, name="run", steps=3) -> TrainConfig:
+    cfg = TrainConfig.load(SMOKE)
+    cfg.run_dir, cfg.name, cfg.steps = str(tmp_path), name, steps
+    cfg.data.frames = [2, 3]
+    cfg.data.long_side = [28, 42]
+    cfg.data.min_short_side = 28
+    return cfg
+
+
+def test_a_few_steps_decrease_the_loss_on_a_fixed_batch(tmp_path):
+    cfg = _cfg(tmp_path)
+    cfg.optim.lr, cfg.optim.warmup_steps = 1e-3, 1
+    torch.set_num_threads(1)
+    model = build_model(cfg)
+    opt, _ = build_optimizer(model, cfg)
+    clip = sample_clip(cfg.data, None, cfg.seed, 0)
+    losses = []
+    for _ in range(8):
+        out = forward_train(model, clip.images, clip.timestamps, clip.query)
+        tgt = build_targets(clip, out["reference_view"], tuple(out["rays"].shape[1:3]))
+        loss, _ = total_loss(out, tgt, cfg.loss, clip.query, None)
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+        losses.append(loss.item())
+    assert losses[-1] < 0.7 * losses[0], losses
+
+
+def test_resume_reproduces_the_uninterrupted_run(tmp_path):
+    full = _cfg(tmp_path, "full", steps=3)
+    train(full, stream=open("/dev/null", "w"))
+    part = _cfg(tmp_path, "part", steps=3)
+    part.checkpoint_every = 2
+    # interrupted after step 2: run 2 steps of the same 3-step schedule, then resume
+    two = _cfg(tmp_path, "part", steps=3)
+    two.checkpoint_every = 2
+    from fourrc.train import loop
+
+    model = build_model(two)
+    opt, sched = build_optimizer(model, two)
+    (two.directory).mkdir(parents=True)
+    (two.directory / "config.yaml").write_text(two.to_yaml())
+    for step in range(2):
+        loop.train_step(model, opt, sched, two, step)
+    loop.save_state(two.directory / loop.CHECKPOINT, model, opt, sched, 2, 0.0, two)
+    with pytest.raises(FileExistsError):
+        train(part, resume=False, stream=open("/dev/null", "w"))
+    train(part, resume=True, stream=open("/dev/null", "w"))
+    a = torch.load(full.directory / loop.CHECKPOINT, weights_only=False)
+    b = torch.load(part.directory / loop.CHECKPOINT, weights_only=False)
+    assert a["step"] == b["step"] == 3
+    for k, v in a["model"].items():
+        assert torch.equal(v, b["model"][k]), k
+    # both exported a loadable fp16 model with the run's config and summary beside it
+    model_a, info = load_checkpoint(full.directory / "final")
+    assert info.trained and info.config.default_resolution == full.default_resolution
+    summary = json.loads((full.directory / "final" / "train_summary.json").read_text())
+    assert summary["steps"] == 3 and summary["checkpoint_step"] == 3
+    assert TrainConfig.load(full.directory / "final" / "train_config.yaml").to_dict() == full.to_dict()
+
+
+def test_lr_schedule_warms_up_then_decays():
+    cfg = TrainConfig(steps=100)
+    cfg.optim.warmup_steps, cfg.optim.min_lr_ratio = 10, 0.1
+    f = [lr_factor(s, cfg) for s in range(100)]
+    assert f[0] == pytest.approx(0.1) and f[9] == pytest.approx(1.0) and f[10] == pytest.approx(1.0)
+    assert all(a >= b for a, b in zip(f[10:], f[11:])) and f[-1] == pytest.approx(0.1, abs=1e-3)
+
+
+def test_config_rejects_unknown_keys(tmp_path):
+    p = tmp_path / "bad.yaml"
+    p.write_text("name: x\ndata:\n  framez: [2, 3]\n")
+    with pytest.raises(ValueError, match="framez"):
+        TrainConfig.load(p)
+
+
+def test_cli_trains_and_exports(tmp_path, capsys):
+    cfg = _cfg(tmp_path, "cli", steps=2)
+    path = tmp_path / "cfg.yaml"
+    path.write_text(cfg.to_yaml())
+    assert main(["train", "--config", str(path)]) == 0
+    out = capsys.readouterr().out
+    assert "step 2/2" in out and "clips/s" in out and "depth" in out and "motion_grad" in out
+    assert main(["train", "--config", str(path), "--export", str(tmp_path / "w")]) == 0
+    _, info = load_checkpoint(tmp_path / "w")
+    assert info.format == "fourrc" and info.trained

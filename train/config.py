@@ -1,0 +1,166 @@
+"""``TrainConfig``: everything a training run depends on, read from / written to YAML.
+
+A run directory (``runs/<name>/`` by default) gets a copy of the config it ran with
+(``config.yaml``), so a checkpoint is always reproducible from the files beside it.  Unknown keys
+are errors (a typo must not silently fall back to a default).
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field, fields, is_dataclass
+from pathlib import Path
+from typing import Any
+
+# Scene seeds: training draws from [TRAIN_SEED_MIN, TRAIN_SEED_MAX), evaluation uses
+# [0, EVAL_SEED_LIMIT).  The two ranges are disjoint by construction (fourrc eval refuses seeds
+# >= EVAL_SEED_LIMIT), so no evaluation scene is ever a training scene.
+TRAIN_SEED_MIN = 1_000_000
+TRAIN_SEED_MAX = 2**31 - 1
+EVAL_SEED_LIMIT = 1_000_000
+
+
+@dataclass
+class DataConfig:
+    """Synthetic clips (``fourrc.synth``), generated on the fly and deterministic per (seed, step).
+
+    ``frames``: [min, max] clip length N (inclusive; the paper uses [2, 18]).  ``stride``: [min,
+    max] interval between sampled frames of the underlying 12 fps video (paper: 1-5).
+    ``long_side``: [min, max] long image side, rounded to multiples of 14; ``aspect``: [min, max]
+    of W/H, uniform (paper: [0.5, 2]).  ``min_short_side``: smallest short side (multiple of
+    14).  ``static_objects_p`` / ``static_camera_p``: probability of a scene without moving objects
+    / with a fixed camera (static data, as the paper mixes in static datasets).
+    """
+
+    frames: list[int] = field(default_factory=lambda: [2, 8])
+    stride: list[int] = field(default_factory=lambda: [1, 5])
+    long_side: list[int] = field(default_factory=lambda: [84, 126])
+    aspect: list[float] = field(default_factory=lambda: [0.5, 2.0])
+    min_short_side: int = 56
+    base_fps: float = 12.0
+    static_objects_p: float = 0.1
+    static_camera_p: float = 0.1
+    ref_view_strategy: str = "saddle_balanced"
+
+
+@dataclass
+class AugmentConfig:
+    """Photometric augmentations of appendix A (one draw per clip, applied to all its frames)."""
+
+    blur_p: float = 0.2
+    blur_sigma: list[float] = field(default_factory=lambda: [0.1, 1.5])
+    jitter_p: float = 0.1
+    brightness: float = 0.4
+    contrast: float = 0.4
+    saturation: float = 0.4
+    hue: float = 0.1
+    grayscale_p: float = 0.05
+
+
+@dataclass
+class LossConfig:
+    """L = L_depth + L_ray + L_cam + L_motion (paper eq. 5), each with its weight.
+
+    ``alpha``: weight of the -log Σ confidence regulariser (DUSt3R).  ``sparse_motion_p``: share of
+    iterations with sparse motion supervision (paper 0.8); ``sparse_fraction``: [min, max] share of
+    the query pixels with the largest displacement kept then (paper 0.2-0.3).
+    """
+
+    alpha: float = 0.2
+    depth: float = 1.0
+    depth_grad: float = 1.0
+    ray: float = 1.0
+    cam: float = 1.0
+    motion: float = 1.0
+    motion_grad: float = 1.0
+    sparse_motion_p: float = 0.8
+    sparse_fraction: list[float] = field(default_factory=lambda: [0.2, 0.3])
+
+
+@dataclass
+class OptimConfig:
+    """AdamW with linear warm-up then cosine decay to ``min_lr_ratio * lr``."""
+
+    lr: float = 3e-4
+    weight_decay: float = 0.05
+    betas: list[float] = field(default_factory=lambda: [0.9, 0.95])
+    warmup_steps: int = 200
+    min_lr_ratio: float = 0.05
+    grad_clip: float = 1.0
+
+
+@dataclass
+class TrainConfig:
+    """A run.  ``steps``: total optimiser steps (one clip each, batch 1 as the paper's per-GPU
+    batch).  ``init_from``: optional checkpoint directory (ours) to start from instead of the seeded
+    random init (used to continue a recipe with a new schedule).  ``default_resolution``: written
+    into the exported ``ModelConfig`` (the long side the model is meant to run at)."""
+
+    name: str = "tiny"
+    preset: str = "tiny"
+    seed: int = 0
+    steps: int = 2000
+    threads: int = 1
+    run_dir: str = "runs"
+    log_every: int = 10
+    checkpoint_every: int = 100
+    init_from: str | None = None
+    default_resolution: int = 112
+    data: DataConfig = field(default_factory=DataConfig)
+    augment: AugmentConfig = field(default_factory=AugmentConfig)
+    loss: LossConfig = field(default_factory=LossConfig)
+    optim: OptimConfig = field(default_factory=OptimConfig)
+
+    @property
+    def directory(self) -> Path:
+        return Path(self.run_dir) / self.name
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "TrainConfig":
+        return _build(cls, d, "config")
+
+    def to_yaml(self) -> str:
+        import yaml
+
+        return yaml.safe_dump(self.to_dict(), sort_keys=False)
+
+    @classmethod
+    def load(cls, path: str | Path) -> "TrainConfig":
+        import yaml
+
+        d = yaml.safe_load(Path(path).read_text()) or {}
+        if not isinstance(d, dict):
+            raise ValueError(f"{path}: a training config is a mapping")
+        return cls.from_dict(d)
+
+    def validate(self) -> None:
+        d = self.data
+        if not 2 <= d.frames[0] <= d.frames[1]:
+            raise ValueError("data.frames must be [min, max] with 2 <= min <= max (one query + >= 1 target)")
+        if not 1 <= d.stride[0] <= d.stride[1]:
+            raise ValueError("data.stride must be [min, max] with 1 <= min <= max")
+        if not 28 <= d.long_side[0] <= d.long_side[1]:
+            raise ValueError("data.long_side must be [min, max] with 28 <= min <= max")
+        if not 0 < d.aspect[0] <= d.aspect[1]:
+            raise ValueError("data.aspect must be [min, max] with 0 < min <= max")
+        if self.steps < 1:
+            raise ValueError("steps must be >= 1")
+
+
+def _build(cls, d: Any, where: str):
+    if not isinstance(d, dict):
+        raise ValueError(f"{where}: expected a mapping, got {type(d).__name__}")
+    known = {f.name: f for f in fields(cls)}
+    unknown = set(d) - set(known)
+    if unknown:
+        raise ValueError(f"{where}: unknown keys {sorted(unknown)}")
+    kwargs = {}
+    for name, value in d.items():
+        default = known[name].default_factory() if callable(known[name].default_factory) else known[name].default
+        if is_dataclass(default):
+            kwargs[name] = _build(type(default), value, f"{where}.{name}")
+        else:
+            kwargs[name] = value
+    return cls(**kwargs)

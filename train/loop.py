@@ -1,0 +1,276 @@
+"""The training loop: AdamW + warm-up/cosine, resumable checkpoints, a progress line, a JSONL log.
+
+Run directory ``<run_dir>/<name>/``:
+
+- ``config.yaml``: the config of the run (written at the start, checked on resume);
+- ``checkpoint.pt``: model, optimiser, scheduler, step, RNG states, elapsed time (atomic writes
+  every ``checkpoint_every`` steps and at the end);
+- ``log.jsonl``: one record per step (losses, lr, grad norm, seconds, clip description);
+- ``final/``: the exported model (our checkpoint format, fp16) with ``train_config.yaml`` and
+  ``train_summary.json`` beside it, written when the run completes (``export_run``).
+
+Determinism: the clip, its augmentation and the sparse-motion draw of step k come from
+``numpy.random.default_rng([seed, k])`` (``data.py``), never from a global RNG, so a resumed run
+computes exactly the steps an uninterrupted one would (tested).  The global torch / numpy /
+Python RNG states are saved and restored as well.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import random
+import shutil
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from fourrc.model import FourRC, ModelConfig
+
+from .config import TrainConfig
+from .data import sample_clip
+from .forward import forward_train, init_for_training
+from .losses import total_loss
+from .targets import build_targets
+
+CHECKPOINT = "checkpoint.pt"
+LOG = "log.jsonl"
+TERMS = ("depth", "depth_grad", "ray", "cam", "motion", "motion_grad")
+
+
+def lr_factor(step: int, cfg: TrainConfig) -> float:
+    """Linear warm-up over ``warmup_steps`` then cosine from 1 to ``min_lr_ratio`` at ``steps``."""
+    o = cfg.optim
+    if step < o.warmup_steps:
+        return (step + 1) / max(1, o.warmup_steps)
+    span = max(1, cfg.steps - o.warmup_steps)
+    p = min(1.0, (step - o.warmup_steps) / span)
+    return o.min_lr_ratio + (1.0 - o.min_lr_ratio) * 0.5 * (1.0 + math.cos(math.pi * p))
+
+
+def build_model(cfg: TrainConfig) -> FourRC:
+    """The model a run starts from: ``init_from`` if set, else the seeded random init (+ the
+    camera-decoder training init of ``forward.init_for_training``)."""
+    config = ModelConfig(preset=cfg.preset, default_resolution=cfg.default_resolution)
+    if cfg.init_from:
+        from fourrc.model import load_checkpoint
+
+        loaded, _ = load_checkpoint(cfg.init_from)
+        model = FourRC(config)
+        model.load_state_dict(loaded.state_dict())
+        return model
+    with torch.random.fork_rng(devices=[]):
+        torch.manual_seed(cfg.seed)
+        model = FourRC(config)
+        init_for_training(model)
+    return model
+
+
+def build_optimizer(model: torch.nn.Module, cfg: TrainConfig):
+    """AdamW; no weight decay on biases, norms, tokens and embeddings (1-d parameters and the
+    learned tokens / position table)."""
+    decay, no_decay = [], []
+    for name, p in model.named_parameters():
+        if not p.requires_grad:
+            continue
+        if p.ndim <= 1 or name.endswith(("cls_token", "camera_token", "pos_embed", "base_token")):
+            no_decay.append(p)
+        else:
+            decay.append(p)
+    o = cfg.optim
+    groups = [{"params": decay, "weight_decay": o.weight_decay}, {"params": no_decay, "weight_decay": 0.0}]
+    try:  # the fused kernel is ~4x faster on CPU than the default loop (same update rule)
+        opt = torch.optim.AdamW(groups, lr=o.lr, betas=tuple(o.betas), fused=True)
+    except (RuntimeError, TypeError):
+        opt = torch.optim.AdamW(groups, lr=o.lr, betas=tuple(o.betas))
+    sched = torch.optim.lr_scheduler.LambdaLR(opt, lambda s: lr_factor(s, cfg))
+    return opt, sched
+
+
+def sparse_draw(cfg: TrainConfig, step: int) -> float | None:
+    """Sparse motion supervision of step k: None (all motion GT) or the kept top fraction."""
+    rng = np.random.default_rng([int(cfg.seed), int(step), 1])
+    u, frac = rng.uniform(), rng.uniform(*cfg.loss.sparse_fraction)
+    return float(frac) if u < cfg.loss.sparse_motion_p else None
+
+
+def train_step(model, opt, sched, cfg: TrainConfig, step: int) -> dict:
+    """One optimiser step on the clip of ``step``.  Returns the log record."""
+    t0 = time.perf_counter()
+    clip = sample_clip(cfg.data, cfg.augment, cfg.seed, step)
+    t_data = time.perf_counter() - t0
+    frac = sparse_draw(cfg, step)
+    model.train()
+    out = forward_train(model, clip.images, clip.timestamps, clip.query, cfg.data.ref_view_strategy)
+    tgt = build_targets(clip, out["reference_view"], tuple(out["rays"].shape[1:3]))
+    loss, terms = total_loss(out, tgt, cfg.loss, clip.query, frac)
+    opt.zero_grad(set_to_none=True)
+    skipped = not bool(torch.isfinite(loss))
+    gnorm = float("nan")
+    if not skipped:
+        loss.backward()
+        gnorm = float(torch.nn.utils.clip_grad_norm_(model.parameters(), cfg.optim.grad_clip))
+        skipped = not math.isfinite(gnorm)
+        if not skipped:
+            opt.step()
+    lr = opt.param_groups[0]["lr"]
+    sched.step()
+    return {
+        "step": step, "loss": loss.item(), **terms, "lr": lr, "grad_norm": gnorm, "skipped": skipped,
+        "sparse": frac, "sec": time.perf_counter() - t0, "data_sec": t_data, "ref": out["reference_view"],
+        **{k: clip.info[k] for k in ("scene_seed", "frames", "stride", "size", "query")},
+    }
+
+
+def _rng_state() -> dict:
+    return {"torch": torch.get_rng_state(), "numpy": np.random.get_state(), "python": random.getstate()}
+
+
+def _set_rng_state(s: dict) -> None:
+    torch.set_rng_state(s["torch"])
+    np.random.set_state(s["numpy"])
+    random.setstate(s["python"])
+
+
+def save_state(path: Path, model, opt, sched, step: int, elapsed: float, cfg: TrainConfig) -> None:
+    tmp = path.with_suffix(".tmp")
+    torch.save(
+        {
+            "model": model.state_dict(), "optimizer": opt.state_dict(), "scheduler": sched.state_dict(),
+            "step": step, "elapsed": elapsed, "rng": _rng_state(), "config": cfg.to_dict(),
+        },
+        tmp,
+    )
+    os.replace(tmp, path)
+
+
+def load_state(path: Path, model, opt, sched) -> tuple[int, float]:
+    state = torch.load(path, map_location="cpu", weights_only=False)
+    model.load_state_dict(state["model"])
+    opt.load_state_dict(state["optimizer"])
+    sched.load_state_dict(state["scheduler"])
+    _set_rng_state(state["rng"])
+    return int(state["step"]), float(state["elapsed"])
+
+
+class Progress:
+    """A small progress line: step, loss terms (mean over the last ``every`` steps), lr, clips/s
+    (over the same window), ETA.  Rewrites one line on a terminal, prints lines otherwise."""
+
+    def __init__(self, total: int, every: int, stream=None) -> None:
+        self.total, self.every = total, max(1, every)
+        self.stream = stream or sys.stdout
+        self.window: list[dict] = []
+        self.tty = hasattr(self.stream, "isatty") and self.stream.isatty()
+
+    def update(self, rec: dict) -> None:
+        self.window.append(rec)
+        step = rec["step"] + 1
+        if step % self.every and step != self.total:
+            return
+        w = self.window
+        sec = sum(r["sec"] for r in w)
+        cps = len(w) / sec if sec > 0 else float("nan")
+        mean = {k: float(np.nanmean([r[k] for r in w])) for k in ("loss", *TERMS)}
+        eta = (self.total - step) / cps if cps > 0 else float("nan")
+        eta_s = time.strftime("%H:%M:%S", time.gmtime(eta)) if math.isfinite(eta) else "?"
+        terms = " ".join(f"{k} {mean[k]:.4f}" for k in TERMS)
+        line = (
+            f"step {step}/{self.total} | loss {mean['loss']:.4f} | {terms} | lr {rec['lr']:.2e} | "
+            f"{cps:.3f} clips/s | eta {eta_s}"
+        )
+        self.stream.write(("\r" + line) if self.tty else (line + "\n"))
+        self.stream.flush()
+        self.window = []
+
+
+def summarize_log(log_path: Path, last: int = 100) -> dict:
+    """Steps, time and the mean loss terms over the last ``last`` logged steps."""
+    recs = [json.loads(line) for line in Path(log_path).read_text().splitlines() if line.strip()]
+    if not recs:
+        return {"steps": 0}
+    # A resumed run re-logs nothing twice: keep the last record of each step.
+    by_step = {r["step"]: r for r in recs}
+    recs = [by_step[k] for k in sorted(by_step)]
+    tail = recs[-last:]
+    first = recs[: min(last, len(recs))]
+    return {
+        "steps": recs[-1]["step"] + 1,
+        "train_seconds": float(sum(r["sec"] for r in recs)),
+        "clips_per_second": float(len(recs) / max(1e-9, sum(r["sec"] for r in recs))),
+        "skipped_steps": int(sum(bool(r.get("skipped")) for r in recs)),
+        f"final_losses_mean_last_{len(tail)}": {k: float(np.nanmean([r[k] for r in tail])) for k in ("loss", *TERMS)},
+        f"initial_losses_mean_first_{len(first)}": {k: float(np.nanmean([r[k] for r in first])) for k in ("loss", *TERMS)},
+    }
+
+
+def export_run(cfg: TrainConfig, out_dir: str | Path, dtype: torch.dtype = torch.float16) -> Path:
+    """Write the run's latest checkpoint as a shippable model directory: ``config.json`` +
+    ``model.safetensors`` (``dtype``), ``train_config.yaml``, ``train_summary.json``."""
+    from fourrc.model import save_checkpoint
+
+    run = cfg.directory
+    state = torch.load(run / CHECKPOINT, map_location="cpu", weights_only=False)
+    model = FourRC(ModelConfig(preset=cfg.preset, default_resolution=cfg.default_resolution))
+    model.load_state_dict(state["model"])
+    out = Path(out_dir)
+    info = save_checkpoint(model.eval(), out, dtype=dtype)
+    (out / "train_config.yaml").write_text(TrainConfig.from_dict(state["config"]).to_yaml())
+    summary = {
+        "run": cfg.name,
+        "checkpoint_step": int(state["step"]),
+        "elapsed_seconds": float(state["elapsed"]),
+        "weights_dtype": str(dtype).replace("torch.", ""),
+        "checkpoint_hash": info.hash,
+        **(summarize_log(run / LOG) if (run / LOG).exists() else {}),
+    }
+    (out / "train_summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    return out
+
+
+def train(cfg: TrainConfig, resume: bool = False, stream=None) -> dict:
+    """Run (or resume) ``cfg``; returns the summary.  Writes the run directory (module docstring)."""
+    cfg.validate()
+    torch.set_num_threads(cfg.threads)
+    run = cfg.directory
+    run.mkdir(parents=True, exist_ok=True)
+    ckpt = run / CHECKPOINT
+    if ckpt.exists() and not resume:
+        raise FileExistsError(f"{ckpt} exists: pass --resume to continue the run, or choose another name")
+    if resume and (run / "config.yaml").exists():
+        saved = TrainConfig.load(run / "config.yaml")
+        if saved.to_dict() != cfg.to_dict():
+            raise ValueError(f"{run / 'config.yaml'} differs from the given config; a resumed run keeps its config")
+    (run / "config.yaml").write_text(cfg.to_yaml())
+
+    model = build_model(cfg)
+    opt, sched = build_optimizer(model, cfg)
+    start, elapsed = 0, 0.0
+    if resume and ckpt.exists():
+        start, elapsed = load_state(ckpt, model, opt, sched)
+    stream = stream or sys.stdout
+    stream.write(f"fourrc train {cfg.name}: steps {start}..{cfg.steps}, {sum(p.numel() for p in model.parameters()) / 1e6:.2f}M parameters, run dir {run}\n")
+    progress = Progress(cfg.steps, cfg.log_every, stream)
+    with open(run / LOG, "a") as log:
+        for step in range(start, cfg.steps):
+            rec = train_step(model, opt, sched, cfg, step)
+            elapsed += rec["sec"]
+            log.write(json.dumps(rec) + "\n")
+            log.flush()
+            progress.update(rec)
+            done = step + 1
+            if done % cfg.checkpoint_every == 0 or done == cfg.steps:
+                save_state(ckpt, model, opt, sched, done, elapsed, cfg)
+    if start < cfg.steps or not (run / "final").exists():
+        if not ckpt.exists():
+            save_state(ckpt, model, opt, sched, cfg.steps, elapsed, cfg)
+        final = run / "final"
+        if final.exists():
+            shutil.rmtree(final)
+        export_run(cfg, final)
+    stream.write("\n" if progress.tty else "")
+    return summarize_log(run / LOG)

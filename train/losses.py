@@ -1,0 +1,145 @@
+"""4RC's training objective (paper §3.4, appendix A): L = L_depth + L_ray + L_cam + L_motion.
+
+**Aleatoric confidence loss** (DUSt3R): ``ℓ(ŷ, y, Σ) = mean_valid( Σ·e − α·log Σ )`` with e the
+per-pixel error and Σ >= 1 the head's confidence (``expp1``).  e is |ŷ − y| for depth (and its
+gradients), the L1 norm over the 6 channels for rays, the Euclidean norm for 3-D motion.
+
+- ``L_depth = ℓ(D̂, D, Σ_D) + ℓ(∇ₓD̂, ∇ₓD, Σ_D)``: ∇ₓ = forward differences along x and along y
+  (both pixels valid), with the confidence of the first pixel of each difference.
+- ``L_ray = ℓ(R̂, R, Σ_R)`` on the ray map against rays built from the GT cameras (DA3).
+- ``L_cam``: L1 on the DA3 pose encoding [t, q, fov] (mean over frames of the sum over the 9
+  entries; DA3's camera loss).  The predicted quaternion is compared raw (the decoding normalises
+  it), against the w >= 0 GT representative.
+- ``L_motion = ℓ(ΔP̂, ΔP, Σ_M) + ℓ(∇ₜΔP̂, ∇ₜΔP, Σ_M)``: ∇ₜ = first-order difference between
+  consecutive target times (velocity); the query time's ΔP is zero by definition (the head does not
+  run for τ = t_q) and enters the differences as a constant; each difference uses the confidence of
+  its later frame (of its earlier one when the later one is the query).
+- **Sparse motion supervision** (appendix A): in ``sparse_motion_p`` (80 %) of the iterations only
+  the query pixels whose trajectory has the largest displacement (max over targets of ‖ΔP‖) are
+  supervised, the top fraction drawn from ``sparse_fraction`` (20-30 %); all valid pixels
+  otherwise.  The same pixel set is used for every target time and for the velocity term.
+  Motion is supervised wherever the GT point exists, occluded or not (the synth knows every
+  point's position at every time, and WorldTrack scores all points, visible or not).
+"""
+
+from __future__ import annotations
+
+import torch
+
+from .config import LossConfig
+
+
+def confidence_loss(err: torch.Tensor, conf: torch.Tensor, valid: torch.Tensor, alpha: float) -> torch.Tensor:
+    """mean over ``valid`` of ``conf·err − alpha·log(conf)``; 0 (with a graph) if nothing is valid."""
+    valid = valid & torch.isfinite(err)
+    if not bool(valid.any()):
+        return (err.nan_to_num() * 0).sum() + (conf * 0).sum()
+    c = conf[valid]
+    return (c * err[valid] - alpha * torch.log(c)).mean()
+
+
+def spatial_gradients(x: torch.Tensor, valid: torch.Tensor) -> tuple[list[torch.Tensor], list[torch.Tensor]]:
+    """Forward differences of (..., H, W) maps along x and y, and their validity (both ends)."""
+    gx = x[..., :, 1:] - x[..., :, :-1]
+    gy = x[..., 1:, :] - x[..., :-1, :]
+    vx = valid[..., :, 1:] & valid[..., :, :-1]
+    vy = valid[..., 1:, :] & valid[..., :-1, :]
+    return [gx, gy], [vx, vy]
+
+
+def depth_loss(pred: torch.Tensor, conf: torch.Tensor, gt: torch.Tensor, valid: torch.Tensor, alpha: float) -> tuple[torch.Tensor, torch.Tensor]:
+    """(ℓ(D̂, D, Σ), ℓ(∇D̂, ∇D, Σ)) of (S, H, W) maps."""
+    main = confidence_loss((pred - gt).abs(), conf, valid, alpha)
+    (px, py), (vx, vy) = spatial_gradients(pred, valid)
+    (gx, gy), _ = spatial_gradients(gt, valid)
+    err = torch.cat([(px - gx).abs().flatten(), (py - gy).abs().flatten()])
+    c = torch.cat([conf[..., :, :-1].flatten(), conf[..., :-1, :].flatten()])
+    v = torch.cat([vx.flatten(), vy.flatten()])
+    return main, confidence_loss(err, c, v, alpha)
+
+
+def ray_loss(pred: torch.Tensor, conf: torch.Tensor, gt: torch.Tensor, alpha: float) -> torch.Tensor:
+    """ℓ on ray maps (S, hr, wr, 6), error = L1 over the 6 channels (direction and origin)."""
+    err = (pred - gt).abs().sum(dim=-1)
+    return confidence_loss(err, conf, torch.ones_like(err, dtype=torch.bool), alpha)
+
+
+def camera_loss(pred_enc: torch.Tensor, gt_enc: torch.Tensor) -> torch.Tensor:
+    """L1 on the pose encoding (S, 9): mean over frames of Σ|·| over [t, q, fov]."""
+    return (pred_enc - gt_enc).abs().sum(dim=-1).mean()
+
+
+def sparse_motion_mask(gt_motion: torch.Tensor, valid: torch.Tensor, fraction: float) -> torch.Tensor:
+    """(H, W) bool: the ``fraction`` of the valid query pixels whose GT trajectory moves most
+    (max over the targets (K, H, W, 3) of ‖ΔP‖); at least one pixel when any is valid."""
+    mag = gt_motion.norm(dim=-1).amax(dim=0)  # (H, W)
+    n_valid = int(valid.sum())
+    k = max(1, int(round(fraction * n_valid))) if n_valid else 0
+    mask = torch.zeros_like(valid)
+    if k == 0:
+        return mask
+    scores = torch.where(valid, mag, torch.full_like(mag, -1.0)).flatten()
+    idx = torch.topk(scores, k, sorted=False).indices
+    mask.view(-1)[idx] = True
+    return mask & valid
+
+
+def motion_loss(
+    pred: torch.Tensor,
+    conf: torch.Tensor,
+    gt: torch.Tensor,
+    mask: torch.Tensor,
+    targets: list[int],
+    query: int,
+    alpha: float,
+) -> tuple[torch.Tensor, torch.Tensor]:
+    """(ℓ(ΔP̂, ΔP, Σ_M), ℓ(∇ₜΔP̂, ∇ₜΔP, Σ_M)).
+
+    ``pred`` (K, H, W, 3) and ``conf`` (K, H, W) for the target frames ``targets`` (K frame
+    indices, the query excluded); ``gt`` (S, H, W, 3) ΔP for every frame (zero at the query);
+    ``mask`` (H, W) supervised query pixels.  Frame order = time order."""
+    K = len(targets)
+    gt_t = gt[targets]
+    valid = mask[None].expand(K, -1, -1)
+    main = confidence_loss((pred - gt_t).norm(dim=-1), conf, valid, alpha)
+
+    S = gt.shape[0]
+    slot = {f: k for k, f in enumerate(targets)}
+    zero = torch.zeros_like(pred[0])
+    full = [pred[slot[f]] if f in slot else zero for f in range(S)]  # ΔP̂ for every frame
+    errs, confs = [], []
+    for f in range(S - 1):
+        v_pred = full[f + 1] - full[f]
+        v_gt = gt[f + 1] - gt[f]
+        errs.append((v_pred - v_gt).norm(dim=-1))
+        confs.append(conf[slot[f + 1]] if (f + 1) in slot else conf[slot[f]])
+    if not errs:
+        return main, main * 0
+    grad = confidence_loss(torch.stack(errs), torch.stack(confs), mask[None].expand(len(errs), -1, -1), alpha)
+    return main, grad
+
+
+def total_loss(
+    out: dict, tgt, cfg: LossConfig, query: int, sparse_fraction: float | None
+) -> tuple[torch.Tensor, dict[str, float]]:
+    """The weighted sum of all terms and a dict of the (unweighted) terms as floats.
+
+    ``out``: ``forward_train``'s outputs; ``tgt``: :class:`fourrc.train.targets.Targets`;
+    ``sparse_fraction``: None = supervise all motion GT, else the kept top fraction."""
+    a = cfg.alpha
+    l_depth, l_dgrad = depth_loss(out["depth"], out["depth_conf"], tgt.depth, tgt.depth_valid, a)
+    l_ray = ray_loss(out["rays"], out["ray_conf"], tgt.rays, a)
+    l_cam = camera_loss(out["pose_enc"], tgt.pose_enc)
+    mask = tgt.motion_valid
+    if sparse_fraction is not None:
+        mask = sparse_motion_mask(tgt.motion[out["targets"]], tgt.motion_valid, sparse_fraction)
+    l_mot, l_mgrad = motion_loss(out["motion"], out["motion_conf"], tgt.motion, mask, out["targets"], query, a)
+    total = (
+        cfg.depth * l_depth + cfg.depth_grad * l_dgrad + cfg.ray * l_ray + cfg.cam * l_cam
+        + cfg.motion * l_mot + cfg.motion_grad * l_mgrad
+    )
+    terms = {
+        "depth": l_depth.item(), "depth_grad": l_dgrad.item(), "ray": l_ray.item(), "cam": l_cam.item(),
+        "motion": l_mot.item(), "motion_grad": l_mgrad.item(),
+    }
+    return total, terms
