@@ -1,0 +1,77 @@
+"""``fourrc eval [--checkpoint DIR] [--seeds 0-19] [--frames N] [--resolution R] [--json FILE]``.
+
+Evaluates a checkpoint (default: the default model, ``fourrc.model.load_default_model``) and the
+learning-free baselines (``fourrc.eval.baselines``) on held-out synthetic scenes and prints a
+markdown table; ``--json FILE`` also writes every number (summary and per scene; ``-`` = stdout
+instead of the table).  Protocols and aggregation: ``fourrc.eval.evaluate``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--checkpoint", default=None, help="checkpoint directory (default: the default model)")
+    parser.add_argument("--seeds", default="0-19", help="held-out scene seeds, e.g. 0-19 or 0,5,7-9 (must be < 1000000)")
+    parser.add_argument("--frames", type=int, default=12, help="frames per scene (consecutive, 12 fps)")
+    parser.add_argument("--resolution", type=int, default=None, help="long side (default: the checkpoint's default_resolution, else 112)")
+    parser.add_argument("--tracks", type=int, default=256, help="sparse query tracks from frame 0")
+    parser.add_argument("--ransac-seed", type=int, default=0, help="seed of the Sim(3) RANSAC")
+    parser.add_argument("--methods", default=",".join(("model", "zero_motion", "static_scene")),
+                        help="comma-separated subset of: model, zero_motion, static_scene")
+    parser.add_argument("--json", dest="json_path", default=None, help="write all results as JSON to this file ('-': stdout)")
+    parser.add_argument("--threads", type=int, default=None, help="torch threads")
+    parser.add_argument("--quiet", action="store_true", help="no per-scene progress on stderr")
+
+
+def run(args: argparse.Namespace) -> int:
+    import torch
+
+    from fourrc.model import load_checkpoint
+    from fourrc.model.default import load_default_model
+
+    from .evaluate import METHODS, EvalSettings, evaluate, markdown_table, parse_seeds
+
+    if args.threads:
+        torch.set_num_threads(args.threads)
+    methods = tuple(m.strip() for m in args.methods.split(",") if m.strip())
+    unknown = set(methods) - set(METHODS)
+    if unknown:
+        print(f"fourrc eval: unknown methods {sorted(unknown)}; choose from {', '.join(METHODS)}", file=sys.stderr)
+        return 2
+    try:
+        seeds = parse_seeds(args.seeds)
+    except ValueError as exc:
+        print(f"fourrc eval: {exc}", file=sys.stderr)
+        return 2
+    if args.frames < 2:
+        print("fourrc eval: --frames must be >= 2", file=sys.stderr)
+        return 2
+    model, info = load_checkpoint(args.checkpoint) if args.checkpoint else load_default_model()
+    resolution = args.resolution or info.config.default_resolution or 112
+    settings = EvalSettings(seeds=seeds, frames=args.frames, resolution=resolution, tracks=args.tracks,
+                            ransac_seed=args.ransac_seed, methods=methods)
+
+    tty = sys.stderr.isatty()
+
+    def progress(i: int, n: int, sec: float) -> None:
+        if not args.quiet:
+            end = "" if tty and i < n else "\n"
+            print(f"{chr(13) if tty else ''}scene {i}/{n} ({sec:.0f} s)", end=end, file=sys.stderr, flush=True)
+
+    result = evaluate(model, settings, progress)
+    label = f"{info.path or info.format} ({info.preset}{'' if info.trained else ', UNTRAINED'})"
+    result["checkpoint"] = {"path": info.path, "format": info.format, "preset": info.preset, "hash": info.hash,
+                            "trained": info.trained}
+    if args.json_path == "-":
+        json.dump(result, sys.stdout, indent=1)
+        print()
+        return 0
+    print(markdown_table(result, label))
+    if args.json_path:
+        with open(args.json_path, "w") as f:
+            json.dump(result, f, indent=1)
+    return 0

@@ -1,0 +1,306 @@
+"""Evaluation of a checkpoint and the baselines on held-out synthetic scenes (``fourrc eval``).
+
+Scenes: ``fourrc.synth.generate_scene(seed, frames, H, W)`` for seeds below
+``fourrc.train.config.EVAL_SEED_LIMIT`` (training draws its scenes from seeds >= 1 000 000), at
+the processed size of a 4:3 video at the requested long side (e.g. 84 x 112 at 112), so the GT is
+exact at the prediction's resolution.  Frames are consecutive at the synth's 12 fps.
+
+The model runs as it is served: ``encode`` (reference view chosen by DA3's saddle_balanced rule),
+``decode_geometry`` (camera-decoder cameras), ``decode_motion``.  Its world is the reference
+view's camera; every point is moved to the *predicted* camera of frame 0 (the WorldTrack world)
+with the predicted frame-0 extrinsics, and the GT to the true camera of frame 0.
+
+Every number comes from ``fourrc.eval.metrics`` under a named protocol:
+
+- **dense tracking** (the paper's Kubric protocol): query = the middle frame (index T // 2,
+  Kubric's 11th of 24 would be T // 2 - 1; we take T // 2), every pixel, P_q(τ) at all T frames
+  vs the GT positions of the same surface points (``Scene.positions_multi``);
+  ``worldtrack/sim3-ransac(seed=0)`` (paper Table 1a) and ``worldtrack/global-median``
+  (appendix), plus the global-median score on the dynamic tracks only (``.../dynamic``);
+- **sparse tracking** from frame 0 (WorldTrack): ``tracks`` random query pixels of frame 0 (seeded
+  by the scene seed), read from P_0(τ) with St4RTrack's query sampling, ``worldtrack/global-median``
+  (WorldTrack's headline protocol);
+- **video depth**: ``cut3r/scale`` AbsRel and δ<1.25, one scale per sequence, valid pixels
+  (GT > 0), valid-pixel-weighted over sequences;
+- **camera pose**: ``cut3r-evo/sim3-umeyama`` ATE, RPE_trans, RPE_rot (deg) on the camera
+  centres, plain mean over sequences.
+
+Tracking and pose: plain mean over sequences (NaNs, e.g. the dynamic subset of a static scene,
+skipped).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from fourrc.eval import metrics as M
+
+from . import baselines
+
+METHODS = ("model", "zero_motion", "static_scene")
+METHOD_LABELS = {
+    "model": "fourrc (checkpoint)",
+    "zero_motion": "zero motion (model geometry)",
+    "static_scene": "static scene (const depth, identity camera, zero motion)",
+}
+# Column key -> (family, label, higher_is_better).
+COLUMNS = {
+    "dense_sim3_apd": ("tracking", "Dense APD↑", True),
+    "dense_sim3_epe": ("tracking", "Dense EPE↓", False),
+    "dense_global_apd": ("tracking", "Dense APD↑", True),
+    "dense_global_epe": ("tracking", "Dense EPE↓", False),
+    "dense_dyn_apd": ("tracking", "Dyn APD↑", True),
+    "dense_dyn_epe": ("tracking", "Dyn EPE↓", False),
+    "sparse_global_apd": ("tracking", "Sparse APD↑", True),
+    "sparse_global_epe": ("tracking", "Sparse EPE↓", False),
+    "abs_rel": ("depth", "AbsRel↓", False),
+    "delta_1_25": ("depth", "δ<1.25↑", True),
+    "ate": ("pose", "ATE↓", False),
+    "rpe_trans": ("pose", "RPE_t↓", False),
+    "rpe_rot": ("pose", "RPE_r(°)↓", False),
+}
+
+
+@dataclass
+class Prediction:
+    """One method's outputs on one clip (T frames, H x W), numpy, in the method's own world frame.
+
+    ``depth`` (T, H, W), ``extrinsics`` (T, 3, 4) w2c, ``intrinsics`` (T, 3, 3), ``points``
+    (T, H, W, 3) world, ``dense`` (T, H, W, 3) = P_q(τ) for the dense query q = ``query_dense`` at
+    every frame's time, ``from_first`` (T, H, W, 3) = P_0(τ)."""
+
+    depth: np.ndarray
+    extrinsics: np.ndarray
+    intrinsics: np.ndarray
+    points: np.ndarray
+    dense: np.ndarray
+    from_first: np.ndarray
+    query_dense: int
+
+
+@dataclass
+class EvalSettings:
+    seeds: list[int]
+    frames: int = 12
+    resolution: int = 112
+    tracks: int = 256
+    ransac_seed: int = 0
+    methods: tuple[str, ...] = METHODS
+    scene_options: dict = field(default_factory=dict)
+
+
+def eval_size(resolution: int) -> tuple[int, int]:
+    """(H, W) of a 4:3 video processed at long side ``resolution``."""
+    from fourrc.model.preprocess import processed_size
+
+    return processed_size(480, 640, resolution)
+
+
+def parse_seeds(spec: str) -> list[int]:
+    """"0-19" / "0,3,7-9" -> sorted unique seeds; refuses training seeds."""
+    from fourrc.train.config import EVAL_SEED_LIMIT
+
+    seeds: set[int] = set()
+    for part in str(spec).split(","):
+        part = part.strip()
+        if not part:
+            continue
+        if "-" in part:
+            a, b = part.split("-", 1)
+            lo, hi = int(a), int(b)
+            if hi < lo:
+                raise ValueError(f"bad seed range {part!r}")
+            seeds.update(range(lo, hi + 1))
+        else:
+            seeds.add(int(part))
+    if not seeds:
+        raise ValueError("no seeds given")
+    bad = [s for s in seeds if not 0 <= s < EVAL_SEED_LIMIT]
+    if bad:
+        raise ValueError(f"evaluation seeds must be in [0, {EVAL_SEED_LIMIT}) (training uses >= {EVAL_SEED_LIMIT}); got {sorted(bad)[:5]}")
+    return sorted(seeds)
+
+
+def predict_model(model, scene) -> Prediction:
+    """Run the model on a scene's frames as served (see the module docstring)."""
+    import torch
+
+    from fourrc.model.preprocess import normalize
+
+    T = scene.num_frames
+    mid = T // 2
+    images = torch.from_numpy(normalize(scene.rgb))
+    latent = model.encode(images, torch.from_numpy(scene.times))
+    geo = model.decode_geometry(latent)
+    points = geo["points"]
+    out = {}
+    for name, q in (("dense", mid), ("from_first", 0)):
+        if model.has_motion:
+            mot = model.decode_motion(latent.select([q] * T), latent, geo["depth_conf"][q : q + 1].expand(T, -1, -1))
+            out[name] = (points[q][None] + mot["motion"]).numpy()
+        else:
+            out[name] = points[q][None].expand(T, -1, -1, -1).numpy()
+    return Prediction(
+        depth=geo["depth"].numpy(),
+        extrinsics=geo["extrinsics"].double().numpy(),
+        intrinsics=geo["intrinsics"].double().numpy(),
+        points=points.numpy(),
+        dense=out["dense"],
+        from_first=out["from_first"],
+        query_dense=mid,
+    )
+
+
+def to_first_camera(points: np.ndarray, extrinsics: np.ndarray) -> np.ndarray:
+    """World points (..., 3) -> the frame of camera 0 of ``extrinsics`` (T, 3, 4) w2c."""
+    R, t = extrinsics[0, :3, :3], extrinsics[0, :3, 3]
+    return (np.asarray(points, np.float64) @ R.T + t).astype(np.float64)
+
+
+def sparse_queries(seed: int, height: int, width: int, n: int) -> np.ndarray:
+    """(n, 2) integer (u, v) query pixels of frame 0, seeded by the scene seed."""
+    rng = np.random.default_rng([int(seed), 7])
+    return np.stack([rng.integers(0, width, n), rng.integers(0, height, n)], axis=1).astype(np.float64)
+
+
+def scene_ground_truth(scene, tracks: int) -> dict:
+    """GT of a scene in the frame of camera 0 (WorldTrack's world)."""
+    T = scene.num_frames
+    mid = T // 2
+    s0 = scene.in_camera_frame(0)
+    H, W = scene.height, scene.width
+    uv = sparse_queries(scene.meta["seed"], H, W, tracks)
+    return {
+        "dense": s0.positions_multi(mid, np.arange(T), dtype=np.float64).reshape(T, H * W, 3),
+        "sparse": s0.tracks(0, uv, dtype=np.float64),
+        "uv": uv,
+        "depth": np.where(scene.object_id >= 0, scene.depth, 0.0),
+        "extrinsics": scene.extrinsics,
+    }
+
+
+def score(pred: Prediction, gt: dict, ransac_seed: int = 0) -> dict:
+    """All metric results (``fourrc.eval.metrics`` result objects) of one method on one scene."""
+    T, H, W = pred.depth.shape
+    dense = to_first_camera(pred.dense, pred.extrinsics).reshape(T, H * W, 3)
+    finite = np.isfinite(gt["dense"]).all(axis=(0, 2))  # pixels that see a surface
+    dense, gt_dense = dense[:, finite], gt["dense"][:, finite]
+    first = to_first_camera(pred.from_first, pred.extrinsics)
+    sparse, keep = M.worldtrack_sample_queries(first, gt["uv"], (H, W))
+    gt_sparse = gt["sparse"][:, keep]
+    if baselines.is_constant_trajectory(pred.extrinsics):
+        pose = baselines.pose_metrics_constant(pred.extrinsics, gt["extrinsics"])
+    else:
+        pose = M.pose_metrics_w2c(pred.extrinsics, gt["extrinsics"])
+    return {
+        "dense_sim3": M.worldtrack_metrics(dense, gt_dense, alignment="sim3", seed=ransac_seed),
+        "dense_global": M.worldtrack_metrics(dense, gt_dense, alignment="global"),
+        "dense_dyn": M.worldtrack_metrics(dense, gt_dense, alignment="global", subset="dynamic"),
+        "sparse_global": M.worldtrack_metrics(sparse, gt_sparse, alignment="global"),
+        "depth": M.depth_metrics(pred.depth, gt["depth"], alignment="scale"),
+        "pose": pose,
+    }
+
+
+def aggregate(per_scene: list[dict]) -> dict:
+    """Means over scenes of one method: tracking/pose plain means, depth valid-pixel-weighted."""
+    out: dict = {}
+    for key in ("dense_sim3", "dense_global", "dense_dyn", "sparse_global"):
+        agg = M.mean_over_sequences([s[key] for s in per_scene])
+        out[f"{key}_apd"], out[f"{key}_epe"] = agg["apd"], agg["epe"]
+        out[f"{key}_protocol"] = agg["protocol"]
+    d = M.aggregate_depth([s["depth"] for s in per_scene])
+    out["abs_rel"], out["delta_1_25"], out["depth_protocol"] = d["abs_rel"], d["delta_1_25"], d["protocol"]
+    p = M.mean_over_sequences([s["pose"] for s in per_scene], keys=("ate", "rpe_trans", "rpe_rot"))
+    out.update({k: p[k] for k in ("ate", "rpe_trans", "rpe_rot")})
+    out["pose_protocol"] = p["protocol"]
+    out["num_scenes"] = len(per_scene)
+    return out
+
+
+def evaluate(model, settings: EvalSettings, progress=None) -> dict:
+    """Evaluate ``model`` and the baselines on ``settings.seeds``.  Returns a JSON-able dict with
+    ``settings``, ``summary`` (method -> aggregated metrics) and ``scenes`` (per-seed numbers)."""
+    from fourrc.synth import generate_scene
+
+    H, W = eval_size(settings.resolution)
+    per_method: dict[str, list[dict]] = {m: [] for m in settings.methods}
+    scenes = []
+    t0 = time.perf_counter()
+    for i, seed in enumerate(settings.seeds):
+        scene = generate_scene(seed, settings.frames, H, W, **settings.scene_options)
+        gt = scene_ground_truth(scene, settings.tracks)
+        need_model = any(m in settings.methods for m in ("model", "zero_motion"))
+        pm = predict_model(model, scene) if need_model else None
+        preds = {
+            "model": pm,
+            "zero_motion": baselines.zero_motion(pm) if pm is not None else None,
+            "static_scene": baselines.static_scene(settings.frames, H, W, settings.frames // 2),
+        }
+        row = {"seed": seed}
+        for m in settings.methods:
+            res = score(preds[m], gt, settings.ransac_seed)
+            per_method[m].append(res)
+            row[m] = {k: v.to_dict() if hasattr(v, "to_dict") else vars(v) for k, v in res.items()}
+        scenes.append(row)
+        if progress is not None:
+            progress(i + 1, len(settings.seeds), time.perf_counter() - t0)
+    summary = {m: aggregate(per_method[m]) for m in settings.methods}
+    return {
+        "settings": {
+            "seeds": settings.seeds, "frames": settings.frames, "resolution": settings.resolution,
+            "image_size": [H, W], "tracks": settings.tracks, "ransac_seed": settings.ransac_seed,
+            "dense_query": settings.frames // 2, "scene_options": settings.scene_options,
+        },
+        "summary": summary,
+        "scenes": scenes,
+        "seconds": time.perf_counter() - t0,
+    }
+
+
+def _fmt(v: float, key: str) -> str:
+    if v is None or not np.isfinite(v):
+        return "–"
+    if key.endswith("apd") or key == "delta_1_25":
+        return f"{100 * v:.2f}"
+    return f"{v:.4f}" if abs(v) < 10 else f"{v:.2f}"
+
+
+def markdown_table(result: dict, checkpoint_label: str = "") -> str:
+    """The summary as a markdown table (APD and δ in %, distances in GT metres, RPE_r in degrees)."""
+    summary = result["summary"]
+    s = result["settings"]
+    keys = list(COLUMNS)
+    head1 = [
+        "method", "Dense sim3", "", "Dense median", "", "Dense dyn median", "", "Sparse median", "",
+        "Depth", "", "Camera", "", "",
+    ]
+    head2 = ["", *[COLUMNS[k][1] for k in keys]]
+    lines = ["| " + " | ".join(head1) + " |", "|" + "---|" * len(head1), "| " + " | ".join(head2) + " |"]
+    for m, agg in summary.items():
+        label = METHOD_LABELS.get(m, m)
+        if m == "model" and checkpoint_label:
+            label = f"{label}: {checkpoint_label}"
+        cells = []
+        for k in keys:
+            same = m == "zero_motion" and COLUMNS[k][0] in ("depth", "pose") and "model" in summary
+            cells.append("= model" if same else _fmt(agg[k], k))
+        lines.append("| " + " | ".join([label, *cells]) + " |")
+    any_m = next(iter(summary.values()))
+    notes = [
+        "",
+        f"{len(s['seeds'])} held-out synthetic scenes (seeds {s['seeds'][0]}..{s['seeds'][-1]}), {s['frames']} frames at "
+        f"{s['image_size'][0]}x{s['image_size'][1]} (12 fps), dense query = frame {s['dense_query']}, "
+        f"{s['tracks']} sparse tracks from frame 0.",
+        f"Protocols: Dense sim3 = `{any_m['dense_sim3_protocol']}` (paper Tab. 1a); Dense median = "
+        f"`{any_m['dense_global_protocol']}`; Dense dyn = `{any_m['dense_dyn_protocol']}` (moving points only); "
+        f"Sparse = `{any_m['sparse_global_protocol']}` (WorldTrack headline); depth `{any_m['depth_protocol']}` "
+        f"(valid-pixel-weighted); camera `{any_m['pose_protocol']}` (plain mean).  APD and δ in %, EPE/ATE/RPE_t in "
+        "GT metres, RPE_r in degrees.",
+        "\"= model\": the zero-motion baseline reuses the checkpoint's depth and cameras.  The identity camera "
+        "has no Sim(3) alignment (one centre); it is scored with its best one (all centres on the GT centroid).",
+    ]
+    return "\n".join(lines + notes)
