@@ -55,6 +55,11 @@ async def _main(args: argparse.Namespace) -> int:
         for c in (store, jobs, queue):
             await c.close()
     log.info("worker %s stopped", name)
+    if worker.handed_back:
+        # The abandoned encode still runs in its thread; its results are discarded, so do not
+        # wait for it (asyncio.run would join the executor first).
+        logging.shutdown()
+        os._exit(0)
     return 0
 
 

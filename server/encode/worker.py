@@ -83,6 +83,7 @@ class EncodeWorker:
         self.name = name or f"worker-{os.getpid()}-{uuid.uuid4().hex[:6]}"
         self.metrics = metrics
         self.current: Delivery | None = None
+        self.handed_back = False  # a job was given back at shutdown (its encode thread may still run)
 
     # -- the loop ----------------------------------------------------------------------------
     async def run(self, stop: asyncio.Event, grace_s: float = 30.0) -> None:
@@ -108,6 +109,7 @@ class EncodeWorker:
                     task.cancel()
                     log.info("handing job back on shutdown", extra={"video_id": delivery.video_id})
                     await self._hand_back(delivery)
+                    self.handed_back = True
             stopper.cancel()
             self.current = None
 

@@ -86,8 +86,8 @@ class RedisDeployment:
         self.apis = [LiveServer(tmp / f"api{i}", env=dict(self.env)) for i in range(2)]
         self.workers: list[LiveWorker] = []
 
-    def worker(self, name: str) -> LiveWorker:
-        w = LiveWorker(self.tmp, env=dict(self.env), name=name)
+    def worker(self, name: str, **env: str) -> LiveWorker:
+        w = LiveWorker(self.tmp, env={**self.env, **env}, name=name)
         self.workers.append(w)
         return w.start()
 
@@ -290,3 +290,29 @@ def test_redis_replica_restart_and_worker_killed_mid_job(redis_deployment, synth
         assert status["attempts"] == 2 and status["frame_count"] == 48
         q = get_mp(a, "/query", params={"video_id": vid, "source": 0, "target": 47, "fields": "motion"})
         assert q["fields"]["motion"].shape == (status["image_size"][0], status["image_size"][1], 3)
+
+
+def test_redis_worker_shutdown_hands_the_job_back(redis_deployment, synthetic_video):
+    """SIGTERM mid-job: the worker gives the job back (not counted as a failed attempt) and
+    another worker finishes it; nothing acknowledged is lost."""
+    from support import TEST_DATA
+
+    d = redis_deployment
+    for w in d.workers:
+        w.stop()
+    leaving = d.worker("leaving", FOURRC_WORKER_GRACE_S="0.2").wait_started()
+    with httpx.Client(base_url=d.apis[1].url, timeout=120) as a:
+        r = upload(a, TEST_DATA / "bikes.mp4", max_frames=40, resolution=252, start=0.5)
+        assert r.status_code == 202, r.text
+        vid = r.json()["id"]
+        deadline = time.monotonic() + 120
+        while a.get(f"/videos/{vid}").json()["status"] != "encoding":
+            assert time.monotonic() < deadline
+            time.sleep(0.05)
+        leaving.proc.terminate()
+        leaving.proc.wait(60)
+        assert "handing job back" in leaving.log_path.read_text()
+        assert a.get(f"/videos/{vid}").json()["status"] == "queued"
+        d.worker("staying").wait_started()
+        status = wait_ready(a, vid, timeout=400)
+        assert status["attempts"] == 1  # the interrupted run was given back, not failed

@@ -1,0 +1,93 @@
+"""Micro-batching of head calls on a real ONNX Runtime session: concurrent requests share one
+call, different patch grids never mix, and a full queue refuses with Overloaded."""
+
+from __future__ import annotations
+
+import asyncio
+
+import numpy as np
+import onnx
+import onnxruntime as ort
+import pytest
+from onnx import TensorProto, helper
+
+from fourrc.server.heads.batcher import HeadBatcher, Overloaded
+
+pytestmark = pytest.mark.anyio
+
+
+@pytest.fixture(scope="module")
+def session(tmp_path_factory):
+    """y = 2 * x + 1 over (B, h, w, C) with every dim dynamic."""
+    x = helper.make_tensor_value_info("x", TensorProto.FLOAT, ["B", "h", "w", "C"])
+    y = helper.make_tensor_value_info("y", TensorProto.FLOAT, ["B", "h", "w", "C"])
+    two = helper.make_tensor("two", TensorProto.FLOAT, [], [2.0])
+    one = helper.make_tensor("one", TensorProto.FLOAT, [], [1.0])
+    graph = helper.make_graph([helper.make_node("Mul", ["x", "two"], ["t"]), helper.make_node("Add", ["t", "one"], ["y"])],
+                              "affine", [x], [y], initializer=[two, one])
+    model = helper.make_model(graph, opset_imports=[helper.make_opsetid("", 17)])
+    path = tmp_path_factory.mktemp("onnx") / "affine.onnx"
+    onnx.save(model, path)
+    return ort.InferenceSession(str(path), providers=["CPUExecutionProvider"])
+
+
+class Counting:
+    def __init__(self, session):
+        self.session, self.batches = session, []
+
+    def __call__(self, feeds):
+        self.batches.append(feeds["x"].shape[0])
+        (y,) = self.session.run(None, feeds)
+        return {"y": y}
+
+
+async def test_concurrent_requests_share_one_call_and_get_their_own_rows(session):
+    run = Counting(session)
+    batcher = HeadBatcher("affine", run, max_batch=8, max_wait_ms=20)
+    xs = [np.full((1, 2, 3, 4), i, np.float32) for i in range(6)]
+    outs = await asyncio.gather(*(batcher({"x": x}) for x in xs))
+    assert run.batches == [6] and batcher.calls == 1
+    for i, out in enumerate(outs):
+        assert out["y"].shape == (1, 2, 3, 4) and np.all(out["y"] == 2 * i + 1)
+
+
+async def test_batches_respect_max_batch_and_never_mix_grids(session):
+    run = Counting(session)
+    batcher = HeadBatcher("affine", run, max_batch=4, max_wait_ms=20)
+    reqs = [np.full((1, 2, 3, 4), i, np.float32) for i in range(6)] + [np.full((2, 5, 1, 4), 9, np.float32)]
+    outs = await asyncio.gather(*(batcher({"x": x}) for x in reqs))
+    assert sorted(run.batches) == [2, 2, 4]  # 4 + 2 of grid (2,3), 2 of grid (5,1)
+    assert outs[-1]["y"].shape == (2, 5, 1, 4) and np.all(outs[-1]["y"] == 19)
+    assert all(np.all(o["y"] == 2 * i + 1) for i, o in enumerate(outs[:6]))
+
+
+async def test_full_queue_is_refused(session):
+    import threading
+
+    release = threading.Event()
+    run = Counting(session)
+
+    def slow(feeds):
+        release.wait(10)
+        return run(feeds)
+
+    batcher = HeadBatcher("affine", slow, max_batch=1, max_wait_ms=0, max_queue=2)
+    x = np.zeros((1, 1, 1, 1), np.float32)
+    first = asyncio.create_task(batcher({"x": x}))  # running
+    await asyncio.sleep(0.05)
+    queued = [asyncio.create_task(batcher({"x": x})) for _ in range(2)]
+    await asyncio.sleep(0.01)
+    with pytest.raises(Overloaded):
+        await batcher({"x": x})
+    release.set()
+    await asyncio.gather(first, *queued)
+    assert len(run.batches) == 3
+
+
+async def test_errors_reach_every_request_of_the_batch(session):
+    batcher = HeadBatcher("affine", Counting(session), max_batch=8, max_wait_ms=10)
+    bad = {"x": np.zeros((1, 2), np.float32)}  # wrong rank: ORT raises
+    results = await asyncio.gather(batcher(bad), batcher(bad), return_exceptions=True)
+    assert all(isinstance(r, Exception) for r in results)
+    ok = await batcher({"x": np.ones((1, 1, 1, 1), np.float32)})  # the batcher keeps working
+    assert ok["y"].item() == 3.0
