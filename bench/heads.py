@@ -7,7 +7,9 @@ For each preset a model with seeded random weights is exported once (cached unde
 ``.cache/bench-heads/``, keyed by the weights' hash) and each head is called with batch 1 on
 random latents of the patch grid of a 4:3 frame at the given long side.  Eager and ORT calls are
 interleaved (eager, ORT, eager, ORT, ...) after warm-up so that load changes on a shared machine
-hit both alike; the figures are medians.  Both use the same number of intra-op threads.
+hit both alike; the figures are medians.  Both use the same number of intra-op threads; each thread count is measured separately (on a
+small shared VM, torch's OpenMP pool with 2 threads can be many times slower than with 1 when the
+other core is busy, while ORT's own pool degrades gracefully: compare the 1-thread rows).
 """
 
 from __future__ import annotations
@@ -63,7 +65,8 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--presets", nargs="+", default=["tiny", "small"])
     ap.add_argument("--resolution", type=int, default=252, help="long side of the processed frame (4:3 landscape)")
-    ap.add_argument("--threads", type=int, default=2, help="intra-op threads for torch and ORT")
+    ap.add_argument("--threads", type=int, nargs="+", default=[1, 2],
+                    help="intra-op thread counts to measure (torch and ORT get the same)")
     ap.add_argument("--repeats", type=int, default=15)
     ap.add_argument("--warmup", type=int, default=3)
     ap.add_argument("--cache", type=Path, default=ROOT / ".cache" / "bench-heads")
@@ -73,19 +76,16 @@ def main(argv=None) -> int:
     from fourrc.model.geometry import pose_encoding_to_extri_intri
     from fourrc.model.preprocess import processed_size
 
-    torch.set_num_threads(args.threads)
     H, W = processed_size(3 * args.resolution, 4 * args.resolution, args.resolution)  # a 4:3 frame
     h, w = H // 14, W // 14
     print(f"# heads latency, batch 1, processed frame {W}x{H} (4:3 at long side {args.resolution}) = "
-          f"{w}x{h} patches, {args.threads} threads, median of {args.repeats} interleaved calls "
+          f"{w}x{h} patches, median of {args.repeats} interleaved calls "
           f"after {args.warmup} warm-up; torch {torch.__version__}")
-    rows = []
     for preset in args.presets:
         model, info = build(preset)
         t0 = time.perf_counter()
         export_dir = ensure_export(model, info, args.cache)
         print(f"# {preset}: export ready in {time.perf_counter() - t0:.0f} s ({export_dir.name[:12]})", file=sys.stderr)
-        heads = load_heads(export_dir, checkpoint_hash=info.hash, threads=args.threads)
         C2 = model.preset.feature_dim
         rng = np.random.default_rng(0)
         tok = rng.standard_normal((1, 4, h, w, C2)).astype(np.float32)
@@ -93,19 +93,23 @@ def main(argv=None) -> int:
         cam = rng.standard_normal((1, C2)).astype(np.float32)
         tt = rng.standard_normal((1, C2)).astype(np.float32)
         T = {k: torch.from_numpy(v) for k, v in dict(tok=tok, tgt=tgt, cam=cam, tt=tt).items()}
-        cases = {
-            "geometry": (lambda: model.geometry_head(T["tok"], T["cam"]),
-                         lambda: heads.geometry.run({"patch_tokens": tok, "camera_token": cam})),
-            "camera": (lambda: pose_encoding_to_extri_intri(model.geometry_head.camera(T["cam"]), (H, W)),
-                       lambda: heads.camera.run({"camera_token": cam, "image_size": np.array([H, W], np.int64)})),
-            "motion": (lambda: model.motion_head(T["tok"], T["tgt"], T["tt"]),
-                       lambda: heads.motion.run({"source_tokens": tok, "target_tokens": tgt, "target_time_token": tt})),
-        }
-        with torch.inference_mode():
-            for name, (eager, ort_run) in cases.items():
-                te, to = bench_pair(eager, ort_run, args.warmup, args.repeats)
-                rows.append((preset, name, te, to))
-                print(f"{preset:6s} {name:9s} eager {te:9.2f} ms   ORT {to:9.2f} ms   eager/ORT {te / to:5.2f}x", flush=True)
+        for threads in args.threads:
+            torch.set_num_threads(threads)
+            heads = load_heads(export_dir, checkpoint_hash=info.hash, threads=threads)
+            cases = {
+                "geometry": (lambda: model.geometry_head(T["tok"], T["cam"]),
+                             lambda: heads.geometry.run({"patch_tokens": tok, "camera_token": cam})),
+                "camera": (lambda: pose_encoding_to_extri_intri(model.geometry_head.camera(T["cam"]), (H, W)),
+                           lambda: heads.camera.run({"camera_token": cam, "image_size": np.array([H, W], np.int64)})),
+                "motion": (lambda: model.motion_head(T["tok"], T["tgt"], T["tt"]),
+                           lambda: heads.motion.run({"source_tokens": tok, "target_tokens": tgt, "target_time_token": tt})),
+            }
+            with torch.inference_mode():
+                for name, (eager, ort_run) in cases.items():
+                    te, to = bench_pair(eager, ort_run, args.warmup, args.repeats)
+                    print(f"{preset:6s} {threads} thr  {name:9s} eager {te:9.2f} ms   ORT {to:9.2f} ms   "
+                          f"eager/ORT {te / to:6.2f}x", flush=True)
+            del heads
     return 0
 
 

@@ -28,8 +28,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    import logging
+
     from . import exporter
 
+    logging.basicConfig(level=logging.INFO, format="%(message)s")
     if args.checkpoint is not None:
         from fourrc.model.checkpoint import load_checkpoint
 

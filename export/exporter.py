@@ -36,6 +36,7 @@ import logging
 import os
 import shutil
 import tempfile
+import time
 import warnings
 from pathlib import Path
 from typing import Any, Callable, Sequence
@@ -278,14 +279,21 @@ def _io_specs(path: Path) -> tuple[list[dict], list[dict]]:
 
 def _export_graph(spec: _GraphSpec, out_dir: Path, opset: int) -> dict[str, Any]:
     args = spec.make_inputs(EXPORT_SHAPE["batch"], EXPORT_SHAPE["h"], EXPORT_SHAPE["w"], torch.Generator().manual_seed(CHECK_SEED))
-    dynamic = {k: v for k, v in spec.dynamic.items()}
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        ep = torch.export.export(spec.module.eval(), args, dynamic_shapes=dynamic, strict=False)
-        prog = torch.onnx.export(
-            ep, args, input_names=list(spec.input_names), output_names=list(spec.output_names),
-            opset_version=opset, dynamo=True, optimize=True, verbose=False,
-        )
+    dynamic = dict(spec.dynamic)
+    # "torchvision is not installed. Skipping torchvision::nms" etc.: noise for these heads.
+    registration_log = logging.getLogger("torch.onnx._internal.exporter._registration")
+    level = registration_log.level
+    registration_log.setLevel(logging.ERROR)
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            ep = torch.export.export(spec.module.eval(), args, dynamic_shapes=dynamic, strict=False)
+            prog = torch.onnx.export(
+                ep, args, input_names=list(spec.input_names), output_names=list(spec.output_names),
+                opset_version=opset, dynamo=True, optimize=True, verbose=False,
+            )
+    finally:
+        registration_log.setLevel(level)
     _name_dynamic_axes(prog, spec)
     _strip_metadata(prog.model)
     path = out_dir / f"{spec.name}.onnx"
@@ -381,6 +389,16 @@ def _model_heads(model: Any) -> tuple[nn.Module, nn.Module | None, int, dict | N
     return geometry, motion, feature_dim, cfg
 
 
+def _on_cpu(module: nn.Module | None) -> nn.Module | None:
+    """The module itself when it lives on the CPU, else a CPU copy (the export traces on CPU)."""
+    if module is None:
+        return None
+    tensors = [*module.parameters(), *module.buffers()]
+    if all(t.device.type == "cpu" for t in tensors):
+        return module
+    return copy.deepcopy(module).cpu()
+
+
 @contextlib.contextmanager
 def _eval_mode(*modules: nn.Module | None):
     states = [(m, m.training) for m in modules if m is not None]
@@ -411,15 +429,18 @@ def export_heads(
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     geometry, motion, feature_dim, cfg = _model_heads(model)
+    geometry, motion = _on_cpu(geometry), _on_cpu(motion)
     if preset is None:
         preset = cfg.get("preset") if cfg else None
     tolerance = TOLERANCE_FP16 if fp16 else TOLERANCE_FP32
     models: dict[str, Any] = {name: None for name in HEAD_NAMES}
     with _eval_mode(geometry, motion):
         for spec in _graph_specs(geometry, motion, feature_dim, fp16):
-            log.info("exporting %s.onnx (opset %d%s)", spec.name, opset, ", fp16" if fp16 else "")
+            t0 = time.perf_counter()
             entry = _export_graph(spec, out_dir, opset)
             entry["parity"] = _check_parity(spec, out_dir / entry["file"], TOLERANCE_FP32 if spec.name == "camera" else tolerance)
+            log.info("exported %s.onnx (opset %d%s) in %.1f s, parity worst ratio %s", spec.name, opset,
+                     ", fp16" if fp16 else "", time.perf_counter() - t0, entry["parity"]["worst_ratio"])
             models[spec.name] = entry
     absent = {} if motion is not None else {
         "motion": "the checkpoint has no motion head (a DA3-style geometry-only model): geometry and camera only"}
