@@ -1,0 +1,152 @@
+"""Encode once vs query many: what a video costs to encode and what each query costs after.
+
+    .venv/bin/python bench/query_vs_encode.py                        # tiny + small, 252 long side
+    .venv/bin/python bench/query_vs_encode.py --presets tiny --frames 8 32 --repeats 40
+
+For each preset a real server runs (uvicorn subprocess, embedded store and worker; `small` gets a
+seeded random checkpoint written under .cache/bench-query/).  A synthetic 4:3 video (fourrc.synth)
+is uploaded with N = 8 and N = 32 frames; the script reports the encode seconds the worker
+measured (decode + encoder + store) and, over the same server in one run, the latency of
+geometry queries (GET /query, fields=depth,points) and motion queries (GET /query to another
+frame, fields=motion,points_target) as p50/p95 over --repeats sequential calls after warm-up,
+msgpack responses.  Queries of the two videos are interleaved so load changes hit both alike.
+The design promises that a query's cost does not grow with N: compare the motion rows.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import httpx
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tests"))
+
+from support import free_port, write_synthetic_video  # noqa: E402
+
+
+def small_checkpoint(cache: Path) -> Path:
+    import torch
+
+    from fourrc.model import FourRC, ModelConfig
+    from fourrc.model.checkpoint import save_checkpoint
+
+    out = cache / "small-random"
+    if not (out / "model.safetensors").exists():
+        torch.manual_seed(0)
+        save_checkpoint(FourRC(ModelConfig(preset="small", default_resolution=252)), out)
+    return out
+
+
+class Server:
+    def __init__(self, env: dict[str, str], tmp: Path):
+        self.port = free_port()
+        self.url = f"http://127.0.0.1:{self.port}"
+        self.env = {k: v for k, v in os.environ.items() if not k.startswith("FOURRC_")}
+        self.env.update({"FOURRC_UPLOAD_DIR": str(tmp / "uploads"), "FOURRC_MAX_FRAMES": "64", **env})
+        self.log = open(tmp / f"server-{self.port}.log", "wb")
+
+    def __enter__(self):
+        cmd = [sys.executable, "-m", "uvicorn", "--factory", "fourrc.server.app:create_app", "--host",
+               "127.0.0.1", "--port", str(self.port), "--log-level", "warning"]
+        self.proc = subprocess.Popen(cmd, cwd=ROOT, env=self.env, stdout=self.log, stderr=subprocess.STDOUT)
+        deadline = time.monotonic() + 1200
+        while time.monotonic() < deadline:
+            if self.proc.poll() is not None:
+                raise SystemExit(f"server exited; see {self.log.name}")
+            try:
+                if httpx.get(self.url + "/readyz", timeout=5).status_code == 200:
+                    return self
+            except httpx.TransportError:
+                pass
+            time.sleep(0.5)
+        raise SystemExit("server not ready")
+
+    def __exit__(self, *exc):
+        self.proc.terminate()
+        self.proc.wait(30)
+
+
+def upload_and_wait(http: httpx.Client, path: Path, frames: int, resolution: int) -> dict:
+    r = http.post("/videos", params={"max_frames": frames, "resolution": resolution}, content=path.read_bytes(),
+                  headers={"Content-Type": "video/mp4"})
+    r.raise_for_status()
+    vid = r.json()["id"]
+    while True:
+        doc = http.get(f"/videos/{vid}").json()
+        if doc["status"] == "ready":
+            return doc
+        if doc["status"] == "failed":
+            raise SystemExit(doc)
+        time.sleep(0.1)
+
+
+def pct(values: list[float], q: float) -> float:
+    values = sorted(values)
+    return values[min(len(values) - 1, int(round(q * (len(values) - 1))))]
+
+
+def run_preset(preset: str, frame_counts: list[int], resolution: int, repeats: int, threads: int, tmp: Path) -> None:
+    env = {"FOURRC_ORT_THREADS": str(threads), "FOURRC_TORCH_THREADS": str(threads),
+           "FOURRC_ONNX_CACHE_DIR": str(ROOT / ".cache" / "bench-query" / "onnx")}
+    if preset != "tiny":
+        env["FOURRC_CHECKPOINT"] = str(small_checkpoint(ROOT / ".cache" / "bench-query"))
+    videos = {}
+    with Server(env, tmp) as server, httpx.Client(base_url=server.url, timeout=300,
+                                                   headers={"Accept": "application/msgpack"}) as http:
+        model = httpx.get(server.url + "/model").json()
+        for n in frame_counts:
+            path = write_synthetic_video(tmp / f"scene-{n}.mp4", seed=11, frames=n, height=192, width=256)
+            doc = upload_and_wait(http, path, n, resolution)
+            videos[n] = doc
+        lat = {(n, kind): [] for n in frame_counts for kind in ("geometry", "motion")}
+        for i in range(repeats + 3):
+            for n in frame_counts:
+                vid = videos[n]["id"]
+                src = i % n
+                for kind, params in (("geometry", {"fields": "depth,points"}),
+                                     ("motion", {"target": (src + n // 2) % n, "fields": "motion,points_target"})):
+                    t0 = time.perf_counter()
+                    r = http.get("/query", params={"video_id": vid, "source": src, **params})
+                    r.raise_for_status()
+                    if i >= 3:  # warm-up
+                        lat[(n, kind)].append(time.perf_counter() - t0)
+    H, W = videos[frame_counts[0]]["image_size"]
+    print(f"\n## preset {preset} ({model['hash'][:10]}, trained={model['trained']}), frames {H}x{W} "
+          f"(patch grid {H // 14}x{W // 14}), {threads} thread(s), {repeats} queries each")
+    print("| N frames | encode s | geometry p50 / p95 ms | motion p50 / p95 ms | encode / motion p50 |")
+    print("|---|---|---|---|---|")
+    for n in frame_counts:
+        enc = videos[n]["encode_seconds"]
+        g, m = lat[(n, "geometry")], lat[(n, "motion")]
+        print(f"| {n} | {enc:.2f} | {pct(g, .5) * 1e3:.1f} / {pct(g, .95) * 1e3:.1f} | "
+              f"{pct(m, .5) * 1e3:.1f} / {pct(m, .95) * 1e3:.1f} | {enc / pct(m, .5):.0f}x |")
+    if len(frame_counts) >= 2:
+        a, b = frame_counts[0], frame_counts[-1]
+        ratio = statistics.median(lat[(b, "motion")]) / statistics.median(lat[(a, "motion")])
+        print(f"motion query p50 at N={b} / N={a}: {ratio:.2f}  (encode grows {videos[b]['encode_seconds'] / videos[a]['encode_seconds']:.1f}x)")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--presets", nargs="+", default=["tiny", "small"])
+    ap.add_argument("--frames", nargs="+", type=int, default=[8, 32])
+    ap.add_argument("--resolution", type=int, default=252)
+    ap.add_argument("--repeats", type=int, default=30)
+    ap.add_argument("--threads", type=int, default=2)
+    args = ap.parse_args()
+    print(f"cores: {os.cpu_count()}, load average: {os.getloadavg()[0]:.1f}")
+    with tempfile.TemporaryDirectory(prefix="fourrc-bench-") as tmp:
+        for preset in args.presets:
+            run_preset(preset, args.frames, args.resolution, args.repeats, args.threads, Path(tmp))
+
+
+if __name__ == "__main__":
+    main()
