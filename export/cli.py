@@ -1,5 +1,9 @@
 """``fourrc export --checkpoint PATH --out DIR [--fp16]``: write the head models and manifest.json.
 
+``--cache DIR`` instead of ``--out`` exports into the server's cache layout
+(``DIR/<checkpoint-hash>[-fp16]/``, what ``fourrc serve`` looks for in ``FOURRC_ONNX_CACHE_DIR``),
+or reuses a valid export already there: the Docker image runs this at build time.
+
 Without ``--checkpoint`` the default model is exported (``fourrc.model.load_default_model``: the
 shipped checkpoint or ``$FOURRC_CHECKPOINT``, else the seeded random tiny model, with a warning).
 The export is written into a temporary folder beside DIR and swapped in when complete; DIR may be
@@ -21,7 +25,10 @@ from .manifest import MANIFEST_NAME
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--checkpoint", type=Path, default=None,
                         help="checkpoint directory (fourrc or DA3 format); default: the default model")
-    parser.add_argument("--out", type=Path, required=True, help="output folder (created)")
+    where = parser.add_mutually_exclusive_group(required=True)
+    where.add_argument("--out", type=Path, help="output folder (created)")
+    where.add_argument("--cache", type=Path,
+                       help="the server's ONNX cache folder (FOURRC_ONNX_CACHE_DIR): export there unless present")
     parser.add_argument("--fp16", action="store_true",
                         help="half-precision heavy layers, fp32 I/O (for CUDA/TensorRT; slower on CPU)")
     parser.add_argument("--opset", type=int, default=None, help="ONNX opset (default: the pinned one)")
@@ -42,6 +49,10 @@ def run(args: argparse.Namespace) -> int:
 
         model, info = load_default_model()
 
+    if args.cache is not None:
+        path = exporter.ensure_export(model, info, args.cache, fp16=args.fp16)
+        print(json.dumps({"cache": str(path), "checkpoint": info.hash, "preset": info.preset}, indent=2))
+        return 0
     out: Path = args.out
     if out.exists() and (not out.is_dir() or (any(out.iterdir()) and not (out / MANIFEST_NAME).exists())):
         print(f"fourrc export: {out} exists and is not an export folder; refusing to overwrite it", file=sys.stderr)
