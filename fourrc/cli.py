@@ -18,6 +18,7 @@ import sys
 COMMANDS: dict[str, tuple[str, str]] = {
     "serve": ("fourrc.server.cli_serve", "run the API server (embedded store and worker unless FOURRC_REDIS_URL is set)"),
     "worker": ("fourrc.server.cli_worker", "run an encode worker on the Redis job stream"),
+    "keys": ("fourrc.server.cli_keys", "make an API key for a tenant (and the hash line the server needs)"),
     "export": ("fourrc.export.cli", "export the geometry and motion heads to ONNX"),
     "predict": ("fourrc.model.cli_predict", "run the model offline on a video or images and write an .npz"),
     "presets": ("fourrc.model.cli_presets", "list the model presets with their parameter counts"),

@@ -12,6 +12,7 @@ from fastapi import FastAPI
 
 import fourrc
 from fourrc.server.api import error_handlers
+from fourrc.server.api.body_limit import RequestBodyLimit
 from fourrc.server.api.routers import ops, query, tracks, videos
 from fourrc.server.log import configure as configure_logging
 from fourrc.server.services import Services
@@ -24,7 +25,9 @@ motion heads (ONNX Runtime) over the cached frames they need.
 
 Arrays are JSON nested lists, or with `Accept: application/msgpack` maps
 `{dtype, shape, data}` holding raw little-endian bytes.  Errors are JSON
-`{"error": code, "message": text}`.  Coordinates: OpenCV camera convention, extrinsics
+`{"error": code, "message": text}`.  With API keys configured every endpoint but /healthz and
+/readyz needs `Authorization: Bearer KEY`; videos belong to the key's tenant and are invisible to
+every other tenant.  `GET /limits` lists the limits this server enforces.  Coordinates: OpenCV camera convention, extrinsics
 world-to-camera, world = the reference view's camera, pixels of the processed frame.
 """
 
@@ -47,6 +50,8 @@ def create_app(settings: Settings | None = None, *, start_services: bool = True)
 
     app = FastAPI(title="fourrc", version=fourrc.__version__, description=DESCRIPTION, lifespan=lifespan)
     error_handlers.install(app)
-    for router in (videos.router, query.router, tracks.router, ops.router):
+    for router in (videos.router, query.router, tracks.router, ops.router, ops.authed):
         app.include_router(router)
+    # JSON bodies are bounded (the upload has its own streaming limit)
+    app.add_middleware(RequestBodyLimit, max_bytes=settings.max_request_bytes, exempt={("POST", "/videos")})
     return app

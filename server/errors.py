@@ -74,7 +74,18 @@ class Unavailable(APIError):
         super().__init__(message, headers={"Retry-After": str(max(1, round(retry_after_s)))}, **kw)
 
 
+def unknown_video(video_id: str) -> NotFound:
+    """The one answer for an id that does not exist *for this caller* (whoever else has it)."""
+    from fourrc.server.ingest.identity import public_id
+
+    video_id = public_id(video_id)
+    return NotFound(f"no video with id {video_id}", video_id=video_id)
+
+
 def video_gone(video_id: str) -> Gone:
+    from fourrc.server.ingest.identity import public_id
+
+    video_id = public_id(video_id)  # a storage id carries the tenant tag: never show it
     return Gone(
         f"video {video_id} is no longer cached (evicted or expired); upload it again to re-encode "
         "(the same file and settings get the same id)",

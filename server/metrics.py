@@ -35,6 +35,8 @@ class Metrics:
         self.head_queue_depth = Gauge("fourrc_head_queue_depth", "head requests waiting", ["head"], registry=r)
         self.cache_hits = Counter("fourrc_cache_hits", "latent frame reads served, by tier", ["tier"], registry=r)
         self.cache_misses = Counter("fourrc_cache_misses", "queries for videos not (or no longer) cached", registry=r)
+        self.corrupt_frames = Counter("fourrc_corrupt_records", "latent records that failed their checksum "
+                                      "(the video was dropped)", registry=r)
         self.hot_cache_bytes = Gauge("fourrc_hot_cache_bytes", "bytes in the in-process hot-frame cache", registry=r)
         self.errors = Counter("fourrc_errors", "error responses, by status", ["status"], registry=r)
 

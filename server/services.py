@@ -10,6 +10,7 @@ from __future__ import annotations
 import asyncio
 import hashlib
 import logging
+import time
 from pathlib import Path
 
 from fourrc.server.api.schemas import ModelInfo
@@ -17,7 +18,8 @@ from fourrc.server.encode.jobs import JobStore, MemoryJobStore, RedisJobStore
 from fourrc.server.encode.queue import JobQueue, MemoryJobQueue, RedisJobQueue
 from fourrc.server.encode.worker import ENCODER_RUNS, EncodeWorker
 from fourrc.server.heads.batcher import DirectHead, HeadBatcher
-from fourrc.server.limits import NoLimits
+from fourrc.server.auth import ApiKeyAuth, KeyRing
+from fourrc.server.limits import MemoryTokenBucket, RedisTokenBucket, TenantLimits
 from fourrc.server.metrics import Metrics, SharedStateCollector
 from fourrc.server.query.service import Heads, QueryService
 from fourrc.server.settings import Settings
@@ -42,6 +44,34 @@ def build_stores(settings: Settings) -> tuple[LatentStore, JobStore, JobQueue]:
     return store, jobs, queue
 
 
+def build_limits(settings: Settings, jobs: JobStore) -> TenantLimits:
+    bucket = None
+    if settings.query_rate_per_s > 0:
+        if settings.uses_redis:  # the state Redis (noeviction): every replica draws from one bucket
+            bucket = RedisTokenBucket.from_url(settings.state_url, settings.query_rate_per_s, settings.query_burst,
+                                               prefix=settings.key_prefix)
+        else:
+            bucket = MemoryTokenBucket(settings.query_rate_per_s, settings.query_burst)
+    return TenantLimits(bucket, jobs, settings.max_encodes_per_tenant)
+
+
+def remove_stale_uploads(upload_dir: Path, older_than_s: float) -> int:
+    """Delete uploads that never became a job: ``.part`` files of interrupted uploads and
+    received files whose request died before the job was created (an API killed mid-upload).
+    Only files untouched for ``older_than_s`` go, so other replicas' uploads in progress stay."""
+    removed = 0
+    cutoff = time.time() - older_than_s
+    for pattern in ("upload-*.part", "upload-*.video"):
+        for path in upload_dir.glob(pattern):
+            try:
+                if path.stat().st_mtime <= cutoff:
+                    path.unlink()
+                    removed += 1
+            except OSError:
+                pass
+    return removed
+
+
 def load_model(settings: Settings):
     """(model, checkpoint info) of the configured checkpoint, or the shipped default."""
     from fourrc.model.checkpoint import load_checkpoint
@@ -59,7 +89,8 @@ def build_worker(settings: Settings, model, info, jobs, queue, store, metrics=No
         ModelEncoder(model, info, threads=settings.torch_threads), jobs, queue, store,
         latent_dtype=settings.latent_dtype, video_ttl_s=settings.video_ttl_s,
         max_attempts=settings.job_max_attempts, heartbeat_ms=settings.job_heartbeat_ms,
-        max_scan_frames=settings.max_source_frames, name=name, metrics=metrics,
+        max_scan_frames=settings.max_source_frames, max_duration_s=settings.max_duration_s,
+        max_pixels=settings.max_source_pixels, name=name, metrics=metrics,
     )
 
 
@@ -72,8 +103,9 @@ class Services:
         self.metrics.registry.register(SharedStateCollector(self))
         self.store, self.jobs, self.queue = build_stores(settings)
         self.hot_cache = HotFrameCache(settings.hot_cache_bytes)
-        self.limits = NoLimits()
-        self.auth = None
+        keys = KeyRing.from_settings(settings.api_keys, settings.api_keys_file)  # KeyConfigError: refuse to start
+        self.auth = ApiKeyAuth(keys) if keys is not None else None
+        self.limits = build_limits(settings, self.jobs)
         self.model_info: ModelInfo | None = None
         self.default_resolution = settings.default_resolution or 0
         self.query: QueryService | None = None
@@ -86,6 +118,14 @@ class Services:
 
     # -- lifecycle ---------------------------------------------------------------------------
     async def start(self) -> None:
+        if self.auth is None:
+            log.warning("no API keys configured (FOURRC_API_KEYS / FOURRC_API_KEYS_FILE): the server runs OPEN, "
+                        "anyone who reaches it can upload, read and delete every video")
+        else:
+            log.info("API keys required: %d tenants", len(self.auth.keys.tenants))
+        removed = remove_stale_uploads(self.settings.upload_dir, self.settings.stale_upload_s)
+        if removed:
+            log.info("removed %d stale partial uploads from %s", removed, self.settings.upload_dir)
         self._tasks.append(asyncio.create_task(self._init(), name="fourrc-init"))
 
     async def _init(self) -> None:
@@ -134,7 +174,7 @@ class Services:
                     task.cancel()
             elif not task.done():
                 task.cancel()
-        for closeable in (self.store, self.jobs, self.queue):
+        for closeable in (self.store, self.jobs, self.queue, self.limits):
             try:
                 await closeable.close()
             except Exception:  # noqa: BLE001

@@ -34,6 +34,17 @@ class Settings(BaseSettings):
     )
     key_prefix: str = Field("fourrc", description="prefix of every Redis key this deployment writes")
 
+    # --- API keys and tenants ---------------------------------------------------------------
+    api_keys: str | None = Field(
+        None,
+        description="comma-separated `TENANT:KEY` or `TENANT:sha256:HEX` entries; when set (or "
+        "FOURRC_API_KEYS_FILE), every endpoint but /healthz and /readyz needs `Authorization: Bearer KEY`; "
+        "unset = the server runs open (one anonymous tenant)",
+    )
+    api_keys_file: Path | None = Field(
+        None, description="file of `TENANT:sha256:HEX` lines (`fourrc keys new TENANT` prints one); # comments"
+    )
+
     # --- model ------------------------------------------------------------------------------
     checkpoint: Path | None = Field(None, description="model checkpoint directory (default: the shipped model)")
     onnx_cache_dir: Path = Field(
@@ -48,6 +59,14 @@ class Settings(BaseSettings):
         Path("/tmp/fourrc-uploads"), description="where uploads are streamed (shared with workers)"
     )
     max_upload_bytes: int = Field(512 * MiB, gt=0, description="largest accepted upload (413 above)")
+    stale_upload_s: int = Field(
+        3600, ge=0, description="at start, partial uploads untouched this long are removed from FOURRC_UPLOAD_DIR"
+    )
+    max_request_bytes: int = Field(1 * MiB, gt=0, description="largest JSON request body, e.g. POST /query (413 above)")
+    max_duration_s: float = Field(600.0, gt=0, description="longest accepted video, seconds (422 above)")
+    max_source_pixels: int = Field(
+        3840 * 2160, gt=0, description="most pixels per decoded video frame, checked before decoding (422 above)"
+    )
     default_max_frames: int = Field(32, gt=0, description="frames sampled from a video when the upload names none")
     max_frames: int = Field(64, gt=0, description="most frames a video may be encoded with (422 above)")
     default_resolution: int | None = Field(
@@ -75,6 +94,9 @@ class Settings(BaseSettings):
         60_000, gt=0, description="a job unacknowledged and without heartbeat this long is claimed by another worker"
     )
     job_heartbeat_ms: int = Field(5_000, gt=0, description="how often a worker refreshes its claim on a running job")
+    max_encodes_per_tenant: int = Field(
+        4, ge=0, description="videos a tenant may have queued or encoding at once (429 above; 0 = no limit)"
+    )
 
     # --- queries ----------------------------------------------------------------------------
     batch_max_size: int = Field(8, gt=0, description="most requests merged into one head call")
@@ -82,8 +104,13 @@ class Settings(BaseSettings):
     query_queue_max: int = Field(64, gt=0, description="queued head requests before 503 + Retry-After")
     max_track_points: int = Field(4096, gt=0, description="pixels per /tracks request (422 above)")
     max_batch_pairs: int = Field(256, gt=0, description="pairs per POST /query (422 above)")
+    query_rate_per_s: float = Field(
+        50.0, ge=0, description="queries per second per tenant, token bucket shared by replicas via Redis "
+        "(429 above; 0 = no limit)"
+    )
+    query_burst: int = Field(100, gt=0, description="queries a tenant may make at once before the rate applies")
 
-    @field_validator("redis_url", "state_redis_url", mode="before")
+    @field_validator("redis_url", "state_redis_url", "api_keys", "api_keys_file", mode="before")
     @classmethod
     def _empty_is_none(cls, v):
         return v or None

@@ -10,7 +10,8 @@ from fastapi.exceptions import RequestValidationError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.responses import JSONResponse
 
-from fourrc.server.errors import APIError
+from fourrc.server.errors import APIError, Unavailable
+from fourrc.server.store import StoreUnavailable
 
 log = logging.getLogger("fourrc.api")
 
@@ -29,6 +30,11 @@ def install(app: FastAPI) -> None:
     async def api_error(request: Request, exc: APIError):
         _count(request, exc.status)
         return JSONResponse(exc.body(), status_code=exc.status, headers=exc.headers)
+
+    @app.exception_handler(StoreUnavailable)
+    async def store_unavailable(request: Request, exc: StoreUnavailable):
+        # a safety net: the routers turn these into 503 themselves where they can
+        return await api_error(request, Unavailable(str(exc), retry_after_s=2))
 
     @app.exception_handler(RequestValidationError)
     async def validation_error(request: Request, exc: RequestValidationError):

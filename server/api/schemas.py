@@ -31,7 +31,11 @@ class VideoStatus(BaseModel):
     status: Literal["queued", "encoding", "ready", "failed"]
     stage: str = Field(description="queued, decoding, encoding, storing, done or failed")
     progress: float = Field(ge=0, le=1)
-    error: str | None = None
+    error: str | None = Field(None, description="why the encode failed (or why the last attempt did)")
+    error_code: str | None = Field(
+        None, description="machine-readable reason of a failed encode: the 422 code of a bad video "
+        "(undecodable_video, video_too_long, frame_too_large, empty_sampling, ...), store_full, or "
+        "attempts_exhausted (workers lost or errors on every attempt)")
     attempts: int = Field(description="encode attempts so far")
     frame_count: int | None = None
     timestamps: list[float] | None = Field(None, description="seconds of each encoded frame")
@@ -46,6 +50,33 @@ class VideoStatus(BaseModel):
     updated_at: float
     expires_at: float | None = Field(None, description="unix time the cached latents expire")
     encode_seconds: float | None = None
+
+
+class VideoList(BaseModel):
+    videos: list[VideoStatus] = Field(description="the caller's videos, newest first")
+    total: int = Field(description="how many videos the caller has in all")
+    limit: int
+    offset: int
+
+
+class Limits(BaseModel):
+    """The limits this server enforces (each a FOURRC_* setting)."""
+
+    auth_required: bool = Field(description="whether requests need `Authorization: Bearer KEY`")
+    max_upload_bytes: int = Field(description="largest upload (413)")
+    max_request_bytes: int = Field(description="largest JSON request body (413)")
+    max_duration_s: float = Field(description="longest video, seconds (422 video_too_long)")
+    max_source_frames: int = Field(description="most frames a video may have before sampling (422 video_too_long)")
+    max_source_pixels: int = Field(description="most pixels per decoded frame (422 frame_too_large)")
+    max_frames: int = Field(description="most frames a video is encoded with, after sampling (422 too_many_frames)")
+    default_max_frames: int
+    max_resolution: int = Field(description="largest processed resolution (422 resolution_too_large)")
+    default_resolution: int
+    max_encodes_per_tenant: int = Field(description="videos queued or encoding at once per tenant (429 too_many_encodes; 0 = none)")
+    query_rate_per_s: float = Field(description="queries per second per tenant (429 rate_limited; 0 = none)")
+    query_burst: int
+    max_track_points: int = Field(description="points per /tracks request (422 too_many_points)")
+    max_batch_pairs: int = Field(description="pairs per POST /query (422 too_many_pairs)")
 
 
 class QueryFields(BaseModel):

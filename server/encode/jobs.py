@@ -18,6 +18,7 @@ import redis.asyncio as aioredis
 from redis.exceptions import ConnectionError as RedisConnectionError
 from redis.exceptions import TimeoutError as RedisTimeoutError
 
+from fourrc.server.ingest.identity import tenant_tag
 from fourrc.server.store.base import StoreUnavailable
 
 Status = Literal["queued", "encoding", "ready", "failed"]
@@ -32,6 +33,7 @@ class JobRecord:
     stage: str = "queued"
     progress: float = 0.0
     error: str | None = None
+    error_code: str | None = None  # machine-readable reason of a failed encode
     attempts: int = 0
     created_at: float = field(default_factory=time.time)
     updated_at: float = field(default_factory=time.time)
@@ -61,14 +63,29 @@ class JobRecord:
         return cls(**{k: v for k, v in d.items() if k in known})
 
 
+class TooManyActive(Exception):
+    """The tenant already has the most queued or encoding jobs it may have."""
+
+
 class JobStore(abc.ABC):
     @abc.abstractmethod
     async def get(self, video_id: str) -> JobRecord | None: ...
 
     @abc.abstractmethod
-    async def create(self, record: JobRecord, *, replace_generation: str | None, ttl_s: int) -> bool:
+    async def create(self, record: JobRecord, *, replace_generation: str | None, ttl_s: int,
+                     max_active: int = 0) -> bool:
         """Store ``record`` if there is no record (``replace_generation`` None) or the current
-        record has generation ``replace_generation``.  False when another request won the race."""
+        record has generation ``replace_generation``.  False when another request won the race.
+        With ``max_active`` > 0, raise :class:`TooManyActive` (storing nothing) when the record's
+        tenant already has that many jobs queued or encoding; check and insert are atomic."""
+
+    @abc.abstractmethod
+    async def active_count(self, tenant: str) -> int:
+        """Jobs of ``tenant`` queued or encoding."""
+
+    @abc.abstractmethod
+    async def list_videos(self, tenant: str, limit: int, offset: int = 0) -> tuple[list[JobRecord], int]:
+        """The tenant's records, newest first (a page of them), and how many it has in all."""
 
     @abc.abstractmethod
     async def update(self, video_id: str, generation: str, ttl_s: int | None = None, **fields: Any) -> JobRecord | None:
@@ -112,15 +129,36 @@ class MemoryJobStore(JobStore):
         with self._lock:
             return self._live(video_id)
 
-    async def create(self, record: JobRecord, *, replace_generation: str | None, ttl_s: int) -> bool:
+    def _tenant_records(self, tenant: str) -> list[JobRecord]:
+        out = []
+        for vid in list(self._records):
+            rec = self._live(vid)
+            if rec is not None and rec.tenant == tenant:
+                out.append(rec)
+        return out
+
+    async def create(self, record: JobRecord, *, replace_generation: str | None, ttl_s: int,
+                     max_active: int = 0) -> bool:
         with self._lock:
             current = self._live(record.video_id)
             if (current is None) != (replace_generation is None):
                 return False
             if current is not None and current.generation != replace_generation:
                 return False
+            if max_active and sum(r.status in ACTIVE and r.video_id != record.video_id
+                                  for r in self._tenant_records(record.tenant)) >= max_active:
+                raise TooManyActive(record.tenant)
             self._records[record.video_id] = (record.to_json(), self._clock() + ttl_s)
             return True
+
+    async def active_count(self, tenant: str) -> int:
+        with self._lock:
+            return sum(r.status in ACTIVE for r in self._tenant_records(tenant))
+
+    async def list_videos(self, tenant: str, limit: int, offset: int = 0) -> tuple[list[JobRecord], int]:
+        with self._lock:
+            records = sorted(self._tenant_records(tenant), key=lambda r: (r.created_at, r.video_id), reverse=True)
+            return records[offset : offset + limit], len(records)
 
     async def update(self, video_id: str, generation: str, ttl_s: int | None = None, **fields: Any) -> JobRecord | None:
         with self._lock:
@@ -151,8 +189,15 @@ class MemoryJobStore(JobStore):
         return None
 
 
-# Compare-and-set on the record's generation.  A job is a hash {gen, rec}: the generation is a
-# field of its own so that the scripts compare it without parsing the JSON record.
+# Compare-and-set on the record's generation.  A job is a hash {gen, st, rec}: the generation
+# and the status are fields of their own so that the scripts read them without parsing the JSON
+# record.  Per tenant, a sorted set indexes its videos (score: creation time; GET /videos) and a
+# set holds its queued/encoding jobs (the concurrent-encode limit); members whose job hash has
+# expired or left the active states are pruned when the sets are read.
+#
+# KEYS: job hash, tenant's video index, tenant's active set.
+# ARGV: record, generation to replace ('' = none), new generation, ttl, status, member, score,
+#       max active (0 = no limit), job key prefix.
 _CREATE = """
 local cur = redis.call('HGET', KEYS[1], 'gen')
 if ARGV[2] == '' then
@@ -160,16 +205,47 @@ if ARGV[2] == '' then
 elseif cur ~= ARGV[2] then
   return 0
 end
-redis.call('HSET', KEYS[1], 'gen', ARGV[3], 'rec', ARGV[1])
+local limit = tonumber(ARGV[8])
+if limit > 0 then
+  local n = 0
+  for _, m in ipairs(redis.call('SMEMBERS', KEYS[3])) do
+    local st = redis.call('HGET', ARGV[9] .. m, 'st')
+    if st == 'queued' or st == 'encoding' then
+      if m ~= ARGV[6] then n = n + 1 end
+    else
+      redis.call('SREM', KEYS[3], m)
+    end
+  end
+  if n >= limit then return -1 end
+end
+redis.call('HSET', KEYS[1], 'gen', ARGV[3], 'st', ARGV[5], 'rec', ARGV[1])
 redis.call('EXPIRE', KEYS[1], ARGV[4])
+redis.call('ZADD', KEYS[2], ARGV[7], ARGV[6])
+redis.call('EXPIRE', KEYS[2], ARGV[4])
+if ARGV[5] == 'queued' or ARGV[5] == 'encoding' then
+  redis.call('SADD', KEYS[3], ARGV[6])
+  redis.call('EXPIRE', KEYS[3], ARGV[4])
+end
 return 1
 """
 
+# KEYS: job hash, tenant's active set.  ARGV: generation, record, ttl ('' = keep), status, member.
 _SET_IF_GENERATION = """
 if redis.call('HGET', KEYS[1], 'gen') ~= ARGV[1] then return 0 end
-redis.call('HSET', KEYS[1], 'rec', ARGV[2])
+redis.call('HSET', KEYS[1], 'rec', ARGV[2], 'st', ARGV[4])
 if ARGV[3] ~= '' then redis.call('EXPIRE', KEYS[1], ARGV[3]) end
+if ARGV[4] ~= 'queued' and ARGV[4] ~= 'encoding' then redis.call('SREM', KEYS[2], ARGV[5]) end
 return 1
+"""
+
+# KEYS: tenant's active set.  ARGV: job key prefix.  Prunes, then counts.
+_ACTIVE_COUNT = """
+local n = 0
+for _, m in ipairs(redis.call('SMEMBERS', KEYS[1])) do
+  local st = redis.call('HGET', ARGV[1] .. m, 'st')
+  if st == 'queued' or st == 'encoding' then n = n + 1 else redis.call('SREM', KEYS[1], m) end
+end
+return n
 """
 
 
@@ -183,6 +259,7 @@ class RedisJobStore(JobStore):
         self._prefix = prefix
         self._create = client.register_script(_CREATE)
         self._set_if_generation = client.register_script(_SET_IF_GENERATION)
+        self._active_count = client.register_script(_ACTIVE_COUNT)
 
     @classmethod
     def from_url(cls, url: str, prefix: str = "fourrc") -> "RedisJobStore":
@@ -190,6 +267,12 @@ class RedisJobStore(JobStore):
 
     def key(self, video_id: str) -> str:
         return f"{self._prefix}:job:{video_id}"
+
+    def _index_key(self, tenant: str) -> str:
+        return f"{self._prefix}:videos:{tenant_tag(tenant) or '_'}"
+
+    def _active_key(self, tenant: str) -> str:
+        return f"{self._prefix}:active:{tenant_tag(tenant) or '_'}"
 
     async def _call(self, coro):
         try:
@@ -201,9 +284,39 @@ class RedisJobStore(JobStore):
         raw = await self._call(self._r.hget(self.key(video_id), "rec"))
         return None if raw is None else JobRecord.from_json(raw)
 
-    async def create(self, record: JobRecord, *, replace_generation: str | None, ttl_s: int) -> bool:
-        args = [record.to_json(), replace_generation or "", record.generation, ttl_s]
-        return bool(await self._call(self._create(keys=[self.key(record.video_id)], args=args)))
+    async def create(self, record: JobRecord, *, replace_generation: str | None, ttl_s: int,
+                     max_active: int = 0) -> bool:
+        keys = [self.key(record.video_id), self._index_key(record.tenant), self._active_key(record.tenant)]
+        args = [record.to_json(), replace_generation or "", record.generation, ttl_s, record.status,
+                record.video_id, repr(record.created_at), max_active, f"{self._prefix}:job:"]
+        result = await self._call(self._create(keys=keys, args=args))
+        if result == -1:
+            raise TooManyActive(record.tenant)
+        return bool(result)
+
+    async def active_count(self, tenant: str) -> int:
+        return int(await self._call(self._active_count(keys=[self._active_key(tenant)],
+                                                       args=[f"{self._prefix}:job:"])))
+
+    async def list_videos(self, tenant: str, limit: int, offset: int = 0) -> tuple[list[JobRecord], int]:
+        index = self._index_key(tenant)
+        members = await self._call(self._r.zrevrange(index, offset, offset + limit - 1))
+        total = int(await self._call(self._r.zcard(index)))
+        if not members:
+            return [], total
+        pipe = self._r.pipeline(transaction=False)
+        for m in members:
+            pipe.hget(self.key(m.decode()), "rec")
+        raws = await self._call(pipe.execute())
+        records, gone = [], []
+        for m, raw in zip(members, raws):
+            if raw is None:
+                gone.append(m)  # the record expired or was deleted
+            else:
+                records.append(JobRecord.from_json(raw))
+        if gone:
+            await self._call(self._r.zrem(index, *gone))
+        return records, total - len(gone)
 
     async def update(self, video_id: str, generation: str, ttl_s: int | None = None, **fields: Any) -> JobRecord | None:
         # Only the owner of a generation updates its record (the worker running it), so a
@@ -214,12 +327,20 @@ class RedisJobStore(JobStore):
         for k, v in fields.items():
             setattr(current, k, v)
         current.updated_at = time.time()
-        args = [generation, current.to_json(), "" if ttl_s is None else ttl_s]
-        ok = await self._call(self._set_if_generation(keys=[self.key(video_id)], args=args))
+        args = [generation, current.to_json(), "" if ttl_s is None else ttl_s, current.status, video_id]
+        keys = [self.key(video_id), self._active_key(current.tenant)]
+        ok = await self._call(self._set_if_generation(keys=keys, args=args))
         return current if ok else None
 
     async def delete(self, video_id: str) -> bool:
-        return bool(await self._call(self._r.delete(self.key(video_id))))
+        record = await self.get(video_id)
+        pipe = self._r.pipeline(transaction=True)
+        pipe.delete(self.key(video_id))
+        if record is not None:
+            pipe.zrem(self._index_key(record.tenant), video_id)
+            pipe.srem(self._active_key(record.tenant), video_id)
+        deleted, *_ = await self._call(pipe.execute())
+        return bool(deleted)
 
     async def incr_counter(self, name: str, amount: int = 1) -> int:
         return int(await self._call(self._r.hincrby(f"{self._prefix}:counters", name, amount)))

@@ -10,6 +10,11 @@ The same class runs inside the API process (embedded mode, in-memory queue) and 
   back and retried, at most ``job_max_attempts`` times in all, then ends ``failed`` with the
   last error.  A worker that dies mid-job counts as an attempt too (the next worker sees the
   attempt counter).
+
+A failed job carries ``error`` (text) and ``error_code``: the APIError's code for a bad video
+(``undecodable_video``, ``video_too_long``, ``frame_too_large``, ``empty_sampling``, ...),
+``store_full`` when the latent store refused the writes, ``attempts_exhausted`` otherwise.
+Latents half-written by a job that ends failed are deleted, so nothing of it stays behind.
 """
 
 from __future__ import annotations
@@ -28,7 +33,7 @@ from fourrc.server.encode.jobs import ACTIVE, JobRecord, JobStore
 from fourrc.server.encode.queue import Delivery, JobQueue
 from fourrc.server.errors import APIError
 from fourrc.server.ingest.decode import Sampling, decode
-from fourrc.server.store.base import LatentStore, VideoMeta
+from fourrc.server.store.base import LatentStore, StoreFull, VideoMeta
 
 log = logging.getLogger("fourrc.worker")
 
@@ -68,6 +73,8 @@ class EncodeWorker:
         max_attempts: int = 3,
         heartbeat_ms: int = 5000,
         max_scan_frames: int | None = None,
+        max_duration_s: float | None = None,
+        max_pixels: int | None = None,
         name: str | None = None,
         metrics=None,
     ):
@@ -80,6 +87,8 @@ class EncodeWorker:
         self.max_attempts = max_attempts
         self.heartbeat_s = heartbeat_ms / 1000
         self.max_scan_frames = max_scan_frames
+        self.max_duration_s = max_duration_s
+        self.max_pixels = max_pixels
         self.name = name or f"worker-{os.getpid()}-{uuid.uuid4().hex[:6]}"
         self.metrics = metrics
         self.current: Delivery | None = None
@@ -133,7 +142,9 @@ class EncodeWorker:
             return
         attempt = record.attempts + 1
         if attempt > self.max_attempts:
-            await self._fail(delivery, record, record.error or f"encoding was interrupted {record.attempts} times")
+            await self._fail(delivery, record,
+                             record.error or f"encoding was interrupted {record.attempts} times (worker lost)",
+                             record.error_code or "attempts_exhausted")
             return
         record = await self.jobs.update(vid, record.generation, status="encoding", stage="decoding",
                                         progress=0.0, attempts=attempt)
@@ -147,14 +158,16 @@ class EncodeWorker:
             raise
         except APIError as exc:  # the video itself is bad: no retry
             log.info("video rejected: %s", exc.message, extra={"video_id": vid})
-            await self._fail(delivery, record, exc.message)
+            await self._fail(delivery, record, exc.message, exc.code)
         except Exception as exc:  # noqa: BLE001 - transient or unknown: retry within the budget
             log.exception("encode attempt %d failed", attempt, extra={"video_id": vid})
             message = f"{type(exc).__name__}: {exc}"
+            code = "store_full" if isinstance(exc, StoreFull) else "attempts_exhausted"
             if attempt >= self.max_attempts:
-                await self._fail(delivery, record, message)
+                await self._fail(delivery, record, f"{message} (after {attempt} attempts)", code)
             else:
-                await self.jobs.update(vid, record.generation, status="queued", stage="queued", error=message)
+                await self.jobs.update(vid, record.generation, status="queued", stage="queued", error=message,
+                                       error_code=code)
                 await self.queue.requeue(delivery)
         finally:
             heartbeat.cancel()
@@ -174,7 +187,8 @@ class EncodeWorker:
         vid, started = record.video_id, time.monotonic()
         sampling = Sampling(**record.sampling)
         transform = self.encoder.frame_transform(record.resolution)
-        video = await asyncio.to_thread(decode, Path(record.upload_path), sampling, transform, self.max_scan_frames)
+        video = await asyncio.to_thread(decode, Path(record.upload_path), sampling, transform, self.max_scan_frames,
+                                        self.max_duration_s, self.max_pixels)
         await self.jobs.update(vid, record.generation, stage="encoding", progress=0.3,
                                frame_count=int(len(video.frames)), timestamps=video.timestamps.tolist(),
                                source_size=list(video.source_size))
@@ -217,7 +231,7 @@ class EncodeWorker:
         seconds = time.monotonic() - started
         done = await self.jobs.update(
             vid, record.generation, ttl_s=self.video_ttl_s, status="ready", stage="done", progress=1.0,
-            error=None, image_size=list(encoded.image_size), patch_grid=list(encoded.patch_grid),
+            error=None, error_code=None, image_size=list(encoded.image_size), patch_grid=list(encoded.patch_grid),
             expires_at=time.time() + self.video_ttl_s, encode_seconds=round(seconds, 3),
         )
         if done is None:  # deleted during the commit: do not leave latents behind
@@ -229,8 +243,13 @@ class EncodeWorker:
         await self.queue.ack(delivery)
         Path(record.upload_path).unlink(missing_ok=True)
 
-    async def _fail(self, delivery: Delivery, record: JobRecord, message: str) -> None:
-        await self.jobs.update(record.video_id, record.generation, status="failed", stage="failed", error=message)
+    async def _fail(self, delivery: Delivery, record: JobRecord, message: str, code: str) -> None:
+        done = await self.jobs.update(record.video_id, record.generation, status="failed", stage="failed",
+                                      error=message, error_code=code)
+        if done is not None:
+            # latents half-written by this job's attempts (a failed video has no committed ones:
+            # a ready video is never re-encoded while its latents are cached)
+            await self.store.delete(record.video_id)
         if self.metrics is not None:
             self.metrics.encodes.labels(status="failed").inc()
         await self.queue.ack(delivery)

@@ -2,8 +2,12 @@
 
 Container frame counts and frame rates are not trusted: a first pass reads every frame's
 presentation timestamp (``grab`` only, no colour conversion), the frames to keep are chosen from
-those timestamps, and a second pass retrieves just those.  Memory holds only the kept frames
-(optionally already resized by ``frame_transform``), never the whole video.
+those timestamps, and a second pass retrieves just those, converting and resizing each as it is
+decoded.  Memory holds only the kept frames (already resized by ``frame_transform``), one
+decoded frame at a time and the timestamps (bounded by ``max_scan_frames``), never the whole
+video.  Hostile files are bounded before any full-size frame is decoded: the container's frame
+size is checked against ``max_pixels`` right after opening (and every decoded frame again), and
+scanning stops at ``max_scan_frames`` frames or ``max_duration_s`` seconds.
 """
 
 from __future__ import annotations
@@ -80,7 +84,17 @@ class DecodedVideo:
 TEXT_CODECS = {b"ansi"}
 
 
-def _open(path: Path) -> cv2.VideoCapture:
+def frame_too_large(height: int, width: int, max_pixels: int) -> Unprocessable:
+    return Unprocessable(f"video frames of {width}x{height} pixels exceed the limit of {max_pixels} pixels per frame",
+                         code="frame_too_large")
+
+
+def _check_pixels(height: int, width: int, max_pixels: int | None) -> None:
+    if max_pixels is not None and height * width > max_pixels:
+        raise frame_too_large(height, width, max_pixels)
+
+
+def _open(path: Path, max_pixels: int | None = None) -> cv2.VideoCapture:
     cap = cv2.VideoCapture(str(path), cv2.CAP_FFMPEG)
     if not cap.isOpened():
         raise UndecodableVideo("the upload is not a video OpenCV can decode (unknown or truncated container)")
@@ -88,19 +102,34 @@ def _open(path: Path) -> cv2.VideoCapture:
     if fourcc in TEXT_CODECS:
         cap.release()
         raise UndecodableVideo("the upload is not a video (it decodes only as text)")
+    # the stream's declared size, known before a frame is decoded: a hostile header claiming a
+    # huge frame is refused before the decoder allocates it
+    try:
+        _check_pixels(int(cap.get(cv2.CAP_PROP_FRAME_HEIGHT)), int(cap.get(cv2.CAP_PROP_FRAME_WIDTH)), max_pixels)
+    except Unprocessable:
+        cap.release()
+        raise
     return cap
 
 
-def probe(path: Path, max_scan_frames: int | None = None) -> Probe:
-    """Validate an upload before accepting it: the container opens, the first frame decodes,
-    and every frame's packet can be read (a file cut short decodes fewer frames than its
-    container announces).  Reads timestamps only; frames are not converted or kept."""
-    cap = _open(path)
+def _too_long(seconds: float, max_duration_s: float) -> Unprocessable:
+    return Unprocessable(f"the video is longer than the limit of {max_duration_s:g} s (at least {seconds:.1f} s)",
+                         code="video_too_long")
+
+
+def probe(path: Path, max_scan_frames: int | None = None, max_duration_s: float | None = None,
+          max_pixels: int | None = None) -> Probe:
+    """Validate an upload before accepting it: the container opens, its frames are at most
+    ``max_pixels``, the first frame decodes, and every frame's packet can be read (a file cut
+    short decodes fewer frames than its container announces) up to ``max_scan_frames`` frames
+    and ``max_duration_s`` seconds.  Reads timestamps only; frames are not converted or kept."""
+    cap = _open(path, max_pixels)
     try:
         announced = cap.get(cv2.CAP_PROP_FRAME_COUNT)
         ok, frame = cap.read()
         if not ok or frame is None or frame.ndim != 3:
             raise UndecodableVideo("the upload has no decodable video frame")
+        _check_pixels(frame.shape[0], frame.shape[1], max_pixels)
         first = cap.get(cv2.CAP_PROP_POS_MSEC) / 1000.0
         last, count = first, 1
         while cap.grab():
@@ -108,6 +137,8 @@ def probe(path: Path, max_scan_frames: int | None = None) -> Probe:
             last = cap.get(cv2.CAP_PROP_POS_MSEC) / 1000.0
             if max_scan_frames is not None and count > max_scan_frames:
                 raise Unprocessable(f"the video has more than {max_scan_frames} frames", code="video_too_long")
+            if max_duration_s is not None and last - first > max_duration_s:
+                raise _too_long(last - first, max_duration_s)
     finally:
         cap.release()
     if announced and announced > 0 and count < 0.9 * announced - 1:
@@ -119,12 +150,14 @@ def probe(path: Path, max_scan_frames: int | None = None) -> Probe:
                  duration_s=max(last - first, 0.0))
 
 
-def _timestamps(path: Path) -> np.ndarray:
-    cap = _open(path)
+def _timestamps(path: Path, max_scan_frames: int | None = None, max_pixels: int | None = None) -> np.ndarray:
+    cap = _open(path, max_pixels)
     stamps = []
     try:
         while cap.grab():
             stamps.append(cap.get(cv2.CAP_PROP_POS_MSEC) / 1000.0)
+            if max_scan_frames is not None and len(stamps) > max_scan_frames:
+                break  # the caller refuses it; stop decoding now
     finally:
         cap.release()
     ts = np.asarray(stamps, dtype=np.float64)
@@ -171,14 +204,18 @@ def decode(
     sampling: Sampling,
     frame_transform: Callable[[np.ndarray], np.ndarray] | None = None,
     max_scan_frames: int | None = None,
+    max_duration_s: float | None = None,
+    max_pixels: int | None = None,
 ) -> DecodedVideo:
     """Decode the sampled frames of ``path`` as RGB uint8, each passed through ``frame_transform``."""
-    stamps = _timestamps(path)
+    stamps = _timestamps(path, max_scan_frames, max_pixels)
     if max_scan_frames is not None and stamps.size > max_scan_frames:
         raise Unprocessable(
-            f"the video has {stamps.size} frames, more than the limit of {max_scan_frames}",
+            f"the video has more than {max_scan_frames} frames (the limit)",
             code="video_too_long",
         )
+    if max_duration_s is not None and stamps.size and stamps[-1] - stamps[0] > max_duration_s:
+        raise _too_long(stamps[-1] - stamps[0], max_duration_s)
     if stamps.size == 0:
         raise UndecodableVideo("the upload has no decodable video frame")
     keep = select_frames(stamps, sampling)
@@ -191,7 +228,7 @@ def decode(
     wanted = set(keep.tolist())
     frames: list[np.ndarray] = []
     size = None
-    cap = _open(path)
+    cap = _open(path, max_pixels)
     try:
         index = 0
         last = int(keep[-1])
@@ -200,6 +237,7 @@ def decode(
                 ok, bgr = cap.retrieve()
                 if not ok:
                     break
+                _check_pixels(bgr.shape[0], bgr.shape[1], max_pixels)  # the size may change mid-stream
                 size = size or (int(bgr.shape[0]), int(bgr.shape[1]))
                 rgb = cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB)
                 frames.append(frame_transform(rgb) if frame_transform else rgb)

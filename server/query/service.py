@@ -15,7 +15,8 @@ import numpy as np
 
 from fourrc.model.latent import FrameLatent, LatentFormatError
 from fourrc.server.encode.jobs import ACTIVE, JobStore
-from fourrc.server.errors import NotFound, NotReady, Unavailable, Unprocessable, video_gone
+from fourrc.server.errors import NotReady, Unavailable, Unprocessable, unknown_video, video_gone
+from fourrc.server.ingest.identity import public_id
 from fourrc.server.heads.batcher import DirectHead, HeadBatcher, Overloaded
 from fourrc.server.query.fields import GEOMETRY_FIELDS, MOTION_FIELDS
 from fourrc.server.query.sampling import bilinear
@@ -66,13 +67,14 @@ class QueryService:
         if self.metrics is not None:
             self.metrics.cache_misses.inc()
         if record is None:
-            raise NotFound(f"no video with id {video_id}", video_id=video_id)
+            raise unknown_video(video_id)
+        pid = public_id(video_id)
         if record.status in ACTIVE:
-            raise NotReady(f"video {video_id} is {record.status} ({record.progress:.0%}); wait until it is ready",
-                           video_id=video_id, status=record.status)
+            raise NotReady(f"video {pid} is {record.status} ({record.progress:.0%}); wait until it is ready",
+                           video_id=pid, status=record.status)
         if record.status == "failed":
-            raise NotReady(f"video {video_id} failed to encode: {record.error}", code="encode_failed",
-                           video_id=video_id, status="failed")
+            raise NotReady(f"video {pid} failed to encode: {record.error}", code="encode_failed",
+                           video_id=pid, status="failed", error_code=record.error_code)
         raise video_gone(video_id)
 
     def frame_index(self, meta: VideoMeta, index: int, what: str = "frame") -> int:
@@ -110,7 +112,7 @@ class QueryService:
                 try:
                     frame = FrameLatent.from_bytes(blob)
                 except LatentFormatError as exc:  # corrupt in the store: a miss, never wrong numbers
-                    await self.store.delete(meta.video_id)
+                    await self._drop_corrupt(meta)
                     raise video_gone(meta.video_id) from exc
                 self.hot.put(meta.video_id, meta.generation, i, frame, len(blob))
                 out[i] = frame
@@ -118,6 +120,17 @@ class QueryService:
                 self.metrics.cache_hits.labels(tier="store").inc(len(missing))
                 self.metrics.hot_cache_bytes.set(self.hot.nbytes)
         return out
+
+    async def _drop_corrupt(self, meta: VideoMeta) -> None:
+        """A record failed its checksum: the whole video is dropped (410 from now on) and must be
+        uploaded again; nothing is ever answered from it."""
+        if self.metrics is not None:
+            self.metrics.corrupt_frames.inc()
+        self.hot.drop_video(meta.video_id)
+        try:
+            await self.store.delete(meta.video_id)
+        except StoreUnavailable:
+            pass
 
     async def _call(self, head: HeadBatcher, feeds: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
         try:
@@ -224,7 +237,13 @@ class QueryService:
                 raise video_gone(meta.video_id) from exc
             except StoreUnavailable as exc:
                 raise Unavailable(str(exc), retry_after_s=2) from exc
-            tokens = unpack_array(blob).astype(np.float32)
+            try:
+                tokens = unpack_array(blob).astype(np.float32)
+                if tokens.ndim != 2 or tokens.shape[0] != meta.n_frames:
+                    raise ValueError(f"camera tokens of shape {tokens.shape}")
+            except Exception as exc:  # noqa: BLE001 - corrupt in the store: a miss, never wrong numbers
+                await self._drop_corrupt(meta)
+                raise video_gone(meta.video_id) from exc
             size = np.asarray(meta.image_size, np.int64)  # (2,) [H, W], one value for the whole video
             cached = await self._call(self.heads.camera, {"camera_token": tokens, "image_size": size})
             self.hot.put(meta.video_id, meta.generation, -1, cached, sum(v.nbytes for v in cached.values()))

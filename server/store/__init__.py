@@ -9,6 +9,7 @@ clean miss (:class:`VideoGone`), never a partial answer.
 from fourrc.server.store.base import (
     IncompleteVideo,
     LatentStore,
+    StoreFull,
     StoreStats,
     StoreUnavailable,
     VideoGone,
@@ -20,6 +21,7 @@ __all__ = [
     "HotFrameCache",
     "IncompleteVideo",
     "LatentStore",
+    "StoreFull",
     "StoreStats",
     "StoreUnavailable",
     "VideoGone",

@@ -24,6 +24,10 @@ class StoreUnavailable(Exception):
     """The backend cannot be reached (e.g. Redis down)."""
 
 
+class StoreFull(Exception):
+    """The backend refused a write for lack of memory (a Redis with ``noeviction`` at maxmemory)."""
+
+
 @dataclass
 class VideoMeta:
     """What a query needs to know about an encoded video, stored beside its frames.

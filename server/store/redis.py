@@ -22,12 +22,13 @@ from collections.abc import Mapping, Sequence
 import msgpack
 import redis.asyncio as aioredis
 from redis.exceptions import ConnectionError as RedisConnectionError
-from redis.exceptions import RedisError
+from redis.exceptions import RedisError, ResponseError
 from redis.exceptions import TimeoutError as RedisTimeoutError
 
 from fourrc.server.store.base import (
     IncompleteVideo,
     LatentStore,
+    StoreFull,
     StoreStats,
     StoreUnavailable,
     VideoGone,
@@ -72,6 +73,12 @@ def _unavailable(exc: Exception) -> StoreUnavailable:
     return StoreUnavailable(f"latent Redis unreachable: {exc}")
 
 
+def _write_error(exc: ResponseError) -> Exception:
+    if str(exc).startswith("OOM"):
+        return StoreFull(f"latent Redis is full: {exc}")
+    return exc
+
+
 class RedisLatentStore(LatentStore):
     def __init__(self, client: aioredis.Redis, *, prefix: str = "fourrc", part_bytes: int = 4 * 1024 * 1024 - 512):
         self._r = client
@@ -108,6 +115,8 @@ class RedisLatentStore(LatentStore):
             await pipe.execute()
         except (RedisConnectionError, RedisTimeoutError) as exc:
             raise _unavailable(exc) from exc
+        except ResponseError as exc:
+            raise _write_error(exc) from exc
 
     async def write_extra(self, video_id: str, name: str, data: bytes, *, generation: str) -> None:
         key = self.key(video_id)
@@ -116,6 +125,8 @@ class RedisLatentStore(LatentStore):
             await self._r.hset(key, f"x:{name}", data)
         except (RedisConnectionError, RedisTimeoutError) as exc:
             raise _unavailable(exc) from exc
+        except ResponseError as exc:
+            raise _write_error(exc) from exc
 
     async def commit(self, meta: VideoMeta, ttl_s: int) -> None:
         parts = part_count(meta.frame_nbytes, self.part_bytes)
@@ -125,6 +136,8 @@ class RedisLatentStore(LatentStore):
             result = await self._commit(keys=[self.key(meta.video_id)], args=[meta.generation, expected, payload, ttl_s])
         except (RedisConnectionError, RedisTimeoutError) as exc:
             raise _unavailable(exc) from exc
+        except ResponseError as exc:
+            raise _write_error(exc) from exc
         if result != 1:
             reason = "another encode took over" if result == -1 else "frames are missing (evicted while written?)"
             raise IncompleteVideo(f"video {meta.video_id}: commit refused, {reason}")
@@ -138,8 +151,22 @@ class RedisLatentStore(LatentStore):
         return None if raw is None else msgpack.unpackb(raw)
 
     async def get_meta(self, video_id: str) -> VideoMeta | None:
-        layout = await self._get_layout(video_id)
+        layout = await self._get_layout_or_drop(video_id)
         return None if layout is None else VideoMeta.from_dict(layout["meta"])
+
+    async def _get_layout_or_drop(self, video_id: str) -> dict | None:
+        """The layout, or None; a ``meta`` that does not parse is a miss, and the video is dropped."""
+        try:
+            layout = await self._get_layout(video_id)
+            if layout is not None:
+                VideoMeta.from_dict(layout["meta"])
+                int(layout["parts"])
+            return layout
+        except StoreUnavailable:
+            raise
+        except Exception:  # noqa: BLE001 - corrupt meta: never answer from it
+            await self.delete(video_id)
+            return None
 
     async def _hmget_checked(self, meta: VideoMeta, fields: list[str]) -> list[bytes]:
         try:

@@ -1,4 +1,5 @@
-"""Operations: liveness, readiness, Prometheus metrics, model information."""
+"""Operations: liveness and readiness (open to probes), Prometheus metrics, model information
+and the server's limits (these need an API key when the server has keys)."""
 
 from __future__ import annotations
 
@@ -6,10 +7,12 @@ from fastapi import APIRouter, Depends
 from fastapi.responses import JSONResponse, Response
 from prometheus_client import CONTENT_TYPE_LATEST, generate_latest
 
-from fourrc.server.api.deps import get_services
-from fourrc.server.api.schemas import Health, ModelInfo, Readiness
+from fourrc.server.api.deps import get_services, get_tenant
+from fourrc.server.api.docs import errors
+from fourrc.server.api.schemas import Health, Limits, ModelInfo, Readiness
 
 router = APIRouter(tags=["operations"])
+authed = APIRouter(tags=["operations"], dependencies=[Depends(get_tenant)])
 
 
 @router.get("/healthz", response_model=Health, summary="The process is alive")
@@ -27,17 +30,31 @@ async def readyz(services=Depends(get_services)):
     return JSONResponse(doc.model_dump(mode="json"), status_code=200 if ready else 503)
 
 
-@router.get("/metrics", summary="Prometheus metrics", response_class=Response,
-            responses={200: {"content": {"text/plain": {"schema": {"type": "string"}}}}})
+@authed.get("/metrics", summary="Prometheus metrics", response_class=Response,
+            responses={200: {"content": {"text/plain": {"schema": {"type": "string"}}}}, **errors(401)})
 async def metrics(services=Depends(get_services)):
     await services.refresh_shared_snapshot()
     return Response(generate_latest(services.metrics.registry), media_type=CONTENT_TYPE_LATEST)
 
 
-@router.get("/model", response_model=ModelInfo, summary="The model this server answers with",
-            responses={503: {"description": "the server is starting"}})
+@authed.get("/model", response_model=ModelInfo, summary="The model this server answers with",
+            responses=errors(401, 503))
 async def model(services=Depends(get_services)):
     if services.model_info is None:
         return JSONResponse({"error": "unavailable", "message": f"starting ({services.init_state})"},
                             status_code=503, headers={"Retry-After": "2"})
     return services.model_info
+
+
+@authed.get("/limits", response_model=Limits, summary="The limits this server enforces", responses=errors(401))
+async def limits(services=Depends(get_services)):
+    s = services.settings
+    return Limits(
+        auth_required=services.auth is not None, max_upload_bytes=s.max_upload_bytes,
+        max_request_bytes=s.max_request_bytes, max_duration_s=s.max_duration_s,
+        max_source_frames=s.max_source_frames, max_source_pixels=s.max_source_pixels, max_frames=s.max_frames,
+        default_max_frames=s.default_max_frames, max_resolution=s.max_resolution,
+        default_resolution=services.default_resolution, max_encodes_per_tenant=s.max_encodes_per_tenant,
+        query_rate_per_s=s.query_rate_per_s, query_burst=s.query_burst, max_track_points=s.max_track_points,
+        max_batch_pairs=s.max_batch_pairs,
+    )

@@ -12,14 +12,15 @@ from fourrc.server.api.docs import errors, with_msgpack
 from fourrc.server.api.routers.query import video_meta
 from fourrc.server.api.schemas import CamerasResult, TracksRequest, TracksResult
 from fourrc.server.api.wire import array_response
+from fourrc.server.errors import Unprocessable
 
-router = APIRouter(tags=["tracks"])
+router = APIRouter(tags=["tracks"], dependencies=[Depends(get_tenant)])
 
 
 @router.post(
     "/videos/{video_id}/tracks",
     summary="3D trajectories (world) of pixels of a source frame at the target frames",
-    responses={200: with_msgpack(TracksResult), **errors(401, 404, 409, 410, 422, 429, 503)},
+    responses={200: with_msgpack(TracksResult), **errors(401, 404, 409, 410, 413, 422, 429, 503)},
 )
 async def tracks(
     video_id: str,
@@ -30,10 +31,16 @@ async def tracks(
     tenant: str = Depends(get_tenant),
 ):
     started = time.perf_counter()
+    if len(body.points) > query.max_track_points:
+        raise Unprocessable(f"{len(body.points)} points requested; the limit is {query.max_track_points}",
+                            code="too_many_points")
     await services.limits.before_query(tenant)
     meta = await video_meta(services, query, video_id, tenant)
     query.frame_index(meta, body.source, "source")
     targets = list(range(meta.n_frames)) if body.targets is None else body.targets
+    if len(targets) > meta.n_frames:
+        raise Unprocessable(f"{len(targets)} targets; the video has {meta.n_frames} frames, so at most "
+                            f"{meta.n_frames} targets", code="too_many_targets")
     for t in targets:
         query.frame_index(meta, t, "target")
     xy = np.asarray(body.points, dtype=np.float64).reshape(-1, 2)

@@ -1,4 +1,8 @@
-"""``/videos``: upload, status, progress events, delete."""
+"""``/videos``: upload, list, status, progress events, delete.
+
+Every video belongs to the caller's tenant: its id is salted per tenant, and every lookup is
+made in the caller's own namespace (:func:`~fourrc.server.api.deps.video_key`), so another
+tenant's video is exactly as absent as one that never existed."""
 
 from __future__ import annotations
 
@@ -7,21 +11,27 @@ import json
 import logging
 import time
 import uuid
+from pathlib import Path
 
-from fastapi import APIRouter, Depends, Query, Request, Response
+from fastapi import APIRouter, Depends, Path as PathParam, Query, Request, Response
 from fastapi.responses import JSONResponse, StreamingResponse
 
-from fourrc.server.api.deps import get_services, get_tenant
+from fourrc.server.api.deps import get_services, get_tenant, video_key
 from fourrc.server.api.docs import errors
-from fourrc.server.api.schemas import ModelInfo, VideoStatus
-from fourrc.server.encode.jobs import ACTIVE, JobRecord
-from fourrc.server.errors import NotFound, Unavailable, Unprocessable, video_gone
+from fourrc.server.api.schemas import ModelInfo, VideoList, VideoStatus
+from fourrc.server.encode.jobs import ACTIVE, JobRecord, TooManyActive
+from fourrc.server.errors import Unavailable, Unprocessable, unknown_video, video_gone
 from fourrc.server.ingest.decode import Sampling, UndecodableVideo, probe
+from fourrc.server.ingest.identity import public_id, storage_id
 from fourrc.server.ingest.identity import video_id as derive_video_id
 from fourrc.server.ingest.upload import receive_upload
+from fourrc.server.limits import too_many_encodes
 from fourrc.server.store import StoreUnavailable
 
-router = APIRouter(tags=["videos"])
+router = APIRouter(tags=["videos"], dependencies=[Depends(get_tenant)])
+
+# Any other string is simply an unknown id (404), like an id of another tenant.
+VideoId = PathParam(description="id from POST /videos (32 hex digits)")
 log = logging.getLogger("fourrc.api")
 
 UPLOAD_BODY = {
@@ -41,13 +51,14 @@ UPLOAD_BODY = {
 
 
 def status_of(record: JobRecord, services) -> VideoStatus:
-    info = services.model_info
+    info = services.model_info  # None while this replica is still loading the model
     return VideoStatus(
-        id=record.video_id, status=record.status, stage=record.stage, progress=record.progress,
-        error=record.error, attempts=record.attempts, frame_count=record.frame_count,
+        id=public_id(record.video_id), status=record.status, stage=record.stage, progress=record.progress,
+        error=record.error, error_code=record.error_code, attempts=record.attempts, frame_count=record.frame_count,
         timestamps=record.timestamps, image_size=record.image_size, patch_grid=record.patch_grid,
         source_size=record.source_size, sampling=record.sampling, resolution=record.resolution,
-        model=ModelInfo(hash=record.model_hash, preset=record.preset, trained=info.trained, motion=info.motion),
+        model=ModelInfo(hash=record.model_hash, preset=record.preset, trained=info.trained if info else True,
+                        motion=info.motion if info else True),
         upload_bytes=record.upload_bytes, created_at=record.created_at, updated_at=record.updated_at,
         expires_at=record.expires_at, encode_seconds=record.encode_seconds,
     )
@@ -57,7 +68,7 @@ def _status_response(record: JobRecord, services, status_code: int) -> JSONRespo
     return JSONResponse(
         status_of(record, services).model_dump(mode="json"),
         status_code=status_code,
-        headers={"Location": f"/videos/{record.video_id}"},
+        headers={"Location": f"/videos/{public_id(record.video_id)}"},
     )
 
 
@@ -76,6 +87,10 @@ async def _guard(coro):
     responses={200: {"model": VideoStatus, "description": "this exact upload is already encoded (or encoding)"},
                **errors(400, 401, 413, 415, 422, 429, 503)},
     openapi_extra=UPLOAD_BODY,
+    description="Limits (see GET /limits): 413 too_large above FOURRC_MAX_UPLOAD_BYTES; 422 "
+    "too_many_frames, resolution_too_large, video_too_long (duration or frame count), frame_too_large "
+    "(pixels per frame), undecodable_video; 429 too_many_encodes when the tenant already has "
+    "FOURRC_MAX_ENCODES_PER_TENANT videos queued or encoding.",
 )
 async def upload_video(
     request: Request,
@@ -100,19 +115,25 @@ async def upload_video(
         raise Unprocessable(f"resolution {resolution} exceeds the limit of {settings.max_resolution}",
                             code="resolution_too_large")
     sampling = Sampling(max_frames=max_frames, stride=stride, fps=fps, start=start, end=end)
-    await services.limits.before_upload(tenant)
+    await _guard(services.limits.before_upload(tenant))  # early 429, before a large body is read
     upload = await receive_upload(request, settings.upload_dir, settings.max_upload_bytes)
     try:
         try:
-            await asyncio.to_thread(probe, upload.path, settings.max_source_frames)
+            await asyncio.to_thread(probe, upload.path, settings.max_source_frames, settings.max_duration_s,
+                                    settings.max_source_pixels)
         except UndecodableVideo:
             services.metrics.uploads.labels(outcome="undecodable").inc()
             raise
         info = services.model_info
-        vid = derive_video_id(upload.sha256, info.hash, {"sampling": sampling.to_dict(), "resolution": resolution},
+        pid = derive_video_id(upload.sha256, info.hash, {"sampling": sampling.to_dict(), "resolution": resolution},
                               tenant_salt=services.tenant_salt(tenant))
+        vid = storage_id(pid, tenant)
         existing = await _guard(services.jobs.get(vid))
-        if existing is not None:
+        if existing is not None and existing.status == "queued" and not Path(existing.upload_path).exists():
+            # a job whose upload file is gone can never run (e.g. its submit failed with Redis
+            # down after the record was written): this upload replaces it
+            log.warning("replacing a queued job without its upload file", extra={"video_id": vid})
+        elif existing is not None:
             if existing.status in ACTIVE:
                 services.metrics.uploads.labels(outcome="duplicate").inc()
                 return _status_response(existing, services, 200)
@@ -129,15 +150,29 @@ async def upload_video(
             content_sha256=upload.sha256, sampling=sampling.to_dict(), resolution=resolution,
             model_hash=info.hash, preset=info.preset, tenant=tenant, created_at=now, updated_at=now,
         )
-        created = await _guard(services.jobs.create(
-            record, replace_generation=existing.generation if existing else None, ttl_s=settings.video_ttl_s))
+        try:
+            created = await _guard(services.jobs.create(
+                record, replace_generation=existing.generation if existing else None, ttl_s=settings.video_ttl_s,
+                max_active=settings.max_encodes_per_tenant))
+        except TooManyActive:
+            services.metrics.uploads.labels(outcome="limited").inc()
+            raise too_many_encodes(settings.max_encodes_per_tenant) from None
         if not created:  # another request for the same video won the race
             current = await _guard(services.jobs.get(vid))
             services.metrics.uploads.labels(outcome="duplicate").inc()
             if current is None:
                 raise Unavailable("concurrent upload of the same video; retry", retry_after_s=1)
             return _status_response(current, services, 200)
-        await _guard(services.queue.submit(vid, generation))
+        try:
+            await _guard(services.queue.submit(vid, generation))
+        except Unavailable:
+            # not acknowledged: take the record back (best effort; if Redis is gone too, the
+            # record has no upload file any more and the next upload replaces it)
+            try:
+                await services.jobs.delete(vid)
+            except StoreUnavailable:
+                pass
+            raise
         upload = None  # the worker owns the file now
         services.metrics.uploads.labels(outcome="accepted").inc()
         log.info("upload accepted (%d bytes)", record.upload_bytes, extra={"video_id": vid})
@@ -148,31 +183,45 @@ async def upload_video(
 
 
 async def _record(services, video_id: str, tenant: str) -> JobRecord:
+    """The caller's record of ``video_id`` (a storage id), or the one 404 for every other case."""
     record = await _guard(services.jobs.get(video_id))
     if record is None or record.tenant != tenant:
-        raise NotFound(f"no video with id {video_id}", video_id=video_id)
+        raise unknown_video(video_id)
     return record
+
+
+@router.get("/videos", response_model=VideoList, summary="The caller's videos, newest first",
+            responses=errors(401, 422, 503))
+async def list_videos(
+    limit: int = Query(100, ge=1, le=1000, description="videos per page"),
+    offset: int = Query(0, ge=0, le=1_000_000, description="videos to skip"),
+    services=Depends(get_services),
+    tenant: str = Depends(get_tenant),
+):
+    records, total = await _guard(services.jobs.list_videos(tenant, limit, offset))
+    videos = [status_of(r, services) for r in records if r.tenant == tenant]
+    return VideoList(videos=videos, total=total, limit=limit, offset=offset)
 
 
 @router.get("/videos/{video_id}", response_model=VideoStatus, summary="Status of a video",
             responses=errors(401, 404, 410, 503))
-async def get_video(video_id: str, services=Depends(get_services), tenant: str = Depends(get_tenant)):
-    record = await _record(services, video_id, tenant)
-    if record.status == "ready" and await _guard(services.store.get_meta(video_id)) is None:
-        raise video_gone(video_id)
+async def get_video(video_id: str = VideoId, services=Depends(get_services), tenant: str = Depends(get_tenant)):
+    key = video_key(video_id, tenant)
+    record = await _record(services, key, tenant)
+    if record.status == "ready" and await _guard(services.store.get_meta(key)) is None:
+        raise video_gone(key)
     return status_of(record, services)
 
 
 @router.delete("/videos/{video_id}", status_code=204, summary="Delete a video and its cached latents",
                responses=errors(401, 404, 503))
-async def delete_video(video_id: str, services=Depends(get_services), tenant: str = Depends(get_tenant)):
-    record = await _record(services, video_id, tenant)
-    await _guard(services.jobs.delete(video_id))
-    await _guard(services.store.delete(video_id))
-    services.hot_cache.drop_video(video_id)
+async def delete_video(video_id: str = VideoId, services=Depends(get_services), tenant: str = Depends(get_tenant)):
+    key = video_key(video_id, tenant)
+    record = await _record(services, key, tenant)
+    await _guard(services.jobs.delete(key))
+    await _guard(services.store.delete(key))
+    services.hot_cache.drop_video(key)
     if record.status in ACTIVE:
-        from pathlib import Path
-
         Path(record.upload_path).unlink(missing_ok=True)
     return Response(status_code=204)
 
@@ -184,8 +233,9 @@ async def delete_video(video_id: str, services=Depends(get_services), tenant: st
                      "description": "`event: status` messages whose data is a VideoStatus JSON"},
                **errors(401, 404, 503)},
 )
-async def video_events(video_id: str, request: Request, services=Depends(get_services),
+async def video_events(request: Request, video_id: str = VideoId, services=Depends(get_services),
                        tenant: str = Depends(get_tenant)):
+    video_id = video_key(video_id, tenant)
     record = await _record(services, video_id, tenant)  # 404 before the stream starts
 
     async def stream():
