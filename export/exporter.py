@@ -297,6 +297,8 @@ def _export_graph(spec: _GraphSpec, out_dir: Path, opset: int) -> dict[str, Any]
     _name_dynamic_axes(prog, spec)
     _strip_metadata(prog.model)
     path = out_dir / f"{spec.name}.onnx"
+    for stale in out_dir.glob(f"{spec.name}.onnx*"):  # e.g. a .data sidecar of an earlier export
+        stale.unlink()
     prog.save(path, external_data=False)  # > 2 GB: onnxscript switches to <name>.onnx.data itself
     files = sorted(p.name for p in out_dir.iterdir() if p.name == path.name or p.name.startswith(path.name + "."))
     inputs, outputs = _io_specs(path)
