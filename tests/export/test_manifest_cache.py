@@ -11,7 +11,7 @@ import onnxruntime
 import pytest
 import torch
 
-from fourrc.export import ensure_export, export_heads, load_heads, read_manifest
+from fourrc.export import ensure_export, load_heads, read_manifest
 from fourrc.export.exporter import TOLERANCE_FP32, cache_key, publish_export
 from fourrc.export.manifest import MANIFEST_NAME, check_export
 
@@ -133,14 +133,21 @@ def test_geometry_only_checkpoint_exports_geometry_and_camera(da3_export, da3_ch
 
 
 def test_manifest_identical_across_two_exports(da3_export, da3_checkpoint, tmp_path):
-    """The CLI export and a second, independent export of the same checkpoint agree byte for byte
-    (manifest, hence every model file's sha256)."""
-    _, model, info = da3_checkpoint
-    again = tmp_path / "again"
-    export_heads(model, again, checkpoint_hash=info.hash, preset=info.preset)
+    """``fourrc export --out`` and a second, independent export of the same checkpoint
+    (``fourrc export --cache``, i.e. ``ensure_export``) agree byte for byte: manifest, hence every
+    model file's sha256, and the files themselves.  A second ``--cache`` run reuses the entry."""
+    from fourrc.cli import main
+
+    path, _, info = da3_checkpoint
+    cache = tmp_path / "cache"
+    assert main(["export", "--checkpoint", str(path), "--cache", str(cache)]) == 0
+    again = cache / info.hash
     assert (again / MANIFEST_NAME).read_bytes() == (da3_export / MANIFEST_NAME).read_bytes()
     for name in ("geometry.onnx", "camera.onnx"):
         assert (again / name).read_bytes() == (da3_export / name).read_bytes()
+    before = _snapshot(again)
+    assert main(["export", "--checkpoint", str(path), "--cache", str(cache)]) == 0
+    assert _snapshot(again) == before
 
 
 def test_cli_refuses_to_overwrite_a_foreign_folder(tmp_path, da3_checkpoint, capsys):
