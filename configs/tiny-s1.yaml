@@ -1,6 +1,6 @@
-# The shipped `tiny` model, stage 1: from the seeded random init (no DA3 weights: not available
+# The shipped `tiny` model, stage 1 (800 steps): from the seeded random init (no DA3 weights: not available
 # here), on on-the-fly synthetic clips (scene seeds >= 1_000_000; evaluation uses 0..999).
-# CPU-bound recipe (2 shared cores): clips of 2-8 frames (paper 2-18), long side 84-126 px
+# CPU-bound recipe (2 shared cores, 1 torch thread): clips of 2-8 frames (paper 2-18), long side 84-126 px
 # (paper up to 504), batch 1 clip per step (paper: 1 per GPU x 16 GPUs).
 name: tiny-s1
 preset: tiny
@@ -12,6 +12,7 @@ log_every: 10
 checkpoint_every: 50
 init_from: null
 default_resolution: 112
+camera_encoder: true  # stage 1 was built with the (untrained, unused) camera encoder; stage 2 drops it
 data:
   frames: [2, 8]
   stride: [1, 5]

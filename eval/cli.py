@@ -16,7 +16,7 @@ import sys
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--checkpoint", default=None, help="checkpoint directory (default: the default model)")
     parser.add_argument("--seeds", default="0-19", help="held-out scene seeds, e.g. 0-19 or 0,5,7-9 (must be < 1000000)")
-    parser.add_argument("--frames", type=int, default=12, help="frames per scene (consecutive, 12 fps)")
+    parser.add_argument("--frames", type=int, default=8, help="frames per scene (consecutive, 12 fps; default 8, the longest training clip)")
     parser.add_argument("--resolution", type=int, default=None, help="long side (default: the checkpoint's default_resolution, else 112)")
     parser.add_argument("--tracks", type=int, default=256, help="sparse query tracks from frame 0")
     parser.add_argument("--ransac-seed", type=int, default=0, help="seed of the Sim(3) RANSAC")

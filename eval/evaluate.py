@@ -12,8 +12,8 @@ with the predicted frame-0 extrinsics, and the GT to the true camera of frame 0.
 
 Every number comes from ``fourrc.eval.metrics`` under a named protocol:
 
-- **dense tracking** (the paper's Kubric protocol): query = the middle frame (index T // 2,
-  Kubric's 11th of 24 would be T // 2 - 1; we take T // 2), every pixel, P_q(τ) at all T frames
+- **dense tracking** (the paper's Kubric protocol: the middle view as the query, "the 11th" of
+  24 frames there; here index T // 2), every pixel, P_q(τ) at all T frames
   vs the GT positions of the same surface points (``Scene.positions_multi``);
   ``worldtrack/sim3-ransac(seed=0)`` (paper Table 1a) and ``worldtrack/global-median``
   (appendix), plus the global-median score on the dynamic tracks only (``.../dynamic``);
@@ -84,7 +84,7 @@ class Prediction:
 @dataclass
 class EvalSettings:
     seeds: list[int]
-    frames: int = 12
+    frames: int = 8
     resolution: int = 112
     tracks: int = 256
     ransac_seed: int = 0

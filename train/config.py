@@ -93,7 +93,10 @@ class TrainConfig:
     """A run.  ``steps``: total optimiser steps (one clip each, batch 1 as the paper's per-GPU
     batch).  ``init_from``: optional checkpoint directory (ours) to start from instead of the seeded
     random init (used to continue a recipe with a new schedule).  ``default_resolution``: written
-    into the exported ``ModelConfig`` (the long side the model is meant to run at)."""
+    into the exported ``ModelConfig`` (the long side the model is meant to run at).
+    ``camera_encoder``: build DA3's pose-conditioning camera encoder.  This recipe never trains it
+    (no pose-conditioned clips), so the shipped model is built without it (False) rather than
+    carrying 1.8M random parameters; ``init_from`` a checkpoint that has one simply drops it."""
 
     name: str = "tiny"
     preset: str = "tiny"
@@ -105,6 +108,7 @@ class TrainConfig:
     checkpoint_every: int = 100
     init_from: str | None = None
     default_resolution: int = 112
+    camera_encoder: bool = False
     data: DataConfig = field(default_factory=DataConfig)
     augment: AugmentConfig = field(default_factory=AugmentConfig)
     loss: LossConfig = field(default_factory=LossConfig)

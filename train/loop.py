@@ -52,16 +52,27 @@ def lr_factor(step: int, cfg: TrainConfig) -> float:
     return o.min_lr_ratio + (1.0 - o.min_lr_ratio) * 0.5 * (1.0 + math.cos(math.pi * p))
 
 
+def model_config(cfg: TrainConfig) -> ModelConfig:
+    return ModelConfig(preset=cfg.preset, default_resolution=cfg.default_resolution, camera_encoder=cfg.camera_encoder)
+
+
 def build_model(cfg: TrainConfig) -> FourRC:
     """The model a run starts from: ``init_from`` if set, else the seeded random init (+ the
     camera-decoder training init of ``forward.init_for_training``)."""
-    config = ModelConfig(preset=cfg.preset, default_resolution=cfg.default_resolution)
+    config = model_config(cfg)
     if cfg.init_from:
         from fourrc.model import load_checkpoint
 
         loaded, _ = load_checkpoint(cfg.init_from)
         model = FourRC(config)
-        model.load_state_dict(loaded.state_dict())
+        sd = loaded.state_dict()
+        keys = set(model.state_dict())
+        dropped = sorted(k for k in sd if k not in keys)
+        if any(not k.startswith("camera_encoder.") for k in dropped):
+            raise ValueError(f"init_from {cfg.init_from}: keys the model does not have: {dropped[:5]}")
+        res = model.load_state_dict({k: v for k, v in sd.items() if k in keys}, strict=False)
+        if res.missing_keys:
+            raise ValueError(f"init_from {cfg.init_from}: missing keys {res.missing_keys[:5]}")
         return model
     with torch.random.fork_rng(devices=[]):
         torch.manual_seed(cfg.seed)
@@ -215,7 +226,7 @@ def export_run(cfg: TrainConfig, out_dir: str | Path, dtype: torch.dtype = torch
 
     run = cfg.directory
     state = torch.load(run / CHECKPOINT, map_location="cpu", weights_only=False)
-    model = FourRC(ModelConfig(preset=cfg.preset, default_resolution=cfg.default_resolution))
+    model = FourRC(model_config(cfg))
     model.load_state_dict(state["model"])
     out = Path(out_dir)
     info = save_checkpoint(model.eval(), out, dtype=dtype)

@@ -106,3 +106,17 @@ def test_cli_trains_and_exports(tmp_path, capsys):
     assert main(["train", "--config", str(path), "--export", str(tmp_path / "w")]) == 0
     _, info = load_checkpoint(tmp_path / "w")
     assert info.format == "fourrc" and info.trained
+
+
+def test_init_from_a_checkpoint_with_a_camera_encoder_drops_it(tmp_path):
+    from fourrc.model import FourRC, ModelConfig, save_checkpoint
+
+    torch.manual_seed(0)
+    src = FourRC(ModelConfig(preset="tiny", camera_encoder=True))
+    save_checkpoint(src, tmp_path / "with-cam")
+    cfg = _cfg(tmp_path)
+    cfg.init_from = str(tmp_path / "with-cam")
+    model = build_model(cfg)
+    assert model.camera_encoder is None and model.config.default_resolution == cfg.default_resolution
+    assert torch.equal(model.encoder.pos_embed, src.encoder.pos_embed)
+    assert torch.equal(model.motion_head.dpt.scratch.output_conv2[0].weight, src.motion_head.dpt.scratch.output_conv2[0].weight)

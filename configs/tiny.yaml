@@ -1,0 +1,52 @@
+# The shipped `tiny` model (weights/fourrc-tiny), stage 2: continues stage 1
+# (configs/tiny-s1.yaml, 800 steps from the seeded random init; no DA3 weights here) with a new
+# warm-up + cosine schedule.  On-the-fly synthetic clips, scene seeds >= 1_000_000 (evaluation
+# uses 0..999).  CPU-bound recipe (2 shared cores, 1 torch thread): clips of 2-8 frames (paper
+# 2-18), long side 84-126 px (paper up to 504), batch 1 clip per step (paper: 1 per GPU x 16).
+name: tiny-s2
+preset: tiny
+seed: 1  # stage 1 used seed 0: new clips
+steps: 10000
+threads: 1
+run_dir: runs
+log_every: 10
+checkpoint_every: 250
+init_from: runs/tiny-s1/final  # stage 1 (configs/tiny-s1.yaml)
+default_resolution: 112
+camera_encoder: false  # never trained by this recipe: not shipped
+data:
+  frames: [2, 8]
+  stride: [1, 5]
+  long_side: [84, 126]
+  aspect: [0.5, 2.0]
+  min_short_side: 56
+  base_fps: 12.0
+  static_objects_p: 0.1
+  static_camera_p: 0.1
+  ref_view_strategy: saddle_balanced
+augment:
+  blur_p: 0.2
+  blur_sigma: [0.1, 1.5]
+  jitter_p: 0.1
+  brightness: 0.4
+  contrast: 0.4
+  saturation: 0.4
+  hue: 0.1
+  grayscale_p: 0.05
+loss:
+  alpha: 0.2
+  depth: 1.0
+  depth_grad: 1.0
+  ray: 1.0
+  cam: 5.0  # the pose part of the encoding is ~0.1 in L1 next to ~0.3 for the FoV: weight it up
+  motion: 1.0
+  motion_grad: 1.0
+  sparse_motion_p: 0.8
+  sparse_fraction: [0.2, 0.3]
+optim:
+  lr: 3.0e-4
+  weight_decay: 0.05
+  betas: [0.9, 0.95]
+  warmup_steps: 200
+  min_lr_ratio: 0.05
+  grad_clip: 1.0
