@@ -106,7 +106,7 @@ async def upload_video(
     settings = services.settings
     if services.model_info is None:
         raise Unavailable(f"the server is starting ({services.init_state}); retry shortly", retry_after_s=2)
-    max_frames = max_frames or settings.default_max_frames
+    max_frames = max_frames or min(settings.default_max_frames, settings.max_frames)
     if max_frames > settings.max_frames:
         raise Unprocessable(f"max_frames {max_frames} exceeds the limit of {settings.max_frames}",
                             code="too_many_frames")
