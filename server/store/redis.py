@@ -22,7 +22,7 @@ from collections.abc import Mapping, Sequence
 import msgpack
 import redis.asyncio as aioredis
 from redis.exceptions import ConnectionError as RedisConnectionError
-from redis.exceptions import RedisError, ResponseError
+from redis.exceptions import OutOfMemoryError, RedisError, ResponseError
 from redis.exceptions import TimeoutError as RedisTimeoutError
 
 from fourrc.server.store.base import (
@@ -74,7 +74,7 @@ def _unavailable(exc: Exception) -> StoreUnavailable:
 
 
 def _write_error(exc: ResponseError) -> Exception:
-    if str(exc).startswith("OOM"):
+    if isinstance(exc, OutOfMemoryError) or str(exc).startswith("OOM") or "'maxmemory'" in str(exc):
         return StoreFull(f"latent Redis is full: {exc}")
     return exc
 
