@@ -119,7 +119,8 @@ def run_preset(preset: str, frame_counts: list[int], resolution: int, repeats: i
                     if i >= 3:  # warm-up
                         lat[(n, kind)].append(time.perf_counter() - t0)
     H, W = videos[frame_counts[0]]["image_size"]
-    print(f"\n## preset {preset} ({model['hash'][:10]}, trained={model['trained']}), frames {H}x{W} "
+    weights = "seeded random weights" if preset != "tiny" else ("trained" if model["trained"] else "untrained")
+    print(f"\n## preset {preset} ({model['hash'][:10]}, {weights}), frames {H}x{W} "
           f"(patch grid {H // 14}x{W // 14}), {threads} thread(s), {repeats} queries each")
     print("| N frames | encode s | geometry p50 / p95 ms | motion p50 / p95 ms | encode / motion p50 |")
     print("|---|---|---|---|---|")
