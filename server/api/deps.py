@@ -5,7 +5,7 @@ from __future__ import annotations
 from fastapi import Depends, Request
 from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 
-from fourrc.server.errors import NotFound, Unavailable
+from fourrc.server.errors import NotFound, Unavailable, Unprocessable
 from fourrc.server.ingest.identity import is_public_id, storage_id
 
 # Documents the scheme in OpenAPI; the check itself is services.auth (no key configured = open).
@@ -22,6 +22,34 @@ def get_query_service(request: Request):
     if services.query is None:
         raise Unavailable(f"the server is starting ({services.init_state}); retry shortly", retry_after_s=2)
     return services.query
+
+
+def _dependant_query_names(dependant) -> set[str]:
+    names = {p.alias for p in dependant.query_params}
+    for sub in dependant.dependencies:
+        names |= _dependant_query_names(sub)
+    return names
+
+
+def _query_names(route) -> frozenset[str]:
+    names = getattr(route, "_fourrc_query_names", None)  # computed once per route, kept on it
+    if names is None:
+        names = frozenset(_dependant_query_names(route.dependant))
+        route._fourrc_query_names = names
+    return names
+
+
+async def reject_unknown_query(request: Request) -> None:
+    """422 for a query parameter the route does not have (a typo such as `max_frame=8` must not
+    be silently ignored)."""
+    route = request.scope.get("route")
+    if route is None or not request.query_params:
+        return
+    unknown = sorted(set(request.query_params.keys()) - _query_names(route))
+    if unknown:
+        shown = ", ".join(repr(n[:40]) for n in unknown[:5])
+        raise Unprocessable(f"unknown query parameter(s) {shown}; this endpoint takes "
+                            f"{', '.join(sorted(_query_names(route))) or 'none'}", code="unknown_parameter")
 
 
 async def get_tenant(request: Request, _: HTTPAuthorizationCredentials | None = Depends(bearer)) -> str:

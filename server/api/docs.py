@@ -5,14 +5,14 @@ from __future__ import annotations
 from fourrc.server.api.schemas import Error
 
 _ERROR_TEXT = {
-    400: "bad request (e.g. empty body, malformed multipart)",
+    400: "bad request (e.g. empty body, malformed multipart, a body that is not UTF-8 JSON)",
     401: "missing or invalid API key",
     404: "unknown video id",
     409: "video not ready (queued, encoding) or failed to encode",
     410: "video no longer cached (evicted or expired): upload it again",
-    413: "upload too large",
+    413: "body too large (the upload, or a JSON body above the request limit)",
     415: "unsupported content type",
-    422: "invalid parameters, undecodable video, out-of-range frame, unknown field",
+    422: "invalid parameters (or an unknown query parameter), undecodable video, out-of-range frame, unknown field",
     429: "rate limited (see Retry-After)",
     503: "temporarily unavailable: overloaded, starting or store unreachable (see Retry-After)",
 }

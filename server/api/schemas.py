@@ -6,11 +6,14 @@ array is instead a map ``{dtype, shape, data}`` with raw little-endian bytes.
 
 from __future__ import annotations
 
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
 Array = list[Any]  # an N-d array as nested lists (JSON) or {dtype, shape, data} (msgpack)
+# Request numbers are strict: `true` is not a frame index, nor "3" a pixel (no lax coercion).
+StrictIndex = Annotated[int, Field(strict=True, ge=0)]
+StrictNumber = Annotated[float, Field(strict=True, allow_inf_nan=False)]
 
 
 class Error(BaseModel):
@@ -104,9 +107,9 @@ class QueryResult(BaseModel):
 
 
 class QueryPair(BaseModel):
-    source: int = Field(ge=0)
-    target: int | None = Field(None, ge=0, description="target frame index (or give target_time)")
-    target_time: float | None = Field(None, description="target time in seconds, snapped to the nearest frame")
+    source: StrictIndex
+    target: StrictIndex | None = Field(None, description="target frame index (or give target_time)")
+    target_time: StrictNumber | None = Field(None, description="target time in seconds, snapped to the nearest frame")
 
 
 class BatchQuery(BaseModel):
@@ -121,9 +124,9 @@ class BatchResult(BaseModel):
 
 
 class TracksRequest(BaseModel):
-    source: int = Field(ge=0, description="frame whose pixels are tracked")
-    points: list[tuple[float, float]] = Field(min_length=1, description="pixels (x, y) = (column, row)")
-    targets: list[int] | None = Field(None, description="target frames (default: every frame, in order)")
+    source: StrictIndex = Field(description="frame whose pixels are tracked")
+    points: list[tuple[StrictNumber, StrictNumber]] = Field(min_length=1, description="pixels (x, y) = (column, row)")
+    targets: list[StrictIndex] | None = Field(None, description="target frames (default: every frame, in order)")
     coords: Literal["processed", "source"] = Field(
         "processed", description="points in processed-frame pixels (image_size) or decoded-video pixels (source_size)")
 

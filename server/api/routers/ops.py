@@ -7,12 +7,12 @@ from fastapi import APIRouter, Depends
 from fastapi.responses import JSONResponse, Response
 from prometheus_client import CONTENT_TYPE_LATEST, generate_latest
 
-from fourrc.server.api.deps import get_services, get_tenant
+from fourrc.server.api.deps import get_services, get_tenant, reject_unknown_query
 from fourrc.server.api.docs import errors
 from fourrc.server.api.schemas import Health, Limits, ModelInfo, Readiness
 
-router = APIRouter(tags=["operations"])
-authed = APIRouter(tags=["operations"], dependencies=[Depends(get_tenant)])
+router = APIRouter(tags=["operations"], dependencies=[Depends(reject_unknown_query)])
+authed = APIRouter(tags=["operations"], dependencies=[Depends(get_tenant), Depends(reject_unknown_query)])
 
 
 @router.get("/healthz", response_model=Health, summary="The process is alive")

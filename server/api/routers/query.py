@@ -6,14 +6,14 @@ import time
 
 from fastapi import APIRouter, Depends, Query, Request
 
-from fourrc.server.api.deps import get_query_service, get_services, get_tenant, video_key
+from fourrc.server.api.deps import get_query_service, get_services, get_tenant, reject_unknown_query, video_key
 from fourrc.server.api.docs import errors, with_msgpack
 from fourrc.server.api.schemas import BatchQuery, BatchResult, QueryResult
 from fourrc.server.api.wire import array_response
 from fourrc.server.errors import Unprocessable, unknown_video
 from fourrc.server.query.fields import FIELDS_DOC, parse_fields
 
-router = APIRouter(tags=["query"], dependencies=[Depends(get_tenant)])
+router = APIRouter(tags=["query"], dependencies=[Depends(get_tenant), Depends(reject_unknown_query)])
 
 
 async def video_meta(services, query, video_id: str, tenant: str):
@@ -65,7 +65,7 @@ async def get_query(
 @router.post(
     "/query",
     summary="A batch of (source, target) pairs, answered with batched head calls",
-    responses={200: with_msgpack(BatchResult), **errors(401, 404, 409, 410, 413, 422, 429, 503)},
+    responses={200: with_msgpack(BatchResult), **errors(400, 401, 404, 409, 410, 413, 422, 429, 503)},
 )
 async def post_query(
     body: BatchQuery,

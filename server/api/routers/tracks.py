@@ -7,20 +7,20 @@ import time
 import numpy as np
 from fastapi import APIRouter, Depends, Request
 
-from fourrc.server.api.deps import get_query_service, get_services, get_tenant
+from fourrc.server.api.deps import get_query_service, get_services, get_tenant, reject_unknown_query
 from fourrc.server.api.docs import errors, with_msgpack
 from fourrc.server.api.routers.query import video_meta
 from fourrc.server.api.schemas import CamerasResult, TracksRequest, TracksResult
 from fourrc.server.api.wire import array_response
 from fourrc.server.errors import Unprocessable
 
-router = APIRouter(tags=["tracks"], dependencies=[Depends(get_tenant)])
+router = APIRouter(tags=["tracks"], dependencies=[Depends(get_tenant), Depends(reject_unknown_query)])
 
 
 @router.post(
     "/videos/{video_id}/tracks",
     summary="3D trajectories (world) of pixels of a source frame at the target frames",
-    responses={200: with_msgpack(TracksResult), **errors(401, 404, 409, 410, 413, 422, 429, 503)},
+    responses={200: with_msgpack(TracksResult), **errors(400, 401, 404, 409, 410, 413, 422, 429, 503)},
 )
 async def tracks(
     video_id: str,

@@ -16,7 +16,7 @@ from pathlib import Path
 from fastapi import APIRouter, Depends, Path as PathParam, Query, Request, Response
 from fastapi.responses import JSONResponse, StreamingResponse
 
-from fourrc.server.api.deps import get_services, get_tenant, video_key
+from fourrc.server.api.deps import get_services, get_tenant, reject_unknown_query, video_key
 from fourrc.server.api.docs import errors
 from fourrc.server.api.schemas import ModelInfo, VideoList, VideoStatus
 from fourrc.server.encode.jobs import ACTIVE, JobRecord, TooManyActive
@@ -28,7 +28,7 @@ from fourrc.server.ingest.upload import receive_upload
 from fourrc.server.limits import too_many_encodes
 from fourrc.server.store import StoreUnavailable
 
-router = APIRouter(tags=["videos"], dependencies=[Depends(get_tenant)])
+router = APIRouter(tags=["videos"], dependencies=[Depends(get_tenant), Depends(reject_unknown_query)])
 
 # Any other string is simply an unknown id (404), like an id of another tenant.
 VideoId = PathParam(description="id from POST /videos (32 hex digits)")
@@ -47,6 +47,18 @@ UPLOAD_BODY = {
             },
         },
     }
+}
+
+
+# One server-sent event (OpenAPI < 3.2: the schema of a text/event-stream describes each event).
+SSE_EVENT = {
+    "type": "object",
+    "properties": {
+        "event": {"type": "string", "enum": ["status", "deleted"]},
+        "data": {"type": "string", "contentMediaType": "application/json",
+                 "description": "a VideoStatus document (status), {} (deleted)"},
+    },
+    "required": ["event", "data"],
 }
 
 
@@ -229,8 +241,9 @@ async def delete_video(video_id: str = VideoId, services=Depends(get_services), 
 @router.get(
     "/videos/{video_id}/events",
     summary="Progress as server-sent events until ready or failed",
-    responses={200: {"content": {"text/event-stream": {"schema": {"type": "string"}}},
-                     "description": "`event: status` messages whose data is a VideoStatus JSON"},
+    responses={200: {"content": {"text/event-stream": {"schema": SSE_EVENT}},
+                     "description": "`event: status` messages whose data is a VideoStatus JSON; a last "
+                     "`event: deleted` if the video is deleted meanwhile"},
                **errors(401, 404, 503)},
 )
 async def video_events(request: Request, video_id: str = VideoId, services=Depends(get_services),
