@@ -14,7 +14,7 @@ import time
 from pathlib import Path
 
 from fourrc.server.api.schemas import ModelInfo
-from fourrc.server.encode.jobs import JobStore, MemoryJobStore, RedisJobStore
+from fourrc.server.encode.jobs import ACTIVE, JobStore, MemoryJobStore, RedisJobStore
 from fourrc.server.encode.queue import JobQueue, MemoryJobQueue, RedisJobQueue
 from fourrc.server.encode.worker import ENCODER_RUNS, EncodeWorker
 from fourrc.server.heads.batcher import DirectHead, HeadBatcher
@@ -69,6 +69,27 @@ def remove_stale_uploads(upload_dir: Path, older_than_s: float) -> int:
                     removed += 1
             except OSError:
                 pass
+    return removed
+
+
+async def remove_orphan_uploads(jobs: JobStore, upload_dir: Path, older_than_s: float) -> int:
+    """Delete adopted uploads (``{video}-{generation}.video``) whose job is gone, was replaced, or
+    ended: left by a process that died between taking the file and finishing with it."""
+    removed = 0
+    cutoff = time.time() - older_than_s
+    for path in upload_dir.glob("*.video"):
+        if path.name.startswith("upload-"):
+            continue
+        vid, sep, generation = path.stem.rpartition("-")
+        try:
+            if not sep or path.stat().st_mtime > cutoff:
+                continue
+            record = await jobs.get(vid)
+            if record is None or record.generation != generation or record.status not in ACTIVE:
+                path.unlink()
+                removed += 1
+        except OSError:
+            pass
     return removed
 
 
@@ -160,6 +181,12 @@ class Services:
                 del model  # the API answers with ONNX Runtime only
             self.init_state = "ready"
             log.info("ready: model %s (%s), heads from %s", info.preset, info.hash[:12], export_dir)
+            try:
+                orphans = await remove_orphan_uploads(self.jobs, self.settings.upload_dir, self.settings.stale_upload_s)
+                if orphans:
+                    log.info("removed %d uploads whose jobs are gone", orphans)
+            except Exception as exc:  # noqa: BLE001 - e.g. Redis not reachable yet: next start
+                log.warning("upload folder not cleaned: %s", exc)
         except Exception as exc:  # noqa: BLE001 - reported by /readyz, the process stays up
             self.init_state = f"failed: {type(exc).__name__}: {exc}"
             log.exception("start-up failed")

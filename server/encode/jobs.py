@@ -73,11 +73,13 @@ class JobStore(abc.ABC):
 
     @abc.abstractmethod
     async def create(self, record: JobRecord, *, replace_generation: str | None, ttl_s: int,
-                     max_active: int = 0) -> bool:
+                     max_active: int = 0, queue=None) -> bool:
         """Store ``record`` if there is no record (``replace_generation`` None) or the current
         record has generation ``replace_generation``.  False when another request won the race.
         With ``max_active`` > 0, raise :class:`TooManyActive` (storing nothing) when the record's
-        tenant already has that many jobs queued or encoding; check and insert are atomic."""
+        tenant already has that many jobs queued or encoding; check and insert are atomic.
+        With ``queue``, the job is also submitted to it, atomically with the record where the
+        backends share a Redis (a crash never leaves a record without its message)."""
 
     @abc.abstractmethod
     async def active_count(self, tenant: str) -> int:
@@ -138,7 +140,7 @@ class MemoryJobStore(JobStore):
         return out
 
     async def create(self, record: JobRecord, *, replace_generation: str | None, ttl_s: int,
-                     max_active: int = 0) -> bool:
+                     max_active: int = 0, queue=None) -> bool:
         with self._lock:
             current = self._live(record.video_id)
             if (current is None) != (replace_generation is None):
@@ -149,7 +151,9 @@ class MemoryJobStore(JobStore):
                                   for r in self._tenant_records(record.tenant)) >= max_active:
                 raise TooManyActive(record.tenant)
             self._records[record.video_id] = (record.to_json(), self._clock() + ttl_s)
-            return True
+        if queue is not None:  # in-process: record and queue live and die with this process
+            await queue.submit(record.video_id, record.generation)
+        return True
 
     async def active_count(self, tenant: str) -> int:
         with self._lock:
@@ -195,9 +199,11 @@ class MemoryJobStore(JobStore):
 # set holds its queued/encoding jobs (the concurrent-encode limit); members whose job hash has
 # expired or left the active states are pruned when the sets are read.
 #
-# KEYS: job hash, tenant's video index, tenant's active set.
+# KEYS: job hash, tenant's video index, tenant's active set, job stream ('' = do not enqueue).
 # ARGV: record, generation to replace ('' = none), new generation, ttl, status, member, score,
 #       max active (0 = no limit), job key prefix.
+# Storing the record and adding its message to the job stream happen in one script, so no crash
+# can leave a queued record that no worker will ever receive.
 _CREATE = """
 local cur = redis.call('HGET', KEYS[1], 'gen')
 if ARGV[2] == '' then
@@ -225,6 +231,9 @@ redis.call('EXPIRE', KEYS[2], ARGV[4])
 if ARGV[5] == 'queued' or ARGV[5] == 'encoding' then
   redis.call('SADD', KEYS[3], ARGV[6])
   redis.call('EXPIRE', KEYS[3], ARGV[4])
+end
+if KEYS[4] ~= '' then
+  redis.call('XADD', KEYS[4], '*', 'video_id', ARGV[6], 'generation', ARGV[3])
 end
 return 1
 """
@@ -285,8 +294,14 @@ class RedisJobStore(JobStore):
         return None if raw is None else JobRecord.from_json(raw)
 
     async def create(self, record: JobRecord, *, replace_generation: str | None, ttl_s: int,
-                     max_active: int = 0) -> bool:
-        keys = [self.key(record.video_id), self._index_key(record.tenant), self._active_key(record.tenant)]
+                     max_active: int = 0, queue=None) -> bool:
+        stream = ""
+        if queue is not None:
+            stream = getattr(queue, "stream", None)
+            if stream is None:  # not a Redis stream: submit after the record (same process only)
+                raise TypeError("a Redis job store enqueues atomically only onto a Redis job stream")
+            await queue.ensure_ready()
+        keys = [self.key(record.video_id), self._index_key(record.tenant), self._active_key(record.tenant), stream]
         args = [record.to_json(), replace_generation or "", record.generation, ttl_s, record.status,
                 record.video_id, repr(record.created_at), max_active, f"{self._prefix}:job:"]
         result = await self._call(self._create(keys=keys, args=args))

@@ -119,6 +119,10 @@ class RedisJobQueue(JobQueue):
     def _delivery(message_id: bytes, fields: dict) -> Delivery:
         return Delivery(fields[b"video_id"].decode(), fields[b"generation"].decode(), message_id.decode())
 
+    async def ensure_ready(self) -> None:
+        """The stream and its consumer group exist (before something else adds to the stream)."""
+        await self._call(self._ensure_group())
+
     async def submit(self, video_id: str, generation: str) -> None:
         await self._call(self._ensure_group())
         await self._call(self._r.xadd(self.stream, {"video_id": video_id, "generation": generation}))

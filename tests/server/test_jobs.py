@@ -8,7 +8,7 @@ import time
 
 import pytest
 
-from fourrc.server.encode.jobs import JobRecord, MemoryJobStore, RedisJobStore
+from fourrc.server.encode.jobs import JobRecord, MemoryJobStore, RedisJobStore, TooManyActive
 from fourrc.server.encode.queue import MemoryJobQueue, RedisJobQueue
 
 pytestmark = pytest.mark.anyio
@@ -104,3 +104,71 @@ async def test_memory_job_store_expiry():
     await jobs.create(JobRecord(video_id="v", generation="g"), replace_generation=None, ttl_s=10)
     now[0] += 11
     assert await jobs.get("v") is None
+
+
+@pytest.fixture
+async def queue_for(request, redis_url, key_prefix):
+    """The job queue that goes with a job store of the same kind."""
+    made = []
+
+    def make(jobs):
+        q = MemoryJobQueue() if isinstance(jobs, MemoryJobStore) else RedisJobQueue.from_url(redis_url, prefix=key_prefix)
+        made.append(q)
+        return q
+
+    yield make
+    for q in made:
+        await q.close()
+
+
+async def test_create_enqueues_with_the_record_and_only_then(jobs, queue_for):
+    queue = queue_for(jobs)
+    rec = JobRecord(video_id="t.v1", generation="g1", tenant="t")
+    assert await jobs.create(rec, replace_generation=None, ttl_s=60, queue=queue)
+    assert not await jobs.create(JobRecord(video_id="t.v1", generation="g2", tenant="t"), replace_generation=None,
+                                 ttl_s=60, queue=queue)  # lost the race: no message either
+    d = await queue.receive("w", block_ms=100)
+    assert (d.video_id, d.generation) == ("t.v1", "g1")
+    await queue.ack(d)
+    assert await queue.receive("w", block_ms=50) is None
+
+
+async def test_active_limit_listing_and_delete_per_tenant(jobs):
+    for k in range(2):
+        await jobs.create(JobRecord(video_id=f"a.v{k}", generation="g", tenant="a", created_at=100 + k),
+                          replace_generation=None, ttl_s=60, max_active=2)
+    with pytest.raises(TooManyActive):
+        await jobs.create(JobRecord(video_id="a.v2", generation="g", tenant="a"), replace_generation=None,
+                          ttl_s=60, max_active=2)
+    assert await jobs.get("a.v2") is None  # refused: nothing stored
+    assert await jobs.create(JobRecord(video_id="b.v0", generation="g", tenant="b"), replace_generation=None,
+                             ttl_s=60, max_active=2)  # another tenant's allowance
+    assert await jobs.active_count("a") == 2 and await jobs.active_count("b") == 1
+    await jobs.update("a.v0", "g", status="failed")  # no longer active
+    assert await jobs.active_count("a") == 1
+    assert await jobs.create(JobRecord(video_id="a.v2", generation="g", tenant="a", created_at=102),
+                             replace_generation=None, ttl_s=60, max_active=2)
+    records, total = await jobs.list_videos("a", limit=2)
+    assert [r.video_id for r in records] == ["a.v2", "a.v1"] and total == 3  # newest first
+    records, _ = await jobs.list_videos("a", limit=2, offset=2)
+    assert [r.video_id for r in records] == ["a.v0"]
+    await jobs.delete("a.v1")
+    records, total = await jobs.list_videos("a", limit=10)
+    assert [r.video_id for r in records] == ["a.v2", "a.v0"] and total == 2
+    assert await jobs.active_count("a") == 1
+    assert [r.video_id for r in (await jobs.list_videos("b", limit=10))[0]] == ["b.v0"]
+    assert (await jobs.list_videos("nobody", limit=10)) == ([], 0)
+
+
+async def test_orphan_uploads_are_removed(jobs, tmp_path):
+    from fourrc.server.services import remove_orphan_uploads
+
+    await jobs.create(JobRecord(video_id="t.live", generation="g1", tenant="t"), replace_generation=None, ttl_s=60)
+    await jobs.create(JobRecord(video_id="t.done", generation="g1", tenant="t"), replace_generation=None, ttl_s=60)
+    await jobs.update("t.done", "g1", status="ready")
+    files = {name: tmp_path / name for name in ("t.live-g1.video", "t.live-g0.video", "t.done-g1.video",
+                                                 "t.gone-g1.video", "upload-x.video")}
+    for f in files.values():
+        f.write_bytes(b"x")
+    assert await remove_orphan_uploads(jobs, tmp_path, older_than_s=0) == 3
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["t.live-g1.video", "upload-x.video"]

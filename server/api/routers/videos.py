@@ -142,8 +142,8 @@ async def upload_video(
         vid = storage_id(pid, tenant)
         existing = await _guard(services.jobs.get(vid))
         if existing is not None and existing.status == "queued" and not Path(existing.upload_path).exists():
-            # a job whose upload file is gone can never run (e.g. its submit failed with Redis
-            # down after the record was written): this upload replaces it
+            # a job whose upload file is gone (removed from the upload folder, or a folder the
+            # replicas do not share) can never run: this upload replaces it
             log.warning("replacing a queued job without its upload file", extra={"video_id": vid})
         elif existing is not None:
             if existing.status in ACTIVE:
@@ -162,10 +162,10 @@ async def upload_video(
             content_sha256=upload.sha256, sampling=sampling.to_dict(), resolution=resolution,
             model_hash=info.hash, preset=info.preset, tenant=tenant, created_at=now, updated_at=now,
         )
-        try:
+        try:  # the record and its queue message, together
             created = await _guard(services.jobs.create(
                 record, replace_generation=existing.generation if existing else None, ttl_s=settings.video_ttl_s,
-                max_active=settings.max_encodes_per_tenant))
+                max_active=settings.max_encodes_per_tenant, queue=services.queue))
         except TooManyActive:
             services.metrics.uploads.labels(outcome="limited").inc()
             raise too_many_encodes(settings.max_encodes_per_tenant) from None
@@ -175,16 +175,6 @@ async def upload_video(
             if current is None:
                 raise Unavailable("concurrent upload of the same video; retry", retry_after_s=1)
             return _status_response(current, services, 200)
-        try:
-            await _guard(services.queue.submit(vid, generation))
-        except Unavailable:
-            # not acknowledged: take the record back (best effort; if Redis is gone too, the
-            # record has no upload file any more and the next upload replaces it)
-            try:
-                await services.jobs.delete(vid)
-            except StoreUnavailable:
-                pass
-            raise
         upload = None  # the worker owns the file now
         services.metrics.uploads.labels(outcome="accepted").inc()
         log.info("upload accepted (%d bytes)", record.upload_bytes, extra={"video_id": vid})
