@@ -34,6 +34,10 @@ class Unauthorized(APIError):
         super().__init__(message, headers={"WWW-Authenticate": "Bearer"}, **kw)
 
 
+class Forbidden(APIError):
+    status, code = 403, "forbidden"
+
+
 class NotFound(APIError):
     status, code = 404, "not_found"
 
@@ -94,4 +98,4 @@ def video_gone(video_id: str) -> Gone:
 
 
 # Statuses the OpenAPI spec documents for each kind of route (see api/openapi_docs.py).
-ERROR_STATUSES = {400, 401, 404, 409, 410, 413, 415, 422, 429, 503}
+ERROR_STATUSES = {400, 401, 403, 404, 409, 410, 413, 415, 422, 429, 503}

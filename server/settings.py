@@ -44,6 +44,10 @@ class Settings(BaseSettings):
     api_keys_file: Path | None = Field(
         None, description="file of `TENANT:sha256:HEX` lines (`fourrc keys new TENANT` prints one); # comments"
     )
+    metrics_tenants: str | None = Field(
+        None, description="comma-separated tenants whose keys may read /metrics (deployment-wide figures); "
+        "unset = any valid key (403 for other tenants when set)"
+    )
 
     # --- model ------------------------------------------------------------------------------
     checkpoint: Path | None = Field(None, description="model checkpoint directory (default: the shipped model)")
@@ -110,7 +114,8 @@ class Settings(BaseSettings):
     )
     query_burst: int = Field(100, gt=0, description="queries a tenant may make at once before the rate applies")
 
-    @field_validator("redis_url", "state_redis_url", "api_keys", "api_keys_file", mode="before")
+    @field_validator("redis_url", "state_redis_url", "api_keys", "api_keys_file", "metrics_tenants",
+                     mode="before")
     @classmethod
     def _empty_is_none(cls, v):
         return v or None

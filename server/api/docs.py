@@ -7,6 +7,7 @@ from fourrc.server.api.schemas import Error
 _ERROR_TEXT = {
     400: "bad request (e.g. empty body, malformed multipart, a body that is not UTF-8 JSON)",
     401: "missing or invalid API key",
+    403: "this key's tenant may not read this (see FOURRC_METRICS_TENANTS)",
     404: "unknown video id",
     409: "video not ready (queued, encoding) or failed to encode",
     410: "video no longer cached (evicted or expired): upload it again",

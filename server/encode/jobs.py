@@ -203,7 +203,8 @@ class MemoryJobStore(JobStore):
 # ARGV: record, generation to replace ('' = none), new generation, ttl, status, member, score,
 #       max active (0 = no limit), job key prefix.
 # Storing the record and adding its message to the job stream happen in one script, so no crash
-# can leave a queued record that no worker will ever receive.
+# can leave a queued record that no worker will ever receive.  (The script reads the job hashes
+# of the active set's members, keys it is not given: fine on one Redis, not on a Redis Cluster.)
 _CREATE = """
 local cur = redis.call('HGET', KEYS[1], 'gen')
 if ARGV[2] == '' then

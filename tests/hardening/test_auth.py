@@ -43,7 +43,7 @@ def tenants(tmp_path_factory, redis_url):
     (key_a, line_a), (key_b, line_b) = make_key("acme"), make_key("globex")
     keys_file = tmp / "api-keys"
     keys_file.write_text(f"{line_a}\n{line_b}\n")
-    d = Deployment(tmp, redis_url, env={"FOURRC_API_KEYS_FILE": str(keys_file)})
+    d = Deployment(tmp, redis_url, env={"FOURRC_API_KEYS_FILE": str(keys_file), "FOURRC_METRICS_TENANTS": "acme"})
     try:
         d.start()
         d.worker("w1").wait_started()
@@ -61,7 +61,7 @@ def operations():
 
 
 def test_every_endpoint_but_health_needs_a_valid_key(tenants):
-    d, key_a, _ = tenants
+    d, key_a, key_b = tenants
     with client(d.url) as anon, client(d.url, "4rc_not-a-key-of-this-server-at-all") as wrong:
         assert anon.get("/healthz").status_code == 200 and anon.get("/readyz").status_code == 200
         ops = list(operations())
@@ -73,9 +73,13 @@ def test_every_endpoint_but_health_needs_a_valid_key(tenants):
                 assert message in body["message"] and r.headers["www-authenticate"] == "Bearer", (method, path)
         for header in ("Basic " + key_a, key_a, "Bearer", "Bearer x" + key_a):
             assert_error(anon.get("/videos", headers={"Authorization": header}), 401, "unauthorized")
-    with client(d.url, key_a) as a:
+    with client(d.url, key_a) as a, client(d.url, key_b) as b:
         limits = a.get("/limits").json()
         assert limits["auth_required"] is True and a.get("/model").status_code == 200
+        # deployment-wide figures are for the operators' tenants (FOURRC_METRICS_TENANTS) only
+        assert "fourrc_store_videos" in a.get("/metrics").text
+        assert_error(b.get("/metrics"), 403, "forbidden")
+        assert b.get("/limits").status_code == 200
 
 
 def test_tenants_never_see_each_others_videos(tenants, tmp_path):

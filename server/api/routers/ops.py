@@ -10,6 +10,7 @@ from prometheus_client import CONTENT_TYPE_LATEST, generate_latest
 from fourrc.server.api.deps import get_services, get_tenant, reject_unknown_query
 from fourrc.server.api.docs import errors
 from fourrc.server.api.schemas import Health, Limits, ModelInfo, Readiness
+from fourrc.server.errors import Forbidden
 
 router = APIRouter(tags=["operations"], dependencies=[Depends(reject_unknown_query)])
 authed = APIRouter(tags=["operations"], dependencies=[Depends(get_tenant), Depends(reject_unknown_query)])
@@ -30,9 +31,13 @@ async def readyz(services=Depends(get_services)):
     return JSONResponse(doc.model_dump(mode="json"), status_code=200 if ready else 503)
 
 
-@authed.get("/metrics", summary="Prometheus metrics", response_class=Response,
-            responses={200: {"content": {"text/plain": {"schema": {"type": "string"}}}}, **errors(401)})
-async def metrics(services=Depends(get_services)):
+@authed.get("/metrics", summary="Prometheus metrics (deployment-wide figures: operators' tenants only)",
+            response_class=Response,
+            responses={200: {"content": {"text/plain": {"schema": {"type": "string"}}}}, **errors(401, 403)})
+async def metrics(services=Depends(get_services), tenant: str = Depends(get_tenant)):
+    allowed = services.settings.metrics_tenants
+    if services.auth is not None and allowed and tenant not in {t.strip() for t in allowed.split(",")}:
+        raise Forbidden("this key's tenant may not read /metrics (FOURRC_METRICS_TENANTS)")
     await services.refresh_shared_snapshot()
     return Response(generate_latest(services.metrics.registry), media_type=CONTENT_TYPE_LATEST)
 
