@@ -7,6 +7,9 @@ shared stores by :class:`SharedStateCollector`, so any API replica reports them.
 
 from __future__ import annotations
 
+import time
+from contextlib import contextmanager
+
 from prometheus_client import CollectorRegistry, Counter, Gauge, Histogram
 from prometheus_client.core import CounterMetricFamily, GaugeMetricFamily
 
@@ -39,6 +42,15 @@ class Metrics:
                                       "(the video was dropped)", registry=r)
         self.hot_cache_bytes = Gauge("fourrc_hot_cache_bytes", "bytes in the in-process hot-frame cache", registry=r)
         self.errors = Counter("fourrc_errors", "error responses, by status", ["status"], registry=r)
+
+
+    @contextmanager
+    def query_timer(self, endpoint: str):
+        """Count and time a query that is answered (an error leaves no sample)."""
+        started = time.perf_counter()
+        yield
+        self.queries.labels(endpoint=endpoint).inc()
+        self.query_seconds.labels(endpoint=endpoint).observe(time.perf_counter() - started)
 
 
 class SharedStateCollector:

@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from fastapi import Depends, Request
 from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 
-from fourrc.server.errors import NotFound, Unavailable, Unprocessable
+from fourrc.server.errors import NotFound, Unavailable, Unprocessable, unknown_video
 from fourrc.server.ingest.identity import is_public_id, storage_id
 
 # Documents the scheme in OpenAPI; the check itself is services.auth (no key configured = open).
@@ -64,3 +66,31 @@ def video_key(video_id: str, tenant: str) -> str:
         shown = video_id[:80]
         raise NotFound(f"no video with id {shown}", video_id=shown)
     return storage_id(video_id, tenant)
+
+
+@dataclass
+class QueryCaller:
+    """What a query endpoint works with: the services, the query service, the caller's tenant
+    (already charged one token of its query rate)."""
+
+    services: object
+    query: object
+    tenant: str
+
+    async def video(self, video_id: str):
+        """The caller's committed video ``video_id`` (public id), looked up in its namespace."""
+        key = video_key(video_id, self.tenant)
+        meta = await self.query.meta(key)
+        if meta.tenant != self.tenant:  # cannot happen with scoped keys; kept as a second lock
+            raise unknown_video(key)
+        return meta
+
+    def timer(self, endpoint: str):
+        return self.services.metrics.query_timer(endpoint)
+
+
+async def query_caller(request: Request, tenant: str = Depends(get_tenant)) -> QueryCaller:
+    services = request.app.state.services
+    query = get_query_service(request)
+    await services.limits.before_query(tenant)
+    return QueryCaller(services, query, tenant)

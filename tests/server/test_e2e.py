@@ -236,6 +236,7 @@ def test_bad_input_gets_documented_errors_and_the_server_keeps_serving(embedded_
         check(http.post("/videos", json={"video": "x"}), 415, "unsupported_media_type")
         check(http.post("/videos", params={"stride": 2, "fps": 3}, content=data), 422)
         check(http.post("/videos", params={"max_frames": 10_000}, content=data), 422, "too_many_frames")
+        check(http.post("/videos", params={"resolution": 30}, content=data), 422, "resolution_too_small")
         check(http.get("/videos/0123456789abcdef"), 404, "not_found")
         check(http.get("/query", params={"video_id": "nope", "source": 0}), 404, "not_found")
         # multipart works too

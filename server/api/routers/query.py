@@ -2,27 +2,16 @@
 
 from __future__ import annotations
 
-import time
-
 from fastapi import APIRouter, Depends, Query, Request
 
-from fourrc.server.api.deps import get_query_service, get_services, get_tenant, reject_unknown_query, video_key
+from fourrc.server.api.deps import QueryCaller, get_tenant, query_caller, reject_unknown_query
 from fourrc.server.api.docs import errors, with_msgpack
 from fourrc.server.api.schemas import BatchQuery, BatchResult, QueryResult
 from fourrc.server.api.wire import array_response
-from fourrc.server.errors import Unprocessable, unknown_video
+from fourrc.server.errors import Unprocessable
 from fourrc.server.query.fields import FIELDS_DOC, parse_fields
 
 router = APIRouter(tags=["query"], dependencies=[Depends(get_tenant), Depends(reject_unknown_query)])
-
-
-async def video_meta(services, query, video_id: str, tenant: str):
-    """The caller's committed video ``video_id`` (public id), looked up in the caller's namespace."""
-    key = video_key(video_id, tenant)
-    meta = await query.meta(key)
-    if meta.tenant != tenant:  # cannot happen with scoped keys; kept as a second lock
-        raise unknown_video(key)
-    return meta
 
 
 def resolve_target(query, meta, source: int, target: int | None, target_time: float | None) -> int:
@@ -45,21 +34,17 @@ async def get_query(
     target: int | None = Query(None, ge=0, description="target frame index (default: the source)"),
     target_time: float | None = Query(None, ge=0, le=1e7, description="target time in seconds, snapped to the nearest frame"),
     fields: str | None = Query(None, description=FIELDS_DOC),
-    services=Depends(get_services),
-    query=Depends(get_query_service),
-    tenant: str = Depends(get_tenant),
+    caller: QueryCaller = Depends(query_caller),
 ):
-    started = time.perf_counter()
-    await services.limits.before_query(tenant)
-    meta = await video_meta(services, query, video_id, tenant)
-    query.frame_index(meta, source, "source")
-    tgt = resolve_target(query, meta, source, target, target_time)
-    selected = parse_fields(fields, moving=tgt != source)
-    (result,) = await query.query_pairs(meta, [(source, tgt)], selected)
-    result.update(video_id=video_id, requested_time=target_time)
-    services.metrics.queries.labels(endpoint="query").inc()
-    services.metrics.query_seconds.labels(endpoint="query").observe(time.perf_counter() - started)
-    return array_response(request, result)
+    with caller.timer("query"):
+        query = caller.query
+        meta = await caller.video(video_id)
+        query.frame_index(meta, source, "source")
+        tgt = resolve_target(query, meta, source, target, target_time)
+        selected = parse_fields(fields, moving=tgt != source)
+        (result,) = await query.query_pairs(meta, [(source, tgt)], selected)
+        result.update(video_id=video_id, requested_time=target_time)
+        return array_response(request, result)
 
 
 @router.post(
@@ -67,29 +52,21 @@ async def get_query(
     summary="A batch of (source, target) pairs, answered with batched head calls",
     responses={200: with_msgpack(BatchResult), **errors(400, 401, 404, 409, 410, 413, 422, 429, 503)},
 )
-async def post_query(
-    body: BatchQuery,
-    request: Request,
-    services=Depends(get_services),
-    query=Depends(get_query_service),
-    tenant: str = Depends(get_tenant),
-):
-    started = time.perf_counter()
-    if len(body.pairs) > query.max_batch_pairs:
-        raise Unprocessable(f"{len(body.pairs)} pairs; the limit is {query.max_batch_pairs}", code="too_many_pairs")
-    await services.limits.before_query(tenant)
-    meta = await video_meta(services, query, body.video_id, tenant)
-    pairs, requested = [], []
-    for p in body.pairs:
-        query.frame_index(meta, p.source, "source")
-        pairs.append((p.source, resolve_target(query, meta, p.source, p.target, p.target_time)))
-        requested.append(p.target_time)
-    # one field selection for the batch: explicit, or the defaults of a moving pair
-    any_moving = any(s != t for s, t in pairs)
-    selected = parse_fields(body.fields, moving=any_moving)
-    results = await query.query_pairs(meta, pairs, selected)
-    for r, req in zip(results, requested):
-        r.update(video_id=body.video_id, requested_time=req)
-    services.metrics.queries.labels(endpoint="batch").inc()
-    services.metrics.query_seconds.labels(endpoint="batch").observe(time.perf_counter() - started)
-    return array_response(request, {"video_id": body.video_id, "results": results})
+async def post_query(body: BatchQuery, request: Request, caller: QueryCaller = Depends(query_caller)):
+    with caller.timer("batch"):
+        query = caller.query
+        if len(body.pairs) > query.max_batch_pairs:
+            raise Unprocessable(f"{len(body.pairs)} pairs; the limit is {query.max_batch_pairs}",
+                                code="too_many_pairs")
+        meta = await caller.video(body.video_id)
+        pairs, requested = [], []
+        for p in body.pairs:
+            query.frame_index(meta, p.source, "source")
+            pairs.append((p.source, resolve_target(query, meta, p.source, p.target, p.target_time)))
+            requested.append(p.target_time)
+        # one field selection for the batch: explicit, or the defaults of a moving pair
+        selected = parse_fields(body.fields, moving=any(s != t for s, t in pairs))
+        results = await query.query_pairs(meta, pairs, selected)
+        for r, req in zip(results, requested):
+            r.update(video_id=body.video_id, requested_time=req)
+        return array_response(request, {"video_id": body.video_id, "results": results})
