@@ -20,18 +20,19 @@ from fourrc import __version__
 from ._client import AsyncClient, AsyncVideo, Client, Video
 from .errors import (
     APIConnectionError, APIStatusError, APITimeoutError, AuthenticationError, BadRequestError, FourRCError,
-    GoneError, InternalServerError, NotFoundError, NotReadyError, RateLimitedError, ServerUnavailableError,
+    GoneError, InternalServerError, NotFoundError, NotReadyError, PermissionDeniedError, RateLimitedError,
+    ServerUnavailableError,
     TooLargeError, UnsupportedMediaTypeError, VideoFailedError, WaitTimeoutError,
 )
 from .types import (
-    Cameras, Geometry, ModelInfo, Motion, PointMap, QueryResult, Readiness, Tracks, VideoStatus, pixel_grid,
+    Cameras, Geometry, Limits, ModelInfo, Motion, PointMap, QueryResult, Readiness, Tracks, VideoStatus, pixel_grid,
 )
 
 __all__ = [
     "__version__", "Client", "AsyncClient", "Video", "AsyncVideo",
-    "VideoStatus", "ModelInfo", "Readiness", "QueryResult", "Geometry", "Motion", "PointMap", "Tracks", "Cameras",
+    "VideoStatus", "ModelInfo", "Limits", "Readiness", "QueryResult", "Geometry", "Motion", "PointMap", "Tracks", "Cameras",
     "pixel_grid",
     "FourRCError", "APIStatusError", "BadRequestError", "AuthenticationError", "NotFoundError", "NotReadyError",
-    "GoneError", "TooLargeError", "UnsupportedMediaTypeError", "RateLimitedError", "ServerUnavailableError",
+    "GoneError", "PermissionDeniedError", "TooLargeError", "UnsupportedMediaTypeError", "RateLimitedError", "ServerUnavailableError",
     "InternalServerError", "APIConnectionError", "APITimeoutError", "VideoFailedError", "WaitTimeoutError",
 ]

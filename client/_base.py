@@ -30,7 +30,7 @@ from .errors import (
     APIConnectionError, APITimeoutError, FourRCError, GoneError, NotFoundError, VideoFailedError,
     WaitTimeoutError, error_class, parse_retry_after,
 )
-from .types import Cameras, Geometry, ModelInfo, Motion, QueryResult, Readiness, Tracks, VideoStatus
+from .types import Cameras, Geometry, Limits, ModelInfo, Motion, QueryResult, Readiness, Tracks, VideoStatus
 
 DEFAULT_BASE_URL = "http://127.0.0.1:8000"
 DEFAULT_TIMEOUT = httpx.Timeout(60.0, connect=5.0)
@@ -435,6 +435,16 @@ class _BaseClient:
 
     def _get_video_call(self, video_id: str) -> _Call:
         return _Call("GET", _video_path(video_id), parse=self._parse_video)
+
+    def _list_call(self, limit: int, offset: int) -> _Call:
+        def parse(r: httpx.Response) -> list[Any]:
+            return [self._video(d) for d in r.json()["videos"]]
+
+        return _Call("GET", "/videos", params={"limit": _int(limit, "limit"), "offset": _int(offset, "offset")},
+                     parse=parse)
+
+    def _limits_call(self) -> _Call:
+        return _Call("GET", "/limits", parse=lambda r: Limits.from_dict(r.json()))
 
     def _refresh_call(self, video_id: str) -> _Call:
         return _Call("GET", _video_path(video_id), parse=lambda r: r.json())

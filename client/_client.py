@@ -16,7 +16,9 @@ from ._base import (
     _Waiter,
 )
 from .errors import APIConnectionError, APIStatusError
-from .types import Cameras, Geometry, ModelInfo, Motion, PointMap, QueryResult, Readiness, Tracks, VideoStatus
+from .types import (
+    Cameras, Geometry, Limits, ModelInfo, Motion, PointMap, QueryResult, Readiness, Tracks, VideoStatus,
+)
 
 try:  # anyio comes with httpx; it makes the async client work under trio as well
     from anyio import sleep as _async_sleep
@@ -278,6 +280,25 @@ class Client(_BaseClient):
         """
         self._run(self._delete_call(video_id))
 
+    def list_videos(self, limit: int = 100, offset: int = 0) -> list[Video]:
+        """Your videos (this API key's tenant), newest first, ``limit`` at a time.
+
+        Example::
+
+            for video in client.list_videos():
+                print(video.id, video.status)
+        """
+        return self._run(self._list_call(limit, offset))
+
+    def limits(self) -> Limits:
+        """The server's limits (``GET /limits``): upload bytes, frames, resolution, batch sizes, rates.
+
+        Example::
+
+            print(client.limits().max_upload_bytes)
+        """
+        return self._run(self._limits_call())
+
     def model_info(self) -> ModelInfo:
         """The model the server answers with (``GET /model``).
 
@@ -477,6 +498,14 @@ class AsyncClient(_BaseClient):
     async def delete_video(self, video_id: str) -> None:
         """See :meth:`Client.delete_video`.  Example: ``await client.delete_video(video_id)``."""
         await self._run(self._delete_call(video_id))
+
+    async def list_videos(self, limit: int = 100, offset: int = 0) -> list[AsyncVideo]:
+        """Your videos, newest first (see :meth:`Client.list_videos`)."""
+        return await self._run(self._list_call(limit, offset))
+
+    async def limits(self) -> Limits:
+        """The server's limits (see :meth:`Client.limits`)."""
+        return await self._run(self._limits_call())
 
     async def model_info(self) -> ModelInfo:
         """See :meth:`Client.model_info`.  Example: ``await client.model_info()``."""

@@ -97,6 +97,11 @@ class AuthenticationError(APIStatusError):
     """401: missing or invalid API key (pass ``api_key=`` or set ``FOURRC_API_KEY``)."""
 
 
+class PermissionDeniedError(APIStatusError):
+    """403: the API key is valid but may not use this endpoint (e.g. ``/metrics`` restricted to
+    operators' tenants by FOURRC_METRICS_TENANTS)."""
+
+
 class NotFoundError(APIStatusError):
     """404: no video with this id (for this API key)."""
 
@@ -156,6 +161,8 @@ class VideoFailedError(FourRCError):
         super().__init__(message)
         self.video = video
         self.video_id = video.id
+        # machine-readable reason, e.g. "undecodable_video", "store_full", "attempts_exhausted"
+        self.code: str | None = video.error_code
 
 
 class WaitTimeoutError(FourRCError, TimeoutError):
@@ -167,7 +174,8 @@ class WaitTimeoutError(FourRCError, TimeoutError):
 
 
 _BY_STATUS: dict[int, type[APIStatusError]] = {
-    400: BadRequestError, 422: BadRequestError, 401: AuthenticationError, 404: NotFoundError,
+    400: BadRequestError, 422: BadRequestError, 401: AuthenticationError, 403: PermissionDeniedError,
+    404: NotFoundError,
     409: NotReadyError, 410: GoneError, 413: TooLargeError, 415: UnsupportedMediaTypeError,
     429: RateLimitedError, 503: ServerUnavailableError,
 }

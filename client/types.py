@@ -82,6 +82,7 @@ class VideoStatus:
     updated_at: float
     expires_at: float | None
     encode_seconds: float | None
+    error_code: str | None = None  # machine-readable reason of a failed encode
     raw: dict = field(default_factory=dict, repr=False, compare=False)
 
     @staticmethod
@@ -94,7 +95,8 @@ class VideoStatus:
             sampling=d.get("sampling") or {}, resolution=int(d.get("resolution") or 0),
             model=ModelInfo.from_dict(d.get("model")), upload_bytes=int(d.get("upload_bytes", 0)),
             created_at=float(d.get("created_at", 0.0)), updated_at=float(d.get("updated_at", 0.0)),
-            expires_at=d.get("expires_at"), encode_seconds=d.get("encode_seconds"), raw=d,
+            expires_at=d.get("expires_at"), encode_seconds=d.get("encode_seconds"), error_code=d.get("error_code"),
+            raw=d,
         )
 
     @classmethod
@@ -117,6 +119,24 @@ class VideoStatus:
     def is_terminal(self) -> bool:
         """True once the encode is over (ready or failed)."""
         return self.status in ("ready", "failed")
+
+
+@dataclass
+class Limits:
+    """The server's limits (``GET /limits``): check them before sending large uploads or batches.
+    ``values`` holds every limit the server reports, by name."""
+
+    values: dict
+
+    def __getattr__(self, name: str) -> Any:
+        try:
+            return self.values[name]
+        except KeyError:
+            raise AttributeError(name) from None
+
+    @classmethod
+    def from_dict(cls, d: dict) -> Limits:
+        return cls(values=dict(d))
 
 
 @dataclass

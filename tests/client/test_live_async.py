@@ -37,6 +37,9 @@ async def test_async_every_method(anyio_backend, fourrc_server, sample_video, vi
         H, W = v.image_size
 
         assert (await v.refresh()).is_ready
+        listed = await client.list_videos()
+        assert v.id in [x.id for x in listed] and all(isinstance(x, AsyncVideo) for x in listed)
+        assert (await client.limits()).max_frames >= 6
         again = await client.get_video(v.id)
         assert again.timestamps == v.timestamps and isinstance(again, AsyncVideo)
 

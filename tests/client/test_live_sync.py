@@ -13,7 +13,7 @@ from fourrc.client import (
     BadRequestError, Cameras, Client, Geometry, Motion, NotFoundError, NotReadyError, PointMap, QueryResult,
     TooLargeError, Tracks, UnsupportedMediaTypeError, VideoFailedError, pixel_grid,
 )
-from helpers import FRAMES, RESOLUTION, read_ply
+from helpers import FRAMES, MAX_UPLOAD_BYTES, RESOLUTION, read_ply
 
 TOL = dict(rtol=1e-4, atol=1e-4)
 
@@ -90,10 +90,22 @@ def test_failed_encode_raises_video_failed(client, sample_video):
     with pytest.raises(VideoFailedError) as info:
         v.wait(timeout=60)
     assert "no frame" in info.value.message and info.value.video.status == "failed" and v.is_failed
+    assert info.value.code == "empty_sampling" and v.error_code == "empty_sampling"
     with pytest.raises(NotReadyError) as info:
         v.geometry(0)
     assert info.value.code == "encode_failed"
     v.delete()
+
+
+def test_list_videos_and_limits(client, video):
+    listed = client.list_videos()
+    assert video.id in [v.id for v in listed]
+    mine = next(v for v in listed if v.id == video.id)
+    assert mine.status == "ready" and mine.frame_count == video.frame_count
+    assert client.list_videos(limit=1, offset=10_000) == []
+    limits = client.limits()
+    assert limits.max_upload_bytes == MAX_UPLOAD_BYTES and limits.max_frames >= FRAMES
+    assert limits.auth_required is False
 
 
 # -- queries ----------------------------------------------------------------------------------
