@@ -264,3 +264,22 @@ def test_examples_run(fourrc_server, sample_video, video, tmp_path, script):
     if script == "quickstart.py":
         assert {p.name for p in written} == {"frame0_points.ply", "frame0_tracks.ply"}
         assert len(read_ply(tmp_path / "frame0_tracks.ply")[0]["edge"]) > 0
+
+
+def test_api_key_against_a_server_with_keys(tmp_path, sample_video):
+    from fourrc.client import AuthenticationError, Client
+    from live_server import LiveServer
+
+    with LiveServer(tmp_path, env={"FOURRC_API_KEYS": "acme:k-3f9a1c7e2b5d8e60"}) as server:
+        with Client(server.url, max_retries=0) as anonymous:
+            with pytest.raises(AuthenticationError) as info:
+                anonymous.limits()
+            assert info.value.status_code == 401 and info.value.code == "unauthorized"
+            assert anonymous.readiness().ready  # health endpoints stay open
+        with Client(server.url, api_key="wrong", max_retries=0) as wrong, pytest.raises(AuthenticationError):
+            wrong.list_videos()
+        with Client(server.url, api_key="k-3f9a1c7e2b5d8e60") as acme:
+            assert acme.limits().auth_required is True
+            video = acme.upload(sample_video, max_frames=FRAMES, resolution=RESOLUTION).wait(timeout=120)
+            assert [v.id for v in acme.list_videos()] == [video.id]
+            assert video.geometry(0, fields="depth").depth.shape == tuple(video.image_size)
