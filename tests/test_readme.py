@@ -60,3 +60,11 @@ def test_sdk_quickstart(server, tmp_path):
     assert proc.stdout.startswith("16 frames of")
     for name in ("frame0.ply", "frame0_at_8.ply", "tracks.ply"):
         assert (tmp_path / name).read_bytes().startswith(b"ply\nformat binary_little_endian 1.0\n")
+
+
+def test_configuration_table_is_current():
+    from fourrc.server.cli_settings import settings_table
+
+    match = re.search(r"<!-- settings-table:begin -->\n(.*?)\n<!-- settings-table:end -->", README, re.S)
+    assert match and match.group(1) == settings_table(), (
+        "README's configuration table is stale: regenerate it from fourrc.server.cli_settings.settings_table()")
