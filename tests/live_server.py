@@ -21,6 +21,7 @@ import os
 import subprocess
 import sys
 import time
+import uuid
 from pathlib import Path
 
 import httpx
@@ -159,3 +160,53 @@ class LiveWorker:
                 self.proc.kill()
                 self.proc.wait(10)
         self.proc = None
+
+
+class Deployment:
+    """API replicas and ``fourrc worker`` processes on Redis, under a key prefix of their own
+    (cleaned up at exit); the upload folder is shared by replicas and workers."""
+
+    def __init__(self, tmp: Path, redis_url: str, *, apis: int = 1, env: dict[str, str] | None = None,
+                 state_redis_url: str | None = None):
+        self.tmp = Path(tmp)
+        self.prefix = f"fourrc-test-{uuid.uuid4().hex[:8]}"
+        self.upload_dir = self.tmp / "uploads"  # shared by API replicas and workers
+        self.env = {"FOURRC_REDIS_URL": redis_url, "FOURRC_KEY_PREFIX": self.prefix,
+                    "FOURRC_UPLOAD_DIR": str(self.upload_dir),
+                    "FOURRC_JOB_CLAIM_IDLE_MS": "2000", "FOURRC_JOB_HEARTBEAT_MS": "300", **(env or {})}
+        if state_redis_url:
+            self.env["FOURRC_STATE_REDIS_URL"] = state_redis_url
+        self.apis = [LiveServer(self.tmp / f"api{i}", env=dict(self.env)) for i in range(apis)]
+        self.workers: list[LiveWorker] = []
+
+    @property
+    def url(self) -> str:
+        return self.apis[0].url
+
+    def worker(self, name: str, **env: str) -> LiveWorker:
+        w = LiveWorker(self.tmp, env={**self.env, **env}, name=name)
+        self.workers.append(w)
+        return w.start()
+
+    def start(self, ready: bool = True) -> "Deployment":
+        for api in self.apis:
+            api.start()
+        if ready:
+            for api in self.apis:
+                api.wait_ready()
+        return self
+
+    def stop(self) -> None:
+        for p in [*self.apis, *self.workers]:
+            p.stop()
+        import redis
+
+        for url in {self.env["FOURRC_REDIS_URL"], self.env.get("FOURRC_STATE_REDIS_URL") or self.env["FOURRC_REDIS_URL"]}:
+            try:
+                r = redis.Redis.from_url(url, socket_connect_timeout=1)
+                keys = list(r.scan_iter(match=f"{self.prefix}:*"))
+                if keys:
+                    r.delete(*keys)
+                r.close()
+            except redis.RedisError:
+                pass

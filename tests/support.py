@@ -8,6 +8,8 @@ import subprocess
 import time
 from pathlib import Path
 
+import httpx
+import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -86,3 +88,43 @@ def metric_value(text: str, name: str, labels: str = "") -> float:
         if line.startswith(prefix + " ") or (not labels and line.startswith(name + "{")):
             total += float(line.rsplit(" ", 1)[1])
     return total
+
+
+def wait_status(http: httpx.Client, video_id: str, want=("ready",), timeout: float = 300) -> dict:
+    deadline = time.monotonic() + timeout
+    doc: dict = {}
+    while time.monotonic() < deadline:
+        r = http.get(f"/videos/{video_id}")
+        if r.status_code == 200:
+            doc = r.json()
+            if doc["status"] in want:
+                return doc
+            assert doc["status"] not in ("ready", "failed"), doc
+        time.sleep(0.2)
+    raise AssertionError(f"video {video_id} never reached {want}: {doc}")
+
+
+def assert_error(r: httpx.Response, status: int, code: str | None = None) -> dict:
+    assert r.status_code == status, (r.status_code, r.text)
+    assert r.headers["content-type"].startswith("application/json"), r.headers
+    body = r.json()
+    assert set(body) >= {"error", "message"} and body["message"], body
+    if code is not None:
+        assert body["error"] == code, body
+    return body
+
+
+def msgpack_arrays(r: httpx.Response):
+    import msgpack
+
+    def arrays(doc):
+        if isinstance(doc, dict) and set(doc) == {"dtype", "shape", "data"}:
+            return np.frombuffer(doc["data"], dtype=np.dtype(doc["dtype"])).reshape(doc["shape"])
+        if isinstance(doc, dict):
+            return {k: arrays(v) for k, v in doc.items()}
+        if isinstance(doc, list):
+            return [arrays(v) for v in doc]
+        return doc
+
+    assert r.status_code == 200, r.text
+    return arrays(msgpack.unpackb(r.content))

@@ -9,53 +9,38 @@ exactly once however many queries followed.
 from __future__ import annotations
 
 import time
-import uuid
 
 import httpx
-import msgpack
 import numpy as np
 import pytest
 
-from live_server import LiveServer, LiveWorker
-from support import metric_value, write_synthetic_video
+from live_server import Deployment, LiveServer
+from support import assert_error, metric_value, msgpack_arrays, wait_status, write_synthetic_video
 
 RESOLUTION = 112  # processed frames 84 x 112 (patch grid 6 x 8) from 96 x 128 video
 FRAMES = 6
 MSGPACK = {"Accept": "application/msgpack"}
 
 
-def arrays(doc):
-    if isinstance(doc, dict) and set(doc) == {"dtype", "shape", "data"}:
-        return np.frombuffer(doc["data"], dtype=np.dtype(doc["dtype"])).reshape(doc["shape"])
-    if isinstance(doc, dict):
-        return {k: arrays(v) for k, v in doc.items()}
-    if isinstance(doc, list):
-        return [arrays(v) for v in doc]
-    return doc
-
-
 def get_mp(http: httpx.Client, url: str, **kw):
     r = http.get(url, headers=MSGPACK, **kw)
-    assert r.status_code == 200, r.text
-    assert r.headers["content-type"].startswith("application/msgpack")
-    return arrays(msgpack.unpackb(r.content))
+    assert r.headers["content-type"].startswith("application/msgpack"), r.text
+    return msgpack_arrays(r)
 
 
 def post_mp(http: httpx.Client, url: str, json: dict):
-    r = http.post(url, json=json, headers=MSGPACK)
-    assert r.status_code == 200, r.text
-    return arrays(msgpack.unpackb(r.content))
+    return msgpack_arrays(http.post(url, json=json, headers=MSGPACK))
 
 
 def wait_ready(http: httpx.Client, video_id: str, timeout: float = 300) -> dict:
+    return wait_status(http, video_id, ("ready",), timeout)
+
+
+def wait_encoding(http: httpx.Client, video_id: str, timeout: float = 120) -> None:
     deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        doc = http.get(f"/videos/{video_id}").json()
-        if doc["status"] == "ready":
-            return doc
-        assert doc["status"] != "failed", doc
-        time.sleep(0.2)
-    raise AssertionError(f"video {video_id} not ready: {doc}")
+    while http.get(f"/videos/{video_id}").json()["status"] != "encoding":
+        assert time.monotonic() < deadline
+        time.sleep(0.05)
 
 
 def upload(http: httpx.Client, path, **params) -> httpx.Response:
@@ -74,47 +59,19 @@ def embedded_server(tmp_path_factory):
         yield server
 
 
-class RedisDeployment:
-    """Two API replicas and workers on one Redis, under a key prefix of their own."""
-
-    def __init__(self, tmp, redis_url: str):
-        self.tmp = tmp
-        self.prefix = f"fourrc-e2e-{uuid.uuid4().hex[:8]}"
-        self.env = {"FOURRC_REDIS_URL": redis_url, "FOURRC_KEY_PREFIX": self.prefix,
-                    "FOURRC_UPLOAD_DIR": str(tmp / "uploads"),  # shared by API and workers
-                    "FOURRC_JOB_CLAIM_IDLE_MS": "2000", "FOURRC_JOB_HEARTBEAT_MS": "300"}
-        self.apis = [LiveServer(tmp / f"api{i}", env=dict(self.env)) for i in range(2)]
-        self.workers: list[LiveWorker] = []
-
-    def worker(self, name: str, **env: str) -> LiveWorker:
-        w = LiveWorker(self.tmp, env={**self.env, **env}, name=name)
-        self.workers.append(w)
-        return w.start()
-
-    def __enter__(self):
-        for api in self.apis:
-            api.start()
-        self.worker("w1").wait_started()
-        for api in self.apis:
-            api.wait_ready()
-        return self
-
-    def __exit__(self, *exc):
-        for p in [*self.apis, *self.workers]:
-            p.stop()
-        import redis
-
-        r = redis.Redis.from_url(self.env["FOURRC_REDIS_URL"])
-        keys = list(r.scan_iter(match=f"{self.prefix}:*"))
-        if keys:
-            r.delete(*keys)
-        r.close()
-
-
 @pytest.fixture(scope="session")
 def redis_deployment(tmp_path_factory, redis_url):
-    with RedisDeployment(tmp_path_factory.mktemp("redis-mode"), redis_url) as deployment:
-        yield deployment
+    """Two API replicas and one worker on the shared Redis."""
+    d = Deployment(tmp_path_factory.mktemp("redis-mode"), redis_url, apis=2)
+    try:
+        for api in d.apis:
+            api.start()
+        d.worker("w1").wait_started()
+        for api in d.apis:
+            api.wait_ready()
+        yield d
+    finally:
+        d.stop()
 
 
 @pytest.fixture(scope="session", params=["embedded", "redis"])
@@ -215,12 +172,7 @@ def test_encode_once_then_query_everything(deployment, synthetic_video):
 
 def test_bad_input_gets_documented_errors_and_the_server_keeps_serving(embedded_server, synthetic_video, tmp_path):
     with httpx.Client(base_url=embedded_server.url, timeout=60) as http:
-        def check(r: httpx.Response, status: int, code: str | None = None):
-            assert r.status_code == status, (r.status_code, r.text)
-            body = r.json()
-            assert set(body) >= {"error", "message"} and body["message"]
-            if code:
-                assert body["error"] == code, body
+        check = assert_error
 
         check(http.post("/videos", content=b"this is not a video\n" * 50), 422, "undecodable_video")
         check(http.post("/videos", content=b""), 400, "empty_body")
@@ -279,10 +231,7 @@ def test_redis_replica_restart_and_worker_killed_mid_job(redis_deployment, synth
         r = upload(a, TEST_DATA / "bikes.mp4", max_frames=48, resolution=252)
         assert r.status_code == 202, r.text
         vid = r.json()["id"]
-        deadline = time.monotonic() + 120
-        while a.get(f"/videos/{vid}").json()["status"] != "encoding":
-            assert time.monotonic() < deadline
-            time.sleep(0.05)
+        wait_encoding(a, vid)
         d.workers[0].kill()
         time.sleep(0.5)
         assert a.get(f"/videos/{vid}").json()["status"] == "encoding"  # nobody finished it
@@ -306,10 +255,7 @@ def test_redis_worker_shutdown_hands_the_job_back(redis_deployment, synthetic_vi
         r = upload(a, TEST_DATA / "bikes.mp4", max_frames=40, resolution=252, start=0.5)
         assert r.status_code == 202, r.text
         vid = r.json()["id"]
-        deadline = time.monotonic() + 120
-        while a.get(f"/videos/{vid}").json()["status"] != "encoding":
-            assert time.monotonic() < deadline
-            time.sleep(0.05)
+        wait_encoding(a, vid)
         leaving.proc.terminate()
         leaving.proc.wait(60)
         assert "handing job back" in leaving.log_path.read_text()
