@@ -96,7 +96,9 @@ class TrainConfig:
     into the exported ``ModelConfig`` (the long side the model is meant to run at).
     ``camera_encoder``: build DA3's pose-conditioning camera encoder.  This recipe never trains it
     (no pose-conditioned clips), so the shipped model is built without it (False) rather than
-    carrying 1.8M random parameters; ``init_from`` a checkpoint that has one simply drops it."""
+    carrying 1.8M random parameters; ``init_from`` a checkpoint that has one simply drops it.
+    ``position_signal``: scale of the sinusoidal table added to the encoder's position embedding at
+    the start of the run (``forward.add_position_signal``; 0 = none)."""
 
     name: str = "tiny"
     preset: str = "tiny"
@@ -109,6 +111,7 @@ class TrainConfig:
     init_from: str | None = None
     default_resolution: int = 112
     camera_encoder: bool = False
+    position_signal: float = 0.0
     data: DataConfig = field(default_factory=DataConfig)
     augment: AugmentConfig = field(default_factory=AugmentConfig)
     loss: LossConfig = field(default_factory=LossConfig)
@@ -165,6 +168,11 @@ def _build(cls, d: Any, where: str):
         default = known[name].default_factory() if callable(known[name].default_factory) else known[name].default
         if is_dataclass(default):
             kwargs[name] = _build(type(default), value, f"{where}.{name}")
+        elif isinstance(default, float) and isinstance(value, (str, int)) and not isinstance(value, bool):
+            try:  # YAML 1.1 reads "3e-4" (no dot) as a string
+                kwargs[name] = float(value)
+            except ValueError:
+                raise ValueError(f"{where}.{name}: expected a number, got {value!r}") from None
         else:
             kwargs[name] = value
     return cls(**kwargs)

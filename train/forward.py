@@ -19,6 +19,8 @@ by ``tests/train/test_forward.py`` against ``FourRC.encode`` + ``decode_geometry
 
 from __future__ import annotations
 
+import math
+
 import torch
 
 
@@ -64,3 +66,34 @@ def init_for_training(model) -> None:
     fov.bias.fill_(1.0)
     cam.fc_t.weight.mul_(0.1)
     cam.fc_t.bias.zero_()
+
+
+def sincos_position_table(grid: int, dim: int, max_cycles: float = 12.0) -> torch.Tensor:
+    """(grid * grid, dim) 2-D sinusoidal table: dim/2 channels per axis (y then x), each
+    sin/cos pairs of dim/4 frequencies spaced linearly from 0.5 to ``max_cycles`` half-periods
+    over the grid.  Only low frequencies: the encoder resamples its 37 x 37 table to patch grids
+    of ~4-9 (bicubic, no antialiasing), where faster oscillations would alias."""
+    if dim % 4:
+        raise ValueError("dim must be divisible by 4")
+    n = dim // 4
+    half_periods = torch.linspace(0.5, max_cycles, n, dtype=torch.float64)
+    omega = math.pi * half_periods / grid
+    pos = torch.arange(grid, dtype=torch.float64)
+    ang = pos[:, None] * omega[None]  # (grid, n)
+    axis = torch.cat([ang.sin(), ang.cos()], dim=1)  # (grid, 2n)
+    y = axis[:, None, :].expand(grid, grid, 2 * n)
+    x = axis[None, :, :].expand(grid, grid, 2 * n)
+    return torch.cat([y, x], dim=-1).reshape(grid * grid, dim).float()
+
+
+@torch.no_grad()
+def add_position_signal(model, scale: float) -> None:
+    """Add ``scale`` x :func:`sincos_position_table` to the encoder's learned position table (not
+    the cls slot).  Our training-time choice: from scratch, the learned table starts at std 0.02
+    (per-token norm ~0.3 next to ~8 for the patch embeddings), and the global-attention blocks see
+    no RoPE (every patch at (1, 1), DA3), so tokens carry almost no absolute position across views,
+    which cross-view matching (camera pose, motion) needs.  ``scale`` 0.5 gives a per-token norm
+    of ~0.5 sqrt(C/2)."""
+    enc = model.encoder
+    table = sincos_position_table(enc.grid, enc.embed_dim).to(enc.pos_embed.dtype)
+    enc.pos_embed[0, 1:] += scale * table

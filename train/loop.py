@@ -33,7 +33,7 @@ from fourrc.model import FourRC, ModelConfig
 
 from .config import TrainConfig
 from .data import sample_clip
-from .forward import forward_train, init_for_training
+from .forward import add_position_signal, forward_train, init_for_training
 from .losses import total_loss
 from .targets import build_targets
 
@@ -73,11 +73,13 @@ def build_model(cfg: TrainConfig) -> FourRC:
         res = model.load_state_dict({k: v for k, v in sd.items() if k in keys}, strict=False)
         if res.missing_keys:
             raise ValueError(f"init_from {cfg.init_from}: missing keys {res.missing_keys[:5]}")
-        return model
-    with torch.random.fork_rng(devices=[]):
-        torch.manual_seed(cfg.seed)
-        model = FourRC(config)
-        init_for_training(model)
+    else:
+        with torch.random.fork_rng(devices=[]):
+            torch.manual_seed(cfg.seed)
+            model = FourRC(config)
+            init_for_training(model)
+    if cfg.position_signal:
+        add_position_signal(model, cfg.position_signal)
     return model
 
 

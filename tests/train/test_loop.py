@@ -120,3 +120,28 @@ def test_init_from_a_checkpoint_with_a_camera_encoder_drops_it(tmp_path):
     assert model.camera_encoder is None and model.config.default_resolution == cfg.default_resolution
     assert torch.equal(model.encoder.pos_embed, src.encoder.pos_embed)
     assert torch.equal(model.motion_head.dpt.scratch.output_conv2[0].weight, src.motion_head.dpt.scratch.output_conv2[0].weight)
+
+
+def test_position_signal_adds_the_sincos_table_to_the_patch_slots_only(tmp_path):
+    from fourrc.train.forward import sincos_position_table
+
+    cfg = _cfg(tmp_path)
+    plain = build_model(cfg)
+    cfg.position_signal = 0.5
+    signed = build_model(cfg)
+    enc = plain.encoder
+    table = sincos_position_table(enc.grid, enc.embed_dim)
+    assert table.shape == (enc.grid * enc.grid, enc.embed_dim)
+    # distinct positions get distinct codes (no two patches of the grid share one)
+    assert torch.cdist(table, table).add(torch.eye(len(table)) * 1e9).min() > 1e-3
+    assert torch.equal(signed.encoder.pos_embed[0, 0], plain.encoder.pos_embed[0, 0])  # cls slot untouched
+    torch.testing.assert_close(signed.encoder.pos_embed[0, 1:] - plain.encoder.pos_embed[0, 1:], 0.5 * table)
+
+
+def test_config_reads_exponent_floats_without_a_dot(tmp_path):
+    p = tmp_path / "lr.yaml"
+    p.write_text("name: x\noptim:\n  lr: 3e-4\n")  # YAML 1.1 gives the string '3e-4'
+    assert TrainConfig.load(p).optim.lr == pytest.approx(3e-4)
+    p.write_text("name: x\noptim:\n  lr: fast\n")
+    with pytest.raises(ValueError, match="optim.lr"):
+        TrainConfig.load(p)
