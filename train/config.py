@@ -62,7 +62,8 @@ class LossConfig:
 
     ``alpha``: weight of the -log Σ confidence regulariser (DUSt3R).  ``sparse_motion_p``: share of
     iterations with sparse motion supervision (paper 0.8); ``sparse_fraction``: [min, max] share of
-    the query pixels with the largest displacement kept then (paper 0.2-0.3).
+    the query pixels with the largest displacement kept then (paper 0.2-0.3).  ``cam_parts``:
+    weights of the translation, quaternion and FoV parts inside L_cam (``losses.camera_loss``).
     """
 
     alpha: float = 0.2
@@ -74,6 +75,7 @@ class LossConfig:
     motion_grad: float = 1.0
     sparse_motion_p: float = 0.8
     sparse_fraction: list[float] = field(default_factory=lambda: [0.2, 0.3])
+    cam_parts: list[float] = field(default_factory=lambda: [1.0, 1.0, 1.0])
 
 
 @dataclass

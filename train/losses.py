@@ -8,7 +8,9 @@ gradients), the L1 norm over the 6 channels for rays, the Euclidean norm for 3-D
   (both pixels valid), with the confidence of the first pixel of each difference.
 - ``L_ray = ℓ(R̂, R, Σ_R)`` on the ray map against rays built from the GT cameras (DA3).
 - ``L_cam``: L1 on the DA3 pose encoding [t, q, fov] (mean over frames of the sum over the 9
-  entries; DA3's camera loss).  The predicted quaternion is compared raw (the decoding normalises
+  entries; DA3's camera loss), each part optionally weighted (``LossConfig.cam_parts``; our
+  choice, DA3 weights all 1: with GT scale-normalised to mean point distance 1, a 12 fps camera
+  moves ~0.01-0.05 per frame, so the FoV's error dominates the plain sum).  The predicted quaternion is compared raw (the decoding normalises
   it), against the w >= 0 GT representative.
 - ``L_motion = ℓ(ΔP̂, ΔP, Σ_M) + ℓ(∇ₜΔP̂, ∇ₜΔP, Σ_M)``: ∇ₜ = first-order difference between
   consecutive target times (velocity); the query time's ΔP is zero by definition (the head does not
@@ -64,9 +66,11 @@ def ray_loss(pred: torch.Tensor, conf: torch.Tensor, gt: torch.Tensor, alpha: fl
     return confidence_loss(err, conf, torch.ones_like(err, dtype=torch.bool), alpha)
 
 
-def camera_loss(pred_enc: torch.Tensor, gt_enc: torch.Tensor) -> torch.Tensor:
-    """L1 on the pose encoding (S, 9): mean over frames of Σ|·| over [t, q, fov]."""
-    return (pred_enc - gt_enc).abs().sum(dim=-1).mean()
+def camera_loss(pred_enc: torch.Tensor, gt_enc: torch.Tensor, parts=(1.0, 1.0, 1.0)) -> torch.Tensor:
+    """L1 on the pose encoding (S, 9): mean over frames of Σ|·| over [t, q, fov], the three
+    parts weighted by ``parts`` (translation, quaternion, field of view)."""
+    w = pred_enc.new_tensor([parts[0]] * 3 + [parts[1]] * 4 + [parts[2]] * 2)
+    return ((pred_enc - gt_enc).abs() * w).sum(dim=-1).mean()
 
 
 def sparse_motion_mask(gt_motion: torch.Tensor, valid: torch.Tensor, fraction: float) -> torch.Tensor:
@@ -129,7 +133,7 @@ def total_loss(
     a = cfg.alpha
     l_depth, l_dgrad = depth_loss(out["depth"], out["depth_conf"], tgt.depth, tgt.depth_valid, a)
     l_ray = ray_loss(out["rays"], out["ray_conf"], tgt.rays, a)
-    l_cam = camera_loss(out["pose_enc"], tgt.pose_enc)
+    l_cam = camera_loss(out["pose_enc"], tgt.pose_enc, cfg.cam_parts)
     mask = tgt.motion_valid
     if sparse_fraction is not None:
         mask = sparse_motion_mask(tgt.motion[out["targets"]], tgt.motion_valid, sparse_fraction)

@@ -110,6 +110,8 @@ def test_camera_and_ray_losses():
     enc = torch.randn(3, 9)
     assert camera_loss(enc, enc).item() == 0.0
     assert camera_loss(enc + torch.tensor([0.1] * 9), enc).item() == pytest.approx(0.9, rel=1e-5)
+    # parts weight translation (3), quaternion (4), FoV (2)
+    assert camera_loss(enc + torch.tensor([0.1] * 9), enc, (10.0, 1.0, 0.0)).item() == pytest.approx(3.4, rel=1e-5)
     rays = torch.randn(2, 4, 4, 6)
     assert ray_loss(rays, torch.ones(2, 4, 4), rays, alpha=0.2).item() == 0.0
 
