@@ -28,7 +28,10 @@ class DataConfig:
     ``long_side``: [min, max] long image side, rounded to multiples of 14; ``aspect``: [min, max]
     of W/H, uniform (paper: [0.5, 2]).  ``min_short_side``: smallest short side (multiple of
     14).  ``static_objects_p`` / ``static_camera_p``: probability of a scene without moving objects
-    / with a fixed camera (static data, as the paper mixes in static datasets).
+    / with a fixed camera (static data, as the paper mixes in static datasets).  ``object_speed``:
+    [min, max] of the synth's object-speed multiplier, uniform per clip (1 = the evaluation
+    scenes' speed; larger values give the motion loss displacements it can see above the
+    geometry's error).
     """
 
     frames: list[int] = field(default_factory=lambda: [2, 8])
@@ -40,6 +43,7 @@ class DataConfig:
     static_objects_p: float = 0.1
     static_camera_p: float = 0.1
     ref_view_strategy: str = "saddle_balanced"
+    object_speed: list[float] = field(default_factory=lambda: [1.0, 1.0])
 
 
 @dataclass

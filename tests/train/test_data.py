@@ -82,3 +82,21 @@ def test_augmentation_frequencies_follow_the_config():
     assert counts["blur"] / n == pytest.approx(0.2, abs=0.05)
     assert counts["jitter"] / n == pytest.approx(0.1, abs=0.04)
     assert counts["grayscale"] / n == pytest.approx(0.05, abs=0.03)
+
+
+def test_object_speed_range_scales_object_motion_and_leaves_the_rest_of_the_clip_alone():
+    fast_cfg = DataConfig(frames=[4, 4], stride=[1, 1], long_side=[56, 56], min_short_side=28,
+                          static_objects_p=0.0, static_camera_p=1.0, object_speed=[3.0, 3.0])
+    slow_cfg = DataConfig(**{**vars(fast_cfg), "object_speed": [1.0, 1.0]})
+    fast, slow = sample_clip(fast_cfg, None, seed=3, step=1), sample_clip(slow_cfg, None, seed=3, step=1)
+    assert fast.info["object_speed"] == 3.0 and slow.info["object_speed"] == 1.0
+    assert fast.info["scene_seed"] == slow.info["scene_seed"] and fast.info["query"] == slow.info["query"]
+
+    def moved(clip):  # mean displacement of the query pixels over the clip (fixed camera)
+        d = (clip.positions - clip.positions[clip.query : clip.query + 1]).norm(dim=-1)
+        return float(d[torch.isfinite(d)].mean())
+
+    assert moved(fast) > 2.0 * moved(slow) > 0.0
+    ranged = DataConfig(**{**vars(slow_cfg), "object_speed": [1.0, 4.0]})
+    speeds = {sample_clip(ranged, None, seed=0, step=s).info["object_speed"] for s in range(4)}
+    assert len(speeds) == 4 and all(1.0 <= v <= 4.0 for v in speeds)
