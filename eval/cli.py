@@ -11,6 +11,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from pathlib import Path
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -25,6 +26,18 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--json", dest="json_path", default=None, help="write all results as JSON to this file ('-': stdout)")
     parser.add_argument("--threads", type=int, default=None, help="torch threads")
     parser.add_argument("--quiet", action="store_true", help="no per-scene progress on stderr")
+
+
+def display_path(path: str | None) -> str | None:
+    """``path`` relative to the working directory when it lies below it (results that get
+    committed, like the README's table, must not name this machine's folders), else as is."""
+    if not path:
+        return path
+    p = Path(path).resolve()
+    try:
+        return p.relative_to(Path.cwd().resolve()).as_posix()
+    except ValueError:
+        return str(p)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -63,8 +76,9 @@ def run(args: argparse.Namespace) -> int:
             print(f"{chr(13) if tty else ''}scene {i}/{n} ({sec:.0f} s)", end=end, file=sys.stderr, flush=True)
 
     result = evaluate(model, settings, progress)
-    label = f"{info.path or info.format} ({info.preset}{'' if info.trained else ', UNTRAINED'})"
-    result["checkpoint"] = {"path": info.path, "format": info.format, "preset": info.preset, "hash": info.hash,
+    path = display_path(info.path)
+    label = f"{path or info.format} ({info.preset}{'' if info.trained else ', UNTRAINED'})"
+    result["checkpoint"] = {"path": path, "format": info.format, "preset": info.preset, "hash": info.hash,
                             "trained": info.trained}
     if args.json_path == "-":
         json.dump(result, sys.stdout, indent=1)

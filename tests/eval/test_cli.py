@@ -54,6 +54,15 @@ def test_eval_prints_every_metric_family_and_every_baseline(checkpoint, tmp_path
         assert result["summary"]["zero_motion"][key] == result["summary"]["model"][key]
 
 
+def test_checkpoint_paths_below_the_working_directory_are_shown_relative(tmp_path, monkeypatch):
+    from fourrc.eval.cli import display_path
+
+    (tmp_path / "weights" / "m").mkdir(parents=True)
+    monkeypatch.chdir(tmp_path)
+    assert display_path(str(tmp_path / "weights" / "m")) == "weights/m"
+    assert display_path("/elsewhere/m") == "/elsewhere/m" and display_path(None) is None
+
+
 def test_eval_refuses_training_seeds(checkpoint, capsys):
     assert main(["eval", "--checkpoint", str(checkpoint), "--seeds", "999999-1000000"]) == 2
     assert "1000000" in capsys.readouterr().err
