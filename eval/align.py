@@ -57,9 +57,14 @@ def _as_points(x: np.ndarray) -> np.ndarray:
     return x
 
 
-def umeyama(src: np.ndarray, dst: np.ndarray, with_scale: bool = True) -> Sim3:
+def umeyama(src: np.ndarray, dst: np.ndarray, with_scale: bool = True, allow_rank_one: bool = False) -> Sim3:
     """Umeyama alignment of src (N, 3) onto dst (N, 3), evo's formulation (see module doc).
-    Raises ValueError on a degenerate (rank < 2) covariance, like evo."""
+    Raises ValueError on a degenerate (rank < 2) covariance, like evo, unless ``allow_rank_one``
+    and the rank is 1 (src or dst collinear: a camera moving along a straight line).  The rotation
+    about that line is then undetermined; SVD's solution is one optimum, and every optimum gives
+    the same aligned distances to the collinear side (a rotation about a line keeps distances to
+    its points), so ATE and RPE do not depend on the choice.  Rank 0 (a constant side) still
+    raises."""
     x, y = _as_points(src), _as_points(dst)
     if x.shape != y.shape:
         raise ValueError("src and dst must have the same shape")
@@ -69,7 +74,7 @@ def umeyama(src: np.ndarray, dst: np.ndarray, with_scale: bool = True) -> Sim3:
     sigma_x = np.sum(xc * xc) / n
     cov = yc.T @ xc / n
     u, d, vt = np.linalg.svd(cov)
-    if np.count_nonzero(d > np.finfo(d.dtype).eps) < 2:
+    if np.count_nonzero(d > np.finfo(d.dtype).eps) < (1 if allow_rank_one else 2):
         raise ValueError("degenerate covariance rank, Umeyama alignment is not possible")
     s = np.eye(3)
     if np.linalg.det(u) * np.linalg.det(vt) < 0.0:

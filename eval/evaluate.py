@@ -194,7 +194,9 @@ def score(pred: Prediction, gt: dict, ransac_seed: int = 0) -> dict:
     if baselines.is_constant_trajectory(pred.extrinsics):
         pose = baselines.pose_metrics_constant(pred.extrinsics, gt["extrinsics"])
     else:
-        pose = M.pose_metrics_w2c(pred.extrinsics, gt["extrinsics"])
+        # Synthetic cameras can move on a straight line, where evo refuses to align (rank 1)
+        # although ATE/RPE are well defined: score them (fourrc.eval.align.umeyama).
+        pose = M.pose_metrics_w2c(pred.extrinsics, gt["extrinsics"], allow_rank_one=True)
     return {
         "dense_sim3": M.worldtrack_metrics(dense, gt_dense, alignment="sim3", seed=ransac_seed),
         "dense_global": M.worldtrack_metrics(dense, gt_dense, alignment="global"),

@@ -63,13 +63,16 @@ def rotation_angle(rot: np.ndarray) -> np.ndarray:
     return np.arctan2(0.5 * np.linalg.norm(w, axis=1), 0.5 * (np.trace(rot, axis1=1, axis2=2) - 1.0))
 
 
-def align_trajectory(est_c2w: np.ndarray, ref_c2w: np.ndarray, correct_scale: bool = True) -> tuple[np.ndarray, Sim3]:
+def align_trajectory(
+    est_c2w: np.ndarray, ref_c2w: np.ndarray, correct_scale: bool = True, allow_rank_one: bool = False
+) -> tuple[np.ndarray, Sim3]:
     """Umeyama-align est (N, 4, 4) to ref (N, 4, 4) on camera centres and apply the transform to the
-    whole trajectory (evo semantics).  Returns the aligned (N, 4, 4) poses and the Sim3."""
+    whole trajectory (evo semantics).  Returns the aligned (N, 4, 4) poses and the Sim3.
+    ``allow_rank_one``: see :func:`fourrc.eval.align.umeyama` (evo raises there)."""
     est, ref = as_c2w(est_c2w), as_c2w(ref_c2w)
     if est.shape != ref.shape:
         raise ValueError("trajectories must have the same number of poses (associate them first)")
-    sim = umeyama(est[:, :3, 3], ref[:, :3, 3], with_scale=correct_scale)
+    sim = umeyama(est[:, :3, 3], ref[:, :3, 3], with_scale=correct_scale, allow_rank_one=allow_rank_one)
     out = est.copy()
     out[:, :3, :3] = sim.rotation @ est[:, :3, :3]
     out[:, :3, 3] = sim.apply(est[:, :3, 3])
@@ -116,15 +119,17 @@ class PoseResult:
         }
 
 
-def pose_metrics(est_c2w: np.ndarray, ref_c2w: np.ndarray) -> PoseResult:
+def pose_metrics(est_c2w: np.ndarray, ref_c2w: np.ndarray, allow_rank_one: bool = False) -> PoseResult:
     """ATE, RPE_trans and RPE_rot (deg) of an estimated camera-to-world trajectory (N, 4, 4) or
     (N, 3, 4) against the reference, after Sim(3) Umeyama on camera centres (CUT3R / evo).  For
-    world-to-camera inputs use :func:`pose_metrics_w2c`."""
-    aligned, sim = align_trajectory(est_c2w, ref_c2w, correct_scale=True)
+    world-to-camera inputs use :func:`pose_metrics_w2c`.  ``allow_rank_one``: score collinear
+    trajectories (a synthetic camera on a straight line) where evo raises; the numbers do not
+    depend on the undetermined part of the alignment (:func:`fourrc.eval.align.umeyama`)."""
+    aligned, sim = align_trajectory(est_c2w, ref_c2w, correct_scale=True, allow_rank_one=allow_rank_one)
     rt, rr = rpe(aligned, ref_c2w, delta=1)
     return PoseResult(PROTOCOL, ate(aligned, ref_c2w), rt, rr, sim.to_dict(), len(aligned))
 
 
-def pose_metrics_w2c(est_w2c: np.ndarray, ref_w2c: np.ndarray) -> PoseResult:
+def pose_metrics_w2c(est_w2c: np.ndarray, ref_w2c: np.ndarray, allow_rank_one: bool = False) -> PoseResult:
     """:func:`pose_metrics` of world-to-camera extrinsics (N, 3, 4) or (N, 4, 4)."""
-    return pose_metrics(c2w_from_w2c(est_w2c), c2w_from_w2c(ref_w2c))
+    return pose_metrics(c2w_from_w2c(est_w2c), c2w_from_w2c(ref_w2c), allow_rank_one=allow_rank_one)

@@ -77,3 +77,29 @@ def test_on_a_synthetic_camera_path_a_noisy_estimate_scores_its_noise():
     r = M.pose_metrics_w2c(geometry.invert_rigid(noisy), scene.extrinsics)
     assert 0.3 * 0.01 * np.sqrt(3) < r.ate <= np.sqrt(np.mean(np.sum(offsets**2, 1))) + 1e-12
     assert r.rpe_rot < 1e-6
+
+
+def test_a_camera_on_a_straight_line_is_scored_where_evo_refuses():
+    """Rank-1 covariance (collinear reference centres): evo's Umeyama raises, ours too by default;
+    with allow_rank_one the numbers exist and do not depend on the estimate's rotation about that
+    line (the part of the alignment the data cannot determine)."""
+    rng = np.random.default_rng(4)
+    n = 8
+    ref = geometry.rigid(geometry.rotation_from_axis_angle(rng.normal(size=(n, 3)) * 0.05),
+                         np.outer(np.arange(n), [0.14, 0.02, 0.01]))  # a dolly along a line
+    est = ref.copy()
+    est[:, :3, 3] += rng.normal(size=(n, 3)) * 0.02
+    with pytest.raises(ValueError, match="degenerate"):
+        M.pose_metrics(est, ref)
+    r = M.pose_metrics(est, ref, allow_rank_one=True)
+    assert np.isfinite([r.ate, r.rpe_trans, r.rpe_rot]).all() and 0 < r.ate < 0.05
+    # the same estimate seen from a rotated world (about any axis) scores the same
+    rot = M.Sim3(1.0, geometry.rotation_from_axis_angle(np.array([0.3, -0.2, 0.5])), np.zeros(3))
+    turned = est.copy()
+    turned[:, :3, :3] = rot.rotation @ est[:, :3, :3]
+    turned[:, :3, 3] = rot.apply(est[:, :3, 3])
+    r2 = M.pose_metrics(turned, ref, allow_rank_one=True)
+    assert r2.ate == pytest.approx(r.ate, rel=1e-6) and r2.rpe_trans == pytest.approx(r.rpe_trans, rel=1e-6)
+    assert r2.rpe_rot == pytest.approx(r.rpe_rot, rel=1e-6)
+    with pytest.raises(ValueError):  # a constant side stays undefined
+        M.pose_metrics(np.repeat(est[:1], n, axis=0), ref, allow_rank_one=True)
