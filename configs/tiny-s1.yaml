@@ -1,7 +1,9 @@
-# The shipped `tiny` model, stage 1 (800 steps): from the seeded random init (no DA3 weights: not available
-# here), on on-the-fly synthetic clips (scene seeds >= 1_000_000; evaluation uses 0..999).
-# CPU-bound recipe (2 shared cores, 1 torch thread): clips of 2-8 frames (paper 2-18), long side 84-126 px
-# (paper up to 504), batch 1 clip per step (paper: 1 per GPU x 16 GPUs).
+# The shipped `tiny` model (weights/fourrc-tiny), stage 1 of 3: 800 steps from the seeded random
+# init (no DA3 weights here) with a sinusoidal position signal added to the encoder's learned
+# position table.  On-the-fly synthetic clips, scene seeds >= 1_000_000 (evaluation uses < 1e6).
+# CPU-bound recipe (2 shared cores, 1 torch thread): clips of 2-8 frames (paper 2-18), long side
+# 84-126 px (paper up to 504), batch 1 clip per step (paper: 1 per GPU x 16).
+# Ran as run `s1-pos` (weights/fourrc-tiny/stage1_*); this file differs only in name.
 name: tiny-s1
 preset: tiny
 seed: 0
@@ -12,12 +14,21 @@ log_every: 10
 checkpoint_every: 50
 init_from: null
 default_resolution: 112
-camera_encoder: true  # stage 1 was built with the (untrained, unused) camera encoder; stage 2 drops it
+camera_encoder: true
+position_signal: 0.5
 data:
-  frames: [2, 8]
-  stride: [1, 5]
-  long_side: [84, 126]
-  aspect: [0.5, 2.0]
+  frames:
+  - 2
+  - 8
+  stride:
+  - 1
+  - 5
+  long_side:
+  - 84
+  - 126
+  aspect:
+  - 0.5
+  - 2.0
   min_short_side: 56
   base_fps: 12.0
   static_objects_p: 0.1
@@ -25,7 +36,9 @@ data:
   ref_view_strategy: saddle_balanced
 augment:
   blur_p: 0.2
-  blur_sigma: [0.1, 1.5]
+  blur_sigma:
+  - 0.1
+  - 1.5
   jitter_p: 0.1
   brightness: 0.4
   contrast: 0.4
@@ -41,11 +54,15 @@ loss:
   motion: 1.0
   motion_grad: 1.0
   sparse_motion_p: 0.8
-  sparse_fraction: [0.2, 0.3]
+  sparse_fraction:
+  - 0.2
+  - 0.3
 optim:
-  lr: 3.0e-4
+  lr: 0.0003
   weight_decay: 0.05
-  betas: [0.9, 0.95]
+  betas:
+  - 0.9
+  - 0.95
   warmup_steps: 100
   min_lr_ratio: 0.05
   grad_clip: 1.0

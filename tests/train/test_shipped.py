@@ -54,3 +54,68 @@ def test_shipped_model_predicts_better_depth_than_a_constant(shipped):
     ours = M.depth_metrics(depth, gt, alignment="scale")
     const = M.depth_metrics(np.ones_like(depth), gt, alignment="scale")
     assert np.isfinite(depth).all() and ours.abs_rel < 0.8 * const.abs_rel
+
+
+README = SHIPPED.parents[1] / "README.md"
+EVAL_JSON = SHIPPED / "eval.json"
+
+
+def _readme_block(name: str) -> str:
+    text = README.read_text()
+    begin, end = f"<!-- {name}:begin -->", f"<!-- {name}:end -->"
+    return text[text.index(begin) + len(begin) : text.index(end)].strip()
+
+
+def test_readme_eval_table_is_the_shipped_checkpoints_evaluation(shipped):
+    """The README's table is ``fourrc eval``'s table of ``eval.json``, which belongs to this checkpoint
+    and covers at least 20 held-out scenes."""
+    from fourrc.eval.evaluate import markdown_table
+
+    _, info = shipped
+    result = json.loads(EVAL_JSON.read_text())
+    assert result["checkpoint"]["hash"] == info.hash and result["checkpoint"]["path"] == "weights/fourrc-tiny"
+    seeds = result["settings"]["seeds"]
+    assert len(seeds) >= 20 and max(seeds) < 1_000_000  # held out: training scene seeds are >= 1e6
+    table = markdown_table(result, f"{result['checkpoint']['path']} ({info.preset})")
+    assert table in _readme_block("eval-table")
+
+
+def test_shipped_evaluation_reproduces_on_a_scene(shipped):
+    """Re-running the evaluation of one scene gives eval.json's numbers for it (the table is not stale)."""
+    from fourrc.eval.evaluate import EvalSettings, evaluate
+
+    model, _ = shipped
+    result = json.loads(EVAL_JSON.read_text())
+    s = result["settings"]
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)  # eval.json was made with --threads 1 (float sums depend on the split)
+    seed = s["seeds"][0]
+    try:
+        again = evaluate(model, EvalSettings(seeds=[seed], frames=s["frames"], resolution=s["resolution"],
+                                             tracks=s["tracks"], ransac_seed=s["ransac_seed"], methods=("model",),
+                                             scene_options=s["scene_options"]))
+    finally:
+        torch.set_num_threads(threads)
+    recorded = result["scenes"][0]["model"]
+    fresh = again["scenes"][0]["model"]
+    for family in ("depth", "pose", "sparse_global", "dense_global"):
+        for key, value in recorded[family].items():
+            if isinstance(value, float) and np.isfinite(value):
+                assert fresh[family][key] == pytest.approx(value, rel=1e-3, abs=1e-6), (family, key)
+
+
+@pytest.mark.parametrize("committed, shipped_as", [("tiny-s1", "stage1"), ("tiny-s2", "stage2"), ("tiny", "train")])
+def test_committed_configs_are_the_configs_the_shipped_stages_ran(committed, shipped_as):
+    """configs/ reproduces the shipped checkpoint: each stage's committed config equals the config it
+    ran with, but for the run name and the init_from path (the runs were named differently)."""
+    from dataclasses import asdict
+
+    ran = asdict(TrainConfig.load(SHIPPED / f"{shipped_as}_config.yaml"))
+    ours = asdict(TrainConfig.load(SHIPPED.parents[1] / "configs" / f"{committed}.yaml"))
+    assert ours["name"] == committed
+    assert (ours["init_from"] is None) == (ran["init_from"] is None)
+    for d in (ran, ours):
+        d.pop("name"), d.pop("init_from")
+    assert ours == ran
+    summary = json.loads((SHIPPED / f"{shipped_as}_summary.json").read_text())
+    assert summary["steps"] == ran["steps"] and summary["skipped_steps"] == 0
