@@ -10,8 +10,8 @@ gradients), the L1 norm over the 6 channels for rays, the Euclidean norm for 3-D
 - ``L_cam``: L1 on the DA3 pose encoding [t, q, fov] (mean over frames of the sum over the 9
   entries; DA3's camera loss), each part optionally weighted (``LossConfig.cam_parts``; our
   choice, DA3 weights all 1: with GT scale-normalised to mean point distance 1, a 12 fps camera
-  moves ~0.01-0.05 per frame, so the FoV's error dominates the plain sum).  The predicted quaternion is compared raw (the decoding normalises
-  it), against the w >= 0 GT representative.
+  moves ~0.01-0.05 per frame, so the FoV's error dominates the plain sum).  The predicted
+  quaternion is compared raw (the decoding normalises it), against the w >= 0 GT representative.
 - ``L_motion = ℓ(ΔP̂, ΔP, Σ_M) + ℓ(∇ₜΔP̂, ∇ₜΔP, Σ_M)``: ∇ₜ = first-order difference between
   consecutive target times (velocity); the query time's ΔP is zero by definition (the head does not
   run for τ = t_q) and enters the differences as a constant; each difference uses the confidence of
