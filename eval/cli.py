@@ -76,15 +76,13 @@ def run(args: argparse.Namespace) -> int:
             print(f"{chr(13) if tty else ''}scene {i}/{n} ({sec:.0f} s)", end=end, file=sys.stderr, flush=True)
 
     result = evaluate(model, settings, progress)
-    path = display_path(info.path)
-    label = f"{path or info.format} ({info.preset}{'' if info.trained else ', UNTRAINED'})"
-    result["checkpoint"] = {"path": path, "format": info.format, "preset": info.preset, "hash": info.hash,
-                            "trained": info.trained}
+    result["checkpoint"] = {"path": display_path(info.path), "format": info.format, "preset": info.preset,
+                            "hash": info.hash, "trained": info.trained}
     if args.json_path == "-":
         json.dump(result, sys.stdout, indent=1)
         print()
         return 0
-    print(markdown_table(result, label))
+    print(markdown_table(result))
     if args.json_path:
         with open(args.json_path, "w") as f:
             json.dump(result, f, indent=1)

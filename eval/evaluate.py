@@ -271,8 +271,18 @@ def _fmt(v: float, key: str) -> str:
     return f"{v:.4f}" if abs(v) < 10 else f"{v:.2f}"
 
 
-def markdown_table(result: dict, checkpoint_label: str = "") -> str:
-    """The summary as a markdown table (APD and δ in %, distances in GT metres, RPE_r in degrees)."""
+def checkpoint_label(checkpoint: dict) -> str:
+    """``"PATH (PRESET)"`` of a result's ``checkpoint`` record (``fourrc eval`` writes it), marked
+    when untrained."""
+    name = checkpoint.get("path") or checkpoint.get("format", "")
+    return f"{name} ({checkpoint.get('preset')}{'' if checkpoint.get('trained') else ', UNTRAINED'})"
+
+
+def markdown_table(result: dict, model_label: str | None = None) -> str:
+    """The summary as a markdown table (APD and δ in %, distances in GT metres, RPE_r in degrees).
+    The model row names ``model_label``, by default the one of ``result["checkpoint"]``."""
+    if model_label is None:
+        model_label = checkpoint_label(result["checkpoint"]) if "checkpoint" in result else ""
     summary = result["summary"]
     s = result["settings"]
     keys = list(COLUMNS)
@@ -284,8 +294,8 @@ def markdown_table(result: dict, checkpoint_label: str = "") -> str:
     lines = ["| " + " | ".join(head1) + " |", "|" + "---|" * len(head1), "| " + " | ".join(head2) + " |"]
     for m, agg in summary.items():
         label = METHOD_LABELS.get(m, m)
-        if m == "model" and checkpoint_label:
-            label = f"{label}: {checkpoint_label}"
+        if m == "model" and model_label:
+            label = f"{label}: {model_label}"
         cells = []
         for k in keys:
             same = m == "zero_motion" and COLUMNS[k][0] in ("depth", "pose") and "model" in summary

@@ -128,3 +128,11 @@ def msgpack_arrays(r: httpx.Response):
 
     assert r.status_code == 200, r.text
     return arrays(msgpack.unpackb(r.content))
+
+
+def readme_block(name: str) -> str:
+    """The README text between ``<!-- NAME:begin -->`` and ``<!-- NAME:end -->`` (blocks a test keeps current)."""
+    text = (ROOT / "README.md").read_text()
+    begin, end = f"<!-- {name}:begin -->", f"<!-- {name}:end -->"
+    assert begin in text and end in text, f"README has no {name} block"
+    return text[text.index(begin) + len(begin) : text.index(end)].strip("\n")

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from live_server import LiveServer
-from support import ROOT, TEST_DATA
+from support import ROOT, TEST_DATA, readme_block
 
 README = (ROOT / "README.md").read_text()
 README_URL = "http://127.0.0.1:8000"
@@ -65,6 +65,5 @@ def test_sdk_quickstart(server, tmp_path):
 def test_configuration_table_is_current():
     from fourrc.server.cli_settings import settings_table
 
-    match = re.search(r"<!-- settings-table:begin -->\n(.*?)\n<!-- settings-table:end -->", README, re.S)
-    assert match and match.group(1) == settings_table(), (
+    assert readme_block("settings-table") == settings_table(), (
         "README's configuration table is stale: regenerate it from fourrc.server.cli_settings.settings_table()")

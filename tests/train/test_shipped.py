@@ -15,6 +15,7 @@ from fourrc.model import default as default_mod
 from fourrc.model.preprocess import normalize
 from fourrc.synth import generate_scene
 from fourrc.train.config import TrainConfig
+from support import readme_block
 
 SHIPPED = Path(__file__).resolve().parents[2] / "weights" / "fourrc-tiny"
 
@@ -56,14 +57,7 @@ def test_shipped_model_predicts_better_depth_than_a_constant(shipped):
     assert np.isfinite(depth).all() and ours.abs_rel < 0.8 * const.abs_rel
 
 
-README = SHIPPED.parents[1] / "README.md"
 EVAL_JSON = SHIPPED / "eval.json"
-
-
-def _readme_block(name: str) -> str:
-    text = README.read_text()
-    begin, end = f"<!-- {name}:begin -->", f"<!-- {name}:end -->"
-    return text[text.index(begin) + len(begin) : text.index(end)].strip()
 
 
 def test_readme_eval_table_is_the_shipped_checkpoints_evaluation(shipped):
@@ -76,8 +70,7 @@ def test_readme_eval_table_is_the_shipped_checkpoints_evaluation(shipped):
     assert result["checkpoint"]["hash"] == info.hash and result["checkpoint"]["path"] == "weights/fourrc-tiny"
     seeds = result["settings"]["seeds"]
     assert len(seeds) >= 20 and max(seeds) < 1_000_000  # held out: training scene seeds are >= 1e6
-    table = markdown_table(result, f"{result['checkpoint']['path']} ({info.preset})")
-    assert table in _readme_block("eval-table")
+    assert markdown_table(result) in readme_block("eval-table")
 
 
 def test_shipped_evaluation_reproduces_on_a_scene(shipped):
