@@ -31,7 +31,9 @@ class DataConfig:
     / with a fixed camera (static data, as the paper mixes in static datasets).  ``object_speed``:
     [min, max] of the synth's object-speed multiplier, uniform per clip (1 = the evaluation
     scenes' speed; larger values give the motion loss displacements it can see above the
-    geometry's error).
+    geometry's error).  ``camera_speed``: the same for the camera's motion (its own stream too;
+    larger values show the camera loss parallax well above a patch, which a model that has not yet
+    learnt cross-view matching cannot resolve at the evaluation scenes' ~2 px per frame).
     """
 
     frames: list[int] = field(default_factory=lambda: [2, 8])
@@ -44,6 +46,7 @@ class DataConfig:
     static_camera_p: float = 0.1
     ref_view_strategy: str = "saddle_balanced"
     object_speed: list[float] = field(default_factory=lambda: [1.0, 1.0])
+    camera_speed: list[float] = field(default_factory=lambda: [1.0, 1.0])
 
 
 @dataclass

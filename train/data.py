@@ -95,9 +95,10 @@ def sample_clip(data: DataConfig, augment: AugmentConfig | None, seed: int, step
 
     # Its own stream (not ``rng``): a config that keeps the default range draws the same clips as before.
     object_speed = float(np.random.default_rng([int(seed), int(step), 2]).uniform(*data.object_speed))
+    camera_speed = float(np.random.default_rng([int(seed), int(step), 3]).uniform(*data.camera_speed))
     scene = generate_scene(
         scene_seed, n, H, W, fps=data.base_fps / stride, static_objects=static_objects, static_camera=static_camera,
-        object_speed=object_speed,
+        object_speed=object_speed, camera_speed=camera_speed,
     )
     rgb = torch.from_numpy(scene.rgb).permute(0, 3, 1, 2).float() / 255.0
     applied: list[str] = []
@@ -109,7 +110,7 @@ def sample_clip(data: DataConfig, augment: AugmentConfig | None, seed: int, step
     info = {
         "step": int(step), "scene_seed": scene_seed, "frames": n, "stride": stride, "size": [H, W],
         "static_objects": static_objects, "static_camera": static_camera, "query": query, "augment": applied,
-        "object_speed": object_speed,
+        "object_speed": object_speed, "camera_speed": camera_speed,
     }
     return Clip(
         images=normalize_images(rgb),

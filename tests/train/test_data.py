@@ -100,3 +100,21 @@ def test_object_speed_range_scales_object_motion_and_leaves_the_rest_of_the_clip
     ranged = DataConfig(**{**vars(slow_cfg), "object_speed": [1.0, 4.0]})
     speeds = {sample_clip(ranged, None, seed=0, step=s).info["object_speed"] for s in range(4)}
     assert len(speeds) == 4 and all(1.0 <= v <= 4.0 for v in speeds)
+
+
+def test_camera_speed_range_scales_camera_motion_only():
+    fast_cfg = DataConfig(frames=[4, 4], stride=[1, 1], long_side=[56, 56], min_short_side=28,
+                          static_objects_p=1.0, static_camera_p=0.0, camera_speed=[3.0, 3.0])
+    slow_cfg = DataConfig(**{**vars(fast_cfg), "camera_speed": [1.0, 1.0]})
+    fast, slow = sample_clip(fast_cfg, None, seed=3, step=1), sample_clip(slow_cfg, None, seed=3, step=1)
+    assert fast.info["camera_speed"] == 3.0 and slow.info["camera_speed"] == 1.0
+    assert fast.info["scene_seed"] == slow.info["scene_seed"] and fast.info["object_speed"] == slow.info["object_speed"]
+
+    def path(clip):  # camera-centre path length over the clip
+        c = torch.linalg.solve(clip.extrinsics[:, :, :3], -clip.extrinsics[:, :, 3:])[..., 0]
+        return float((c[1:] - c[:-1]).norm(dim=-1).sum())
+
+    assert path(fast) > 2.0 * path(slow) > 0.0
+    ranged = DataConfig(**{**vars(slow_cfg), "camera_speed": [1.0, 3.0]})
+    speeds = {sample_clip(ranged, None, seed=0, step=s).info["camera_speed"] for s in range(4)}
+    assert len(speeds) == 4 and all(1.0 <= v <= 3.0 for v in speeds)
