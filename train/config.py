@@ -87,7 +87,9 @@ class LossConfig:
 
 @dataclass
 class OptimConfig:
-    """AdamW with linear warm-up then cosine decay to ``min_lr_ratio * lr``."""
+    """AdamW with linear warm-up then cosine decay to ``min_lr_ratio * lr``.  ``camera_lr_scale``:
+    learning-rate multiplier of the camera decoder (``geometry_head.camera``), whose un-normalised
+    input makes its ReLU trunk die at the encoder's rate (``forward.init_camera_decoder_from_data``)."""
 
     lr: float = 3e-4
     weight_decay: float = 0.05
@@ -95,6 +97,7 @@ class OptimConfig:
     warmup_steps: int = 200
     min_lr_ratio: float = 0.05
     grad_clip: float = 1.0
+    camera_lr_scale: float = 1.0
 
 
 @dataclass
@@ -107,7 +110,10 @@ class TrainConfig:
     (no pose-conditioned clips), so the shipped model is built without it (False) rather than
     carrying 1.8M random parameters; ``init_from`` a checkpoint that has one simply drops it.
     ``position_signal``: scale of the sinusoidal table added to the encoder's position embedding at
-    the start of the run (``forward.add_position_signal``; 0 = none)."""
+    the start of the run (``forward.add_position_signal``; 0 = none).  ``camera_reinit``: restart the
+    camera decoder from real camera tokens at the start of the run
+    (``forward.init_camera_decoder_from_data``, on ``CAMERA_INIT_CLIPS`` clips of their own seed
+    stream)."""
 
     name: str = "tiny"
     preset: str = "tiny"
@@ -121,6 +127,7 @@ class TrainConfig:
     default_resolution: int = 112
     camera_encoder: bool = False
     position_signal: float = 0.0
+    camera_reinit: bool = False
     data: DataConfig = field(default_factory=DataConfig)
     augment: AugmentConfig = field(default_factory=AugmentConfig)
     loss: LossConfig = field(default_factory=LossConfig)
@@ -161,6 +168,8 @@ class TrainConfig:
             raise ValueError("data.long_side must be [min, max] with 28 <= min <= max")
         if not 0 < d.aspect[0] <= d.aspect[1]:
             raise ValueError("data.aspect must be [min, max] with 0 < min <= max")
+        if not self.optim.camera_lr_scale > 0:
+            raise ValueError("optim.camera_lr_scale must be > 0")
         if self.steps < 1:
             raise ValueError("steps must be >= 1")
 

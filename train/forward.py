@@ -42,6 +42,7 @@ def forward_train(model, images: torch.Tensor, timestamps: torch.Tensor, query: 
         "rays": geo["ray"],
         "ray_conf": geo["ray_conf"],
         "pose_enc": pose_enc,
+        "camera_tokens": enc.camera_token[0],
         "targets": targets,
         "reference_view": int(enc.reference_view[0]),
     }
@@ -97,3 +98,39 @@ def add_position_signal(model, scale: float) -> None:
     enc = model.encoder
     table = sincos_position_table(enc.grid, enc.embed_dim).to(enc.pos_embed.dtype)
     enc.pos_embed[0, 1:] += scale * table
+
+
+def camera_trunk_live(model, camera_tokens: torch.Tensor) -> float:
+    """Fraction of the camera decoder's trunk output units (its second ReLU layer) whose value
+    varies over ``camera_tokens`` (N >= 2, 2C): the training log's ``cam_live``.  0 means a dead
+    decoder, whose pose no longer depends on the video."""
+    with torch.no_grad():
+        h = model.geometry_head.camera.backbone(camera_tokens.float())
+    return float((h.std(0) > 1e-6).float().mean())
+
+
+@torch.no_grad()
+def init_camera_decoder_from_data(model, camera_tokens: torch.Tensor, generator: torch.Generator | None = None) -> None:
+    """Data-dependent re-initialisation of the camera decoder (our choice; the architecture stays
+    DA3's ``CameraDec``).
+
+    Why: the decoder reads the *un-normalised* camera token (entries ~3, |x|_1 ~ 10^3 for tiny), so
+    one Adam step moves a first-layer pre-activation by up to lr * |x|_1 (~0.5 at lr 5e-4): its ReLU
+    units die together and the pose stops depending on the video (measured on the stage-3 model:
+    0.7 % of trunk units active, cameras constant; 0 % after 500 more steps at lr 5e-4).  This
+    restarts both trunk layers LSUV-style on real tokens ``camera_tokens`` (N, 2C): Gaussian
+    weights over the standardised input and biases that centre every pre-activation, so each unit
+    is active on about half the tokens and responds to how they differ; the output layers start
+    small around the training init (identity rotation, zero translation, FoV 1 rad).  Pair it with
+    ``optim.camera_lr_scale`` so the decoder does not die again."""
+    cam = model.geometry_head.camera
+    x = camera_tokens.float()
+    for lin in (cam.backbone[0], cam.backbone[2]):
+        mu, sd = x.mean(0), x.std(0).clamp_min(1e-3)
+        w = torch.randn(lin.weight.shape, generator=generator) / math.sqrt(lin.in_features)
+        lin.weight.copy_(w / sd)
+        lin.bias.copy_(-(lin.weight @ mu))
+        x = torch.relu(x @ lin.weight.T + lin.bias)
+    for fc, bias in ((cam.fc_t, [0.0, 0.0, 0.0]), (cam.fc_qvec, [0.0, 0.0, 0.0, 1.0]), (cam.fc_fov[0], [1.0, 1.0])):
+        fc.weight.copy_(0.01 * torch.randn(fc.weight.shape, generator=generator) / math.sqrt(fc.in_features))
+        fc.bias.copy_(torch.tensor(bias))

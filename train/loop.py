@@ -33,7 +33,13 @@ from fourrc.model import FourRC, ModelConfig
 
 from .config import TrainConfig
 from .data import sample_clip
-from .forward import add_position_signal, forward_train, init_for_training
+from .forward import (
+    add_position_signal,
+    camera_trunk_live,
+    forward_train,
+    init_camera_decoder_from_data,
+    init_for_training,
+)
 from .losses import total_loss
 from .targets import build_targets
 
@@ -80,22 +86,42 @@ def build_model(cfg: TrainConfig) -> FourRC:
             init_for_training(model)
     if cfg.position_signal:
         add_position_signal(model, cfg.position_signal)
+    if cfg.camera_reinit:
+        init_camera_decoder_from_data(model, camera_tokens_of_clips(model, cfg), torch.Generator().manual_seed(cfg.seed))
     return model
+
+
+CAMERA_INIT_CLIPS = 16
+
+
+def camera_tokens_of_clips(model, cfg: TrainConfig, n: int = CAMERA_INIT_CLIPS) -> torch.Tensor:
+    """Camera tokens (sum of frames, 2C) of ``n`` un-augmented training clips drawn from a seed
+    stream of their own (``seed + 7919``), so the run's own clips are unchanged."""
+    toks = []
+    with torch.no_grad():
+        for k in range(n):
+            clip = sample_clip(cfg.data, None, cfg.seed + 7919, k)
+            S = clip.images.shape[0]
+            enc = model.encoder(clip.images[None], clip.timestamps.reshape(1, S), None, ref_view_strategy=cfg.data.ref_view_strategy)
+            toks.append(enc.camera_token[0].float())
+    return torch.cat(toks)
 
 
 def build_optimizer(model: torch.nn.Module, cfg: TrainConfig):
     """AdamW; no weight decay on biases, norms, tokens and embeddings (1-d parameters and the
     learned tokens / position table)."""
-    decay, no_decay = [], []
+    o = cfg.optim
+    groups: dict[tuple[bool, bool], list] = {(c, d): [] for c in (False, True) for d in (True, False)}
     for name, p in model.named_parameters():
         if not p.requires_grad:
             continue
-        if p.ndim <= 1 or name.endswith(("cls_token", "camera_token", "pos_embed", "base_token")):
-            no_decay.append(p)
-        else:
-            decay.append(p)
-    o = cfg.optim
-    groups = [{"params": decay, "weight_decay": o.weight_decay}, {"params": no_decay, "weight_decay": 0.0}]
+        no_decay = p.ndim <= 1 or name.endswith(("cls_token", "camera_token", "pos_embed", "base_token"))
+        groups[(name.startswith("geometry_head.camera."), not no_decay)].append(p)
+    # Group 0 (the encoder's weights) is the one whose lr the log reports.
+    groups = [
+        {"params": ps, "weight_decay": o.weight_decay if decay else 0.0, "lr": o.lr * (o.camera_lr_scale if cam else 1.0)}
+        for (cam, decay), ps in groups.items() if ps
+    ]
     try:  # the fused kernel is ~4x faster on CPU than the default loop (same update rule)
         opt = torch.optim.AdamW(groups, lr=o.lr, betas=tuple(o.betas), fused=True)
     except (RuntimeError, TypeError):
@@ -121,6 +147,7 @@ def train_step(model, opt, sched, cfg: TrainConfig, step: int) -> dict:
     out = forward_train(model, clip.images, clip.timestamps, clip.query, cfg.data.ref_view_strategy)
     tgt = build_targets(clip, out["reference_view"], tuple(out["rays"].shape[1:3]))
     loss, terms = total_loss(out, tgt, cfg.loss, clip.query, frac)
+    cam_live = camera_trunk_live(model, out["camera_tokens"])
     opt.zero_grad(set_to_none=True)
     skipped = not bool(torch.isfinite(loss))
     gnorm = float("nan")
@@ -135,6 +162,7 @@ def train_step(model, opt, sched, cfg: TrainConfig, step: int) -> dict:
     return {
         "step": step, "loss": loss.item(), **terms, "lr": lr, "grad_norm": gnorm, "skipped": skipped,
         "sparse": frac, "sec": time.perf_counter() - t0, "data_sec": t_data, "ref": out["reference_view"],
+        "cam_live": cam_live,
         **{k: clip.info[k] for k in ("scene_seed", "frames", "stride", "size", "query")},
     }
 

@@ -145,3 +145,54 @@ def test_config_reads_exponent_floats_without_a_dot(tmp_path):
     p.write_text("name: x\noptim:\n  lr: fast\n")
     with pytest.raises(ValueError, match="optim.lr"):
         TrainConfig.load(p)
+
+
+def test_camera_reinit_revives_a_dead_camera_decoder_and_touches_nothing_else(tmp_path):
+    from fourrc.train.forward import camera_trunk_live
+    from fourrc.train.loop import camera_tokens_of_clips
+
+    cfg = _cfg(tmp_path)
+    torch.set_num_threads(1)
+    model = build_model(cfg)
+    cam = model.geometry_head.camera
+    with torch.no_grad():  # kill every trunk unit, as a too-fast learning rate does
+        cam.backbone[0].bias.fill_(-1e4)
+    toks = camera_tokens_of_clips(model, cfg, n=4)
+    assert camera_trunk_live(model, toks) == 0.0
+    dead_pose = cam(toks)
+    assert torch.allclose(dead_pose, dead_pose[:1].expand_as(dead_pose))  # constant: ignores the video
+
+    cfg.camera_reinit = True
+    revived = build_model(cfg)
+    assert revived.geometry_head.camera.backbone[0].bias.abs().max() < 1e3
+    assert camera_trunk_live(revived, camera_tokens_of_clips(revived, cfg, n=4)) > 0.5
+    h1 = revived.geometry_head.camera.backbone[:2](toks)  # each first-layer unit on ~half the tokens
+    assert 0.3 < float((h1 > 0).float().mean()) < 0.7
+    pose = revived.geometry_head.camera(camera_tokens_of_clips(revived, cfg, n=4))
+    assert (pose.std(0) > 0).all()  # depends on the token again
+    torch.testing.assert_close(pose.mean(0), torch.tensor([0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0]), atol=0.05, rtol=0)
+    fresh = build_model(TrainConfig.from_dict({**cfg.to_dict(), "camera_reinit": False}))
+    for (name, a), (_, b) in zip(revived.state_dict().items(), fresh.state_dict().items()):
+        if not name.startswith("geometry_head.camera."):
+            assert torch.equal(a, b), name
+    again = build_model(cfg)  # seeded
+    assert torch.equal(again.geometry_head.camera.backbone[0].weight, revived.geometry_head.camera.backbone[0].weight)
+
+
+def test_camera_lr_scale_slows_only_the_camera_decoder(tmp_path):
+    cfg = _cfg(tmp_path)
+    cfg.optim.lr, cfg.optim.camera_lr_scale = 1e-3, 0.1
+    model = build_model(cfg)
+    opt, sched = build_optimizer(model, cfg)
+    cam_ids = {id(p) for p in model.geometry_head.camera.parameters()}
+    lrs = {}
+    for g in opt.param_groups:
+        for p in g["params"]:
+            lrs[id(p)] = g["initial_lr"]
+    assert len(lrs) == sum(1 for p in model.parameters() if p.requires_grad)
+    assert all(lrs[i] == pytest.approx(1e-4) for i in cam_ids)
+    assert all(v == pytest.approx(1e-3) for i, v in lrs.items() if i not in cam_ids)
+    assert opt.param_groups[0]["initial_lr"] == pytest.approx(1e-3)  # the group the log reports
+    cfg.optim.camera_lr_scale = 0.0
+    with pytest.raises(ValueError, match="camera_lr_scale"):
+        cfg.validate()
