@@ -199,8 +199,10 @@ def load_state(path: Path, model, opt, sched) -> tuple[int, float]:
 
 
 class Progress:
-    """A small progress line: step, loss terms (mean over the last ``every`` steps), lr, clips/s
-    (over the same window), ETA.  Rewrites one line on a terminal, prints lines otherwise."""
+    """A small progress line: step, loss terms (mean over the last ``every`` steps), the camera
+    decoder's live fraction (``cam_live``; flagged when it is 0: the pose no longer depends on the
+    video), lr, clips/s (over the same window), ETA.  Rewrites one line on a terminal, prints lines
+    otherwise."""
 
     def __init__(self, total: int, every: int, stream=None) -> None:
         self.total, self.every = total, max(1, every)
@@ -220,8 +222,10 @@ class Progress:
         eta = (self.total - step) / cps if cps > 0 else float("nan")
         eta_s = time.strftime("%H:%M:%S", time.gmtime(eta)) if math.isfinite(eta) else "?"
         terms = " ".join(f"{k} {mean[k]:.4f}" for k in TERMS)
+        live = max((r.get("cam_live", float("nan")) for r in w), default=float("nan"))
+        live_s = f"cam_live {live:.2f}" + (" (CAMERA DECODER DEAD: lower optim.camera_lr_scale, set camera_reinit)" if live == 0 else "")
         line = (
-            f"step {step}/{self.total} | loss {mean['loss']:.4f} | {terms} | lr {rec['lr']:.2e} | "
+            f"step {step}/{self.total} | loss {mean['loss']:.4f} | {terms} | {live_s} | lr {rec['lr']:.2e} | "
             f"{cps:.3f} clips/s | eta {eta_s}"
         )
         self.stream.write(("\r" + line) if self.tty else (line + "\n"))

@@ -196,3 +196,21 @@ def test_camera_lr_scale_slows_only_the_camera_decoder(tmp_path):
     cfg.optim.camera_lr_scale = 0.0
     with pytest.raises(ValueError, match="camera_lr_scale"):
         cfg.validate()
+
+
+def test_progress_line_flags_a_dead_camera_decoder():
+    import io
+
+    from fourrc.train.loop import TERMS, Progress
+
+    def rec(step, live):
+        return {"step": step, "loss": 1.0, **{k: 0.5 for k in TERMS}, "lr": 1e-4, "sec": 0.5, "cam_live": live}
+
+    for live, dead in ((0.5, False), (0.0, True)):
+        out = io.StringIO()
+        p = Progress(total=4, every=2, stream=out)
+        for s in range(2):
+            p.update(rec(s, live))
+        line = out.getvalue()
+        assert f"cam_live {live:.2f}" in line and ("CAMERA DECODER DEAD" in line) == dead
+        assert "step 2/4" in line and "2.000 clips/s" in line
