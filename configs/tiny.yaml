@@ -1,21 +1,23 @@
-# Stage 3 of 3, the shipped `tiny` model (weights/fourrc-tiny): continues stage 2
-# (configs/tiny-s2.yaml) with the camera loss's translation part x20 and quaternion part x5 (a
-# 12 fps camera moves ~0.01-0.05 of the scene scale per frame, so the FoV dominated the plain
-# L1) and object speeds drawn in [1, 4] x the evaluation scenes' (bigger displacements for the
-# motion loss).  Ran as run `s3-speed` (init_from runs/s2-mot/final; weights/fourrc-tiny/
-# train_*); this file differs only in name and init_from.
+# Stage 4 of 4, the shipped `tiny` model (weights/fourrc-tiny): continues stage 3
+# (configs/tiny-s3.yaml) with its recipe, after restarting the camera decoder, whose ReLU trunk
+# had died in the earlier stages (0.7 % of its units active: the pose was constant up to noise and
+# no camera gradient reached the encoder): camera_reinit (LSUV-style on real camera tokens) and
+# optim.camera_lr_scale 0.1 keep it alive (the log's cam_live stays ~0.4).  2500 steps at lr 3e-4,
+# 2 threads.  Ran as run `s4` (init_from the stage-3 weights; weights/fourrc-tiny/train_*); this
+# file differs only in name and init_from.
 name: tiny
 preset: tiny
-seed: 2
-steps: 3000
-threads: 1
+seed: 3
+steps: 2500
+threads: 2
 run_dir: runs
 log_every: 10
-checkpoint_every: 250
-init_from: runs/tiny-s2/final
+checkpoint_every: 500
+init_from: runs/tiny-s3/final
 default_resolution: 112
 camera_encoder: false
 position_signal: 0.0
+camera_reinit: true
 data:
   frames:
   - 2
@@ -65,11 +67,12 @@ loss:
   - 5.0
   - 1.0
 optim:
-  lr: 0.0005
+  lr: 0.0003
   weight_decay: 0.05
   betas:
   - 0.9
   - 0.95
-  warmup_steps: 200
+  warmup_steps: 100
   min_lr_ratio: 0.05
   grad_clip: 1.0
+  camera_lr_scale: 0.1

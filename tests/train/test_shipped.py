@@ -97,7 +97,7 @@ def test_shipped_evaluation_reproduces_on_a_scene(shipped):
                 assert fresh[family][key] == pytest.approx(value, rel=1e-3, abs=1e-6), (family, key)
 
 
-@pytest.mark.parametrize("committed, shipped_as", [("tiny-s1", "stage1"), ("tiny-s2", "stage2"), ("tiny", "train")])
+@pytest.mark.parametrize("committed, shipped_as", [("tiny-s1", "stage1"), ("tiny-s2", "stage2"), ("tiny-s3", "stage3"), ("tiny", "train")])
 def test_committed_configs_are_the_configs_the_shipped_stages_ran(committed, shipped_as):
     """configs/ reproduces the shipped checkpoint: each stage's committed config equals the config it
     ran with, but for the run name and the init_from path (the runs were named differently)."""

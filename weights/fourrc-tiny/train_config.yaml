@@ -1,15 +1,16 @@
-name: s3-speed
+name: s4
 preset: tiny
-seed: 2
-steps: 3000
-threads: 1
+seed: 3
+steps: 2500
+threads: 2
 run_dir: runs
 log_every: 10
-checkpoint_every: 250
-init_from: runs/s2-mot/final
+checkpoint_every: 500
+init_from: weights/fourrc-tiny
 default_resolution: 112
 camera_encoder: false
 position_signal: 0.0
+camera_reinit: true
 data:
   frames:
   - 2
@@ -31,6 +32,9 @@ data:
   object_speed:
   - 1.0
   - 4.0
+  camera_speed:
+  - 1.0
+  - 1.0
 augment:
   blur_p: 0.2
   blur_sigma:
@@ -59,11 +63,12 @@ loss:
   - 5.0
   - 1.0
 optim:
-  lr: 0.0005
+  lr: 0.0003
   weight_decay: 0.05
   betas:
   - 0.9
   - 0.95
-  warmup_steps: 200
+  warmup_steps: 100
   min_lr_ratio: 0.05
   grad_clip: 1.0
+  camera_lr_scale: 0.1
