@@ -95,7 +95,7 @@ CAMERA_INIT_CLIPS = 16
 
 
 def camera_tokens_of_clips(model, cfg: TrainConfig, n: int = CAMERA_INIT_CLIPS) -> torch.Tensor:
-    """Camera tokens (sum of frames, 2C) of ``n`` un-augmented training clips drawn from a seed
+    """Camera tokens (all frames of the clips, 2C) of ``n`` un-augmented training clips from a seed
     stream of their own (``seed + 7919``), so the run's own clips are unchanged."""
     toks = []
     with torch.no_grad():
