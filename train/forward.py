@@ -24,29 +24,33 @@ import math
 import torch
 
 
-def forward_train(model, images: torch.Tensor, timestamps: torch.Tensor, query: int, ref_view_strategy: str = "saddle_balanced") -> dict:
+def forward_train(
+    model, images: torch.Tensor, timestamps: torch.Tensor, query: int, ref_view_strategy: str = "saddle_balanced",
+    dense: bool = True, motion: bool = True,
+) -> dict:
     """One clip ``images`` (S, 3, H, W), ``timestamps`` (S,) s, query frame ``query``.
 
     Returns ``depth``/``depth_conf`` (S, H, W), ``rays`` (S, 8h, 8w, 6), ``ray_conf``,
     ``pose_enc`` (S, 9), ``motion``/``motion_conf`` (S-1, H, W, ...) for the frames ``targets``
-    (all but the query, in order), ``reference_view`` (int)."""
+    (all but the query, in order), ``reference_view`` (int), ``ray_hw``.  ``dense=False`` skips the DPT
+    (no depth / rays), ``motion=False`` the motion head: a phase whose losses do not use them
+    (weight 0) then costs only the encoder and the camera decoder (~1/5 of a full step on CPU)."""
     S = images.shape[0]
     enc = model.encoder(images[None], timestamps.reshape(1, S).to(images.device), None, ref_view_strategy=ref_view_strategy)
     pt = enc.patch_tokens[0]
-    geo = model.geometry_head.dpt(pt)
     pose_enc = model.geometry_head.camera(enc.camera_token[0])
     targets = [k for k in range(S) if k != query]
     out = {
-        "depth": geo["depth"],
-        "depth_conf": geo["depth_conf"],
-        "rays": geo["ray"],
-        "ray_conf": geo["ray_conf"],
         "pose_enc": pose_enc,
         "camera_tokens": enc.camera_token[0],
         "targets": targets,
         "reference_view": int(enc.reference_view[0]),
+        "ray_hw": (8 * pt.shape[2], 8 * pt.shape[3]),  # the DPT's ray-map size (8h, 8w)
     }
-    if targets:
+    if dense:
+        geo = model.geometry_head.dpt(pt)
+        out.update(depth=geo["depth"], depth_conf=geo["depth_conf"], rays=geo["ray"], ray_conf=geo["ray_conf"])
+    if targets and motion:
         src = pt[query : query + 1].expand(len(targets), *pt.shape[1:])
         mot = model.motion_head(src, pt[targets], enc.time_token[0][targets])
         out["motion"], out["motion_conf"] = mot["motion"], mot["motion_conf"]

@@ -144,8 +144,12 @@ def train_step(model, opt, sched, cfg: TrainConfig, step: int) -> dict:
     t_data = time.perf_counter() - t0
     frac = sparse_draw(cfg, step)
     model.train()
-    out = forward_train(model, clip.images, clip.timestamps, clip.query, cfg.data.ref_view_strategy)
-    tgt = build_targets(clip, out["reference_view"], tuple(out["rays"].shape[1:3]))
+    L = cfg.loss
+    out = forward_train(
+        model, clip.images, clip.timestamps, clip.query, cfg.data.ref_view_strategy,
+        dense=bool(L.depth or L.depth_grad or L.ray), motion=bool(L.motion or L.motion_grad),
+    )
+    tgt = build_targets(clip, out["reference_view"], out["ray_hw"])
     loss, terms = total_loss(out, tgt, cfg.loss, clip.query, frac)
     cam_live = camera_trunk_live(model, out["camera_tokens"])
     opt.zero_grad(set_to_none=True)
@@ -218,10 +222,10 @@ class Progress:
         w = self.window
         sec = sum(r["sec"] for r in w)
         cps = len(w) / sec if sec > 0 else float("nan")
-        mean = {k: float(np.nanmean([r[k] for r in w])) for k in ("loss", *TERMS)}
+        mean = _mean_terms(w)
         eta = (self.total - step) / cps if cps > 0 else float("nan")
         eta_s = time.strftime("%H:%M:%S", time.gmtime(eta)) if math.isfinite(eta) else "?"
-        terms = " ".join(f"{k} {mean[k]:.4f}" for k in TERMS)
+        terms = " ".join(f"{k} {mean[k]:.4f}" for k in TERMS if math.isfinite(mean[k]))  # skipped heads: omitted
         live = max((r.get("cam_live", float("nan")) for r in w), default=float("nan"))
         live_s = f"cam_live {live:.2f}" + (" (CAMERA DECODER DEAD: lower optim.camera_lr_scale, set camera_reinit)" if live == 0 else "")
         line = (
@@ -231,6 +235,17 @@ class Progress:
         self.stream.write(("\r" + line) if self.tty else (line + "\n"))
         self.stream.flush()
         self.window = []
+
+
+def _mean_terms(recs: list[dict]) -> dict[str, float]:
+    """Mean of the loss and each term over ``recs``, ignoring NaN (a term whose head the phase
+    skips, ``forward_train``) and NaN when a term has no finite value."""
+    out = {}
+    for k in ("loss", *TERMS):
+        v = np.array([r[k] for r in recs], dtype=float)
+        v = v[np.isfinite(v)]
+        out[k] = float(v.mean()) if v.size else float("nan")
+    return out
 
 
 def summarize_log(log_path: Path, last: int = 100) -> dict:
@@ -248,8 +263,8 @@ def summarize_log(log_path: Path, last: int = 100) -> dict:
         "train_seconds": float(sum(r["sec"] for r in recs)),
         "clips_per_second": float(len(recs) / max(1e-9, sum(r["sec"] for r in recs))),
         "skipped_steps": int(sum(bool(r.get("skipped")) for r in recs)),
-        f"final_losses_mean_last_{len(tail)}": {k: float(np.nanmean([r[k] for r in tail])) for k in ("loss", *TERMS)},
-        f"initial_losses_mean_first_{len(first)}": {k: float(np.nanmean([r[k] for r in first])) for k in ("loss", *TERMS)},
+        f"final_losses_mean_last_{len(tail)}": _mean_terms(tail),
+        f"initial_losses_mean_first_{len(first)}": _mean_terms(first),
     }
 
 

@@ -129,21 +129,27 @@ def total_loss(
     """The weighted sum of all terms and a dict of the (unweighted) terms as floats.
 
     ``out``: ``forward_train``'s outputs; ``tgt``: :class:`fourrc.train.targets.Targets`;
-    ``sparse_fraction``: None = supervise all motion GT, else the kept top fraction."""
+    ``sparse_fraction``: None = supervise all motion GT, else the kept top fraction.  Outputs
+    ``forward_train`` skipped (no ``depth`` / ``motion`` key) contribute nothing and log NaN."""
     a = cfg.alpha
-    l_depth, l_dgrad = depth_loss(out["depth"], out["depth_conf"], tgt.depth, tgt.depth_valid, a)
-    l_ray = ray_loss(out["rays"], out["ray_conf"], tgt.rays, a)
+    nan = float("nan")
     l_cam = camera_loss(out["pose_enc"], tgt.pose_enc, cfg.cam_parts)
-    mask = tgt.motion_valid
-    if sparse_fraction is not None:
-        mask = sparse_motion_mask(tgt.motion[out["targets"]], tgt.motion_valid, sparse_fraction)
-    l_mot, l_mgrad = motion_loss(out["motion"], out["motion_conf"], tgt.motion, mask, out["targets"], query, a)
-    total = (
-        cfg.depth * l_depth + cfg.depth_grad * l_dgrad + cfg.ray * l_ray + cfg.cam * l_cam
-        + cfg.motion * l_mot + cfg.motion_grad * l_mgrad
-    )
-    terms = {
-        "depth": l_depth.item(), "depth_grad": l_dgrad.item(), "ray": l_ray.item(), "cam": l_cam.item(),
-        "motion": l_mot.item(), "motion_grad": l_mgrad.item(),
-    }
+    total = cfg.cam * l_cam
+    terms = {"cam": l_cam.item()}
+    if "depth" in out:
+        l_depth, l_dgrad = depth_loss(out["depth"], out["depth_conf"], tgt.depth, tgt.depth_valid, a)
+        l_ray = ray_loss(out["rays"], out["ray_conf"], tgt.rays, a)
+        total = total + cfg.depth * l_depth + cfg.depth_grad * l_dgrad + cfg.ray * l_ray
+        terms.update(depth=l_depth.item(), depth_grad=l_dgrad.item(), ray=l_ray.item())
+    else:
+        terms.update(depth=nan, depth_grad=nan, ray=nan)
+    if "motion" in out:
+        mask = tgt.motion_valid
+        if sparse_fraction is not None:
+            mask = sparse_motion_mask(tgt.motion[out["targets"]], tgt.motion_valid, sparse_fraction)
+        l_mot, l_mgrad = motion_loss(out["motion"], out["motion_conf"], tgt.motion, mask, out["targets"], query, a)
+        total = total + cfg.motion * l_mot + cfg.motion_grad * l_mgrad
+        terms.update(motion=l_mot.item(), motion_grad=l_mgrad.item())
+    else:
+        terms.update(motion=nan, motion_grad=nan)
     return total, terms

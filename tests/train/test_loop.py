@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import io
 import json
 from pathlib import Path
 
@@ -39,7 +40,7 @@ def test_a_few_steps_decrease_the_loss_on_a_fixed_batch(tmp_path):
     losses = []
     for _ in range(8):
         out = forward_train(model, clip.images, clip.timestamps, clip.query)
-        tgt = build_targets(clip, out["reference_view"], tuple(out["rays"].shape[1:3]))
+        tgt = build_targets(clip, out["reference_view"], out["ray_hw"])
         loss, _ = total_loss(out, tgt, cfg.loss, clip.query, None)
         opt.zero_grad()
         loss.backward()
@@ -214,3 +215,43 @@ def test_progress_line_flags_a_dead_camera_decoder():
         line = out.getvalue()
         assert f"cam_live {live:.2f}" in line and ("CAMERA DECODER DEAD" in line) == dead
         assert "step 2/4" in line and "2.000 clips/s" in line
+
+
+def test_zero_weighted_heads_are_skipped_and_the_camera_loss_is_unchanged(tmp_path):
+    """A camera-only phase (depth, ray and motion weights 0) runs neither the DPT nor the motion
+    head (no gradient reaches them), logs their terms as NaN, and its camera term and gradient on
+    the encoder are those of the full pass with the same weights."""
+    from fourrc.train import loop
+
+    cfg = _cfg(tmp_path, steps=1)
+    for k in ("depth", "depth_grad", "ray", "motion", "motion_grad"):
+        setattr(cfg.loss, k, 0.0)
+    model = build_model(cfg)
+    clip = sample_clip(cfg.data, None, cfg.seed, 0)
+
+    full = forward_train(model, clip.images, clip.timestamps, clip.query)
+    tgt = build_targets(clip, full["reference_view"], full["ray_hw"])
+    assert full["ray_hw"] == tuple(full["rays"].shape[1:3])
+    loss_full, terms_full = total_loss(full, tgt, cfg.loss, clip.query, None)
+    loss_full.backward()
+    grad_full = model.encoder.patch_embed.proj.weight.grad.clone()
+    model.zero_grad(set_to_none=True)
+
+    cam = forward_train(model, clip.images, clip.timestamps, clip.query, dense=False, motion=False)
+    assert not {"depth", "rays", "motion"} & set(cam)
+    loss_cam, terms_cam = total_loss(cam, tgt, cfg.loss, clip.query, None)
+    loss_cam.backward()
+    assert torch.allclose(loss_cam, loss_full) and terms_cam["cam"] == pytest.approx(terms_full["cam"])
+    assert all(terms_cam[k] != terms_cam[k] for k in ("depth", "depth_grad", "ray", "motion", "motion_grad"))
+    assert torch.allclose(model.encoder.patch_embed.proj.weight.grad, grad_full, atol=1e-6)
+    model.zero_grad(set_to_none=True)
+
+    opt, sched = build_optimizer(model, cfg)
+    rec = loop.train_step(model, opt, sched, cfg, 0)
+    assert rec["depth"] != rec["depth"] and rec["cam"] > 0
+    line = io.StringIO()
+    loop.Progress(1, 1, line).update(rec)
+    assert "cam " in line.getvalue() and "depth" not in line.getvalue() and "motion" not in line.getvalue()
+    assert all(p.grad is None for p in model.geometry_head.dpt.parameters())
+    assert all(p.grad is None for p in model.motion_head.parameters())
+    assert model.geometry_head.camera.fc_t.weight.grad is not None

@@ -163,7 +163,7 @@ def test_total_loss_is_finite_and_differentiable(clip):
     model = FourRC(ModelConfig(preset="tiny"))
     init_for_training(model)
     out = forward_train(model, clip.images, clip.timestamps, clip.query)
-    tgt = build_targets(clip, out["reference_view"], tuple(out["rays"].shape[1:3]))
+    tgt = build_targets(clip, out["reference_view"], out["ray_hw"])
     for frac in (None, 0.25):
         loss, terms = total_loss(out, tgt, LossConfig(), clip.query, frac)
         assert torch.isfinite(loss) and set(terms) == {"depth", "depth_grad", "ray", "cam", "motion", "motion_grad"}
