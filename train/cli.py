@@ -1,8 +1,8 @@
-"""``fourrc train --config FILE [--resume] [--steps N] [--name NAME] [--export DIR]``.
+"""``fourrc train --config FILE [--resume] [--steps N] [--name NAME] [--device D] [--workers N] [--export DIR]``.
 
 Trains the model described by a YAML config (``configs/tiny.yaml``; keys: ``fourrc.train.config``)
 on on-the-fly synthetic clips, writing ``runs/<name>/`` (see ``fourrc.train.loop``).  ``--resume``
-continues from ``runs/<name>/checkpoint.pt``.  ``--export DIR`` writes the run's latest checkpoint
+continues from ``runs/<name>/checkpoint.pt`` (also on another ``--device`` / ``--workers``).  ``--export DIR`` writes the run's latest checkpoint
 as a shippable model directory (fp16 ``model.safetensors`` + ``config.json``, with the training
 config and a log summary beside it) without training.
 """
@@ -19,6 +19,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--name", default=None, help="override the run name (the run directory)")
     parser.add_argument("--run-dir", default=None, help="override the parent directory of runs (default: the config's, 'runs')")
     parser.add_argument("--steps", type=int, default=None, help="override the total number of steps")
+    parser.add_argument("--device", default=None, help="override the device: auto (CUDA when available), cpu, cuda[:N]")
+    parser.add_argument("--workers", type=int, default=None, help="override the number of data-loader worker processes")
     parser.add_argument("--export", metavar="DIR", default=None, help="export the run's latest checkpoint to DIR (fp16) and exit")
     parser.add_argument("--fp32", action="store_true", help="with --export: store fp32 weights instead of fp16")
 
@@ -36,6 +38,10 @@ def run(args: argparse.Namespace) -> int:
         cfg.run_dir = args.run_dir
     if args.steps is not None:
         cfg.steps = args.steps
+    if args.device is not None:
+        cfg.device = args.device
+    if args.workers is not None:
+        cfg.workers = args.workers
     if args.export:
         out = export_run(cfg, args.export, dtype=torch.float32 if args.fp32 else torch.float16)
         print(f"exported {cfg.directory} -> {out}")

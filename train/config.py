@@ -7,6 +7,7 @@ are errors (a typo must not silently fall back to a default).
 
 from __future__ import annotations
 
+import re
 from dataclasses import asdict, dataclass, field, fields, is_dataclass
 from pathlib import Path
 from typing import Any
@@ -102,8 +103,7 @@ class OptimConfig:
 
 @dataclass
 class TrainConfig:
-    """A run.  ``steps``: total optimiser steps (one clip each, batch 1 as the paper's per-GPU
-    batch).  ``init_from``: optional checkpoint directory (ours) to start from instead of the seeded
+    """A run.  ``steps``: total optimiser steps (``batch_size`` clips each).  ``init_from``: optional checkpoint directory (ours) to start from instead of the seeded
     random init (used to continue a recipe with a new schedule).  ``default_resolution``: written
     into the exported ``ModelConfig`` (the long side the model is meant to run at).
     ``camera_encoder``: build DA3's pose-conditioning camera encoder.  This recipe never trains it
@@ -113,7 +113,14 @@ class TrainConfig:
     the start of the run (``forward.add_position_signal``; 0 = none).  ``camera_reinit``: restart the
     camera decoder from real camera tokens at the start of the run
     (``forward.init_camera_decoder_from_data``, on ``CAMERA_INIT_CLIPS`` clips of their own seed
-    stream)."""
+    stream).
+
+    Hardware (none of it changes which clips a step sees): ``batch_size`` clips per optimiser step,
+    of one shape (``data.sample_batch``; the loss is their mean, the lr is not rescaled; 1 = the
+    paper's per-GPU batch); ``device``: ``auto`` (CUDA when available), ``cpu``, ``cuda[:N]``;
+    ``amp``: bf16 autocast of the forward pass (for CUDA; the losses stay fp32); ``workers``:
+    processes that render the next steps' clips while this one trains (0: in the training
+    process)."""
 
     name: str = "tiny"
     preset: str = "tiny"
@@ -128,6 +135,10 @@ class TrainConfig:
     camera_encoder: bool = False
     position_signal: float = 0.0
     camera_reinit: bool = False
+    batch_size: int = 1
+    device: str = "auto"
+    amp: bool = False
+    workers: int = 0
     data: DataConfig = field(default_factory=DataConfig)
     augment: AugmentConfig = field(default_factory=AugmentConfig)
     loss: LossConfig = field(default_factory=LossConfig)
@@ -172,6 +183,12 @@ class TrainConfig:
             raise ValueError("optim.camera_lr_scale must be > 0")
         if self.steps < 1:
             raise ValueError("steps must be >= 1")
+        if self.batch_size < 1:
+            raise ValueError("batch_size must be >= 1")
+        if self.workers < 0:
+            raise ValueError("workers must be >= 0")
+        if self.device != "auto" and not re.fullmatch(r"cpu|cuda(:\d+)?", self.device):
+            raise ValueError(f"device must be auto, cpu or cuda[:N]; got {self.device!r}")
 
 
 def _build(cls, d: Any, where: str):

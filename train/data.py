@@ -18,6 +18,10 @@ Each step draws, from ``numpy.random.default_rng([seed, step])`` and in a fixed 
   times; the paper's scheme);
 - the photometric augmentation (``augment.py``).
 
+A step of ``batch_size`` > 1 (``sample_batch``) adds clips of clip 0's N, stride and image size
+(one tensor for the encoder) whose scene, static variants, query, speeds and augmentation come
+from ``default_rng([seed, step, 100 + b])``.
+
 The clip holds GT in the synth world frame; ``targets.py`` moves it into the model's world frame
 (the reference view the encoder selected) and normalises the scale.
 """
@@ -79,8 +83,9 @@ def clip_rng(seed: int, step: int) -> np.random.Generator:
     return np.random.default_rng([int(seed), int(step)])
 
 
-def sample_clip(data: DataConfig, augment: AugmentConfig | None, seed: int, step: int) -> Clip:
-    """The training clip of ``step`` for run seed ``seed`` (see the module docstring)."""
+def sample_clip(data: DataConfig, augment: AugmentConfig | None, seed: int, step: int, member: int = 0) -> Clip:
+    """The training clip of ``step`` for run seed ``seed`` (see the module docstring); ``member``
+    b > 0 is the b-th further clip of the step's batch (:func:`sample_batch`)."""
     rng = clip_rng(seed, step)
     scene_seed = int(rng.integers(TRAIN_SEED_MIN, TRAIN_SEED_MAX))
     n = int(rng.integers(data.frames[0], data.frames[1] + 1))
@@ -96,6 +101,18 @@ def sample_clip(data: DataConfig, augment: AugmentConfig | None, seed: int, step
     # Its own stream (not ``rng``): a config that keeps the default range draws the same clips as before.
     object_speed = float(np.random.default_rng([int(seed), int(step), 2]).uniform(*data.object_speed))
     camera_speed = float(np.random.default_rng([int(seed), int(step), 3]).uniform(*data.camera_speed))
+    if member:
+        # A batch's further clips share clip 0's shape (N, stride, H x W: one tensor for the
+        # encoder) and draw everything else from a stream of their own, so clip 0 of every step
+        # is the batch-1 clip.
+        r = np.random.default_rng([int(seed), int(step), 100 + int(member)])
+        scene_seed = int(r.integers(TRAIN_SEED_MIN, TRAIN_SEED_MAX))
+        static_objects = bool(r.uniform() < data.static_objects_p)
+        static_camera = bool(r.uniform() < data.static_camera_p)
+        query = int(r.integers(0, n))
+        aug_rng = np.random.default_rng(int(r.integers(0, 2**63 - 1)))
+        object_speed = float(r.uniform(*data.object_speed))
+        camera_speed = float(r.uniform(*data.camera_speed))
     scene = generate_scene(
         scene_seed, n, H, W, fps=data.base_fps / stride, static_objects=static_objects, static_camera=static_camera,
         object_speed=object_speed, camera_speed=camera_speed,
@@ -108,7 +125,7 @@ def sample_clip(data: DataConfig, augment: AugmentConfig | None, seed: int, step
     depth = scene.depth.astype(np.float32)
     depth = np.where(scene.object_id >= 0, depth, 0.0).astype(np.float32)
     info = {
-        "step": int(step), "scene_seed": scene_seed, "frames": n, "stride": stride, "size": [H, W],
+        "step": int(step), "member": int(member), "scene_seed": scene_seed, "frames": n, "stride": stride, "size": [H, W],
         "static_objects": static_objects, "static_camera": static_camera, "query": query, "augment": applied,
         "object_speed": object_speed, "camera_speed": camera_speed,
     }
@@ -122,3 +139,10 @@ def sample_clip(data: DataConfig, augment: AugmentConfig | None, seed: int, step
         positions=torch.from_numpy(positions),
         info=info,
     )
+
+
+def sample_batch(data: DataConfig, augment: AugmentConfig | None, seed: int, step: int, size: int) -> list[Clip]:
+    """The ``size`` clips of ``step``: clip 0 is :func:`sample_clip`'s, the others share its frame
+    count, stride and image size (VGGT / DA3 batch clips of one shape) with their own scene,
+    static variants, query, speeds and augmentation."""
+    return [sample_clip(data, augment, seed, step, b) for b in range(size)]

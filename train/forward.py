@@ -35,26 +35,46 @@ def forward_train(
     (all but the query, in order), ``reference_view`` (int), ``ray_hw``.  ``dense=False`` skips the DPT
     (no depth / rays), ``motion=False`` the motion head: a phase whose losses do not use them
     (weight 0) then costs only the encoder and the camera decoder (~1/5 of a full step on CPU)."""
-    S = images.shape[0]
-    enc = model.encoder(images[None], timestamps.reshape(1, S).to(images.device), None, ref_view_strategy=ref_view_strategy)
-    pt = enc.patch_tokens[0]
-    pose_enc = model.geometry_head.camera(enc.camera_token[0])
-    targets = [k for k in range(S) if k != query]
-    out = {
-        "pose_enc": pose_enc,
-        "camera_tokens": enc.camera_token[0],
-        "targets": targets,
-        "reference_view": int(enc.reference_view[0]),
-        "ray_hw": (8 * pt.shape[2], 8 * pt.shape[3]),  # the DPT's ray-map size (8h, 8w)
-    }
+    return forward_train_batch(model, images[None], timestamps[None], [query], ref_view_strategy, dense, motion)[0]
+
+
+def forward_train_batch(
+    model, images: torch.Tensor, timestamps: torch.Tensor, queries: list[int], ref_view_strategy: str = "saddle_balanced",
+    dense: bool = True, motion: bool = True,
+) -> list[dict]:
+    """B clips of one shape, ``images`` (B, S, 3, H, W), ``timestamps`` (B, S), one query frame per
+    clip: one encoder pass, one DPT pass over the B·S frames, one motion-head pass over the
+    B·(S-1) (query, target) pairs.  Returns :func:`forward_train`'s dict per clip."""
+    B, S = images.shape[:2]
+    enc = model.encoder(images, timestamps.to(images.device), None, ref_view_strategy=ref_view_strategy)
+    pt = enc.patch_tokens  # (B, S, 4, h, w, 2C)
+    pose_enc = model.geometry_head.camera(enc.camera_token.reshape(B * S, -1)).reshape(B, S, -1)
+    outs = [
+        {
+            "pose_enc": pose_enc[b],
+            "camera_tokens": enc.camera_token[b],
+            "targets": [k for k in range(S) if k != queries[b]],
+            "reference_view": int(enc.reference_view[b]),
+            "ray_hw": (8 * pt.shape[3], 8 * pt.shape[4]),  # the DPT's ray-map size (8h, 8w)
+        }
+        for b in range(B)
+    ]
     if dense:
-        geo = model.geometry_head.dpt(pt)
-        out.update(depth=geo["depth"], depth_conf=geo["depth_conf"], rays=geo["ray"], ray_conf=geo["ray_conf"])
-    if targets and motion:
-        src = pt[query : query + 1].expand(len(targets), *pt.shape[1:])
-        mot = model.motion_head(src, pt[targets], enc.time_token[0][targets])
-        out["motion"], out["motion_conf"] = mot["motion"], mot["motion_conf"]
-    return out
+        geo = model.geometry_head.dpt(pt.reshape(B * S, *pt.shape[2:]))
+        for b, out in enumerate(outs):
+            out.update(
+                depth=geo["depth"][b * S : (b + 1) * S], depth_conf=geo["depth_conf"][b * S : (b + 1) * S],
+                rays=geo["ray"][b * S : (b + 1) * S], ray_conf=geo["ray_conf"][b * S : (b + 1) * S],
+            )
+    if motion and S > 1:
+        K = S - 1
+        src = torch.cat([pt[b, q : q + 1].expand(K, *pt.shape[2:]) for b, q in enumerate(queries)])
+        tgt = torch.cat([pt[b, out["targets"]] for b, out in enumerate(outs)])
+        times = torch.cat([enc.time_token[b, out["targets"]] for b, out in enumerate(outs)])
+        mot = model.motion_head(src, tgt, times)
+        for b, out in enumerate(outs):
+            out["motion"], out["motion_conf"] = mot["motion"][b * K : (b + 1) * K], mot["motion_conf"][b * K : (b + 1) * K]
+    return outs
 
 
 @torch.no_grad()

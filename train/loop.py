@@ -32,11 +32,11 @@ import torch
 from fourrc.model import FourRC, ModelConfig
 
 from .config import TrainConfig
-from .data import sample_clip
+from .data import sample_batch, sample_clip
 from .forward import (
     add_position_signal,
     camera_trunk_live,
-    forward_train,
+    forward_train_batch,
     init_camera_decoder_from_data,
     init_for_training,
 )
@@ -45,6 +45,8 @@ from .targets import build_targets
 
 CHECKPOINT = "checkpoint.pt"
 LOG = "log.jsonl"
+# Keys that change where and how fast a run computes, not what: a run may resume elsewhere.
+HARDWARE_KEYS = frozenset({"device", "workers", "threads"})
 TERMS = ("depth", "depth_grad", "ray", "cam", "motion", "motion_grad")
 
 
@@ -137,21 +139,35 @@ def sparse_draw(cfg: TrainConfig, step: int) -> float | None:
     return float(frac) if u < cfg.loss.sparse_motion_p else None
 
 
-def train_step(model, opt, sched, cfg: TrainConfig, step: int) -> dict:
-    """One optimiser step on the clip of ``step``.  Returns the log record."""
+def train_step(model, opt, sched, cfg: TrainConfig, step: int, clips: list | None = None) -> dict:
+    """One optimiser step on the ``cfg.batch_size`` clips of ``step`` (``clips``: already sampled,
+    e.g. by the loader's workers).  The loss is the mean of the clips' losses.  Returns the log
+    record (clip 0's description; ``batch`` lists every clip's when there are several)."""
     t0 = time.perf_counter()
-    clip = sample_clip(cfg.data, cfg.augment, cfg.seed, step)
+    if clips is None:
+        clips = sample_batch(cfg.data, cfg.augment, cfg.seed, step, cfg.batch_size)
     t_data = time.perf_counter() - t0
     frac = sparse_draw(cfg, step)
     model.train()
+    dev = next(model.parameters()).device
     L = cfg.loss
-    out = forward_train(
-        model, clip.images, clip.timestamps, clip.query, cfg.data.ref_view_strategy,
-        dense=bool(L.depth or L.depth_grad or L.ray), motion=bool(L.motion or L.motion_grad),
-    )
-    tgt = build_targets(clip, out["reference_view"], out["ray_hw"])
-    loss, terms = total_loss(out, tgt, cfg.loss, clip.query, frac)
-    cam_live = camera_trunk_live(model, out["camera_tokens"])
+    images = torch.stack([c.images for c in clips]).to(dev)
+    times = torch.stack([c.timestamps for c in clips]).to(dev)
+    with torch.autocast(dev.type, dtype=torch.bfloat16, enabled=cfg.amp):
+        outs = forward_train_batch(
+            model, images, times, [c.query for c in clips], cfg.data.ref_view_strategy,
+            dense=bool(L.depth or L.depth_grad or L.ray), motion=bool(L.motion or L.motion_grad),
+        )
+    losses, clip_terms = [], []
+    for clip, out in zip(clips, outs):
+        out = {k: v.float() if torch.is_tensor(v) else v for k, v in out.items()}  # losses in fp32
+        tgt = build_targets(clip, out["reference_view"], out["ray_hw"]).to(dev)
+        loss_b, terms_b = total_loss(out, tgt, cfg.loss, clip.query, frac)
+        losses.append(loss_b)
+        clip_terms.append(terms_b)
+    loss = torch.stack(losses).mean()
+    terms = {k: float(np.mean([t[k] for t in clip_terms])) for k in clip_terms[0]}
+    cam_live = float(np.mean([camera_trunk_live(model, o["camera_tokens"]) for o in outs]))
     opt.zero_grad(set_to_none=True)
     skipped = not bool(torch.isfinite(loss))
     gnorm = float("nan")
@@ -163,12 +179,60 @@ def train_step(model, opt, sched, cfg: TrainConfig, step: int) -> dict:
             opt.step()
     lr = opt.param_groups[0]["lr"]
     sched.step()
-    return {
+    info = ("scene_seed", "frames", "stride", "size", "query")
+    rec = {
         "step": step, "loss": loss.item(), **terms, "lr": lr, "grad_norm": gnorm, "skipped": skipped,
-        "sparse": frac, "sec": time.perf_counter() - t0, "data_sec": t_data, "ref": out["reference_view"],
-        "cam_live": cam_live,
-        **{k: clip.info[k] for k in ("scene_seed", "frames", "stride", "size", "query")},
+        "sparse": frac, "sec": time.perf_counter() - t0, "data_sec": t_data, "ref": outs[0]["reference_view"],
+        "cam_live": cam_live, "clips": len(clips),
+        **{k: clips[0].info[k] for k in info},
     }
+    if len(clips) > 1:
+        rec["batch"] = [{"ref": o["reference_view"], **{k: c.info[k] for k in ("scene_seed", "query")}} for c, o in zip(clips, outs)]
+    return rec
+
+
+class StepBatches(torch.utils.data.Dataset):
+    """Item k = the clips of step k (``sample_batch``): a pure function of (seed, k), so loader
+    workers that prefetch them change nothing but the wall time."""
+
+    def __init__(self, cfg: TrainConfig) -> None:
+        self.cfg = cfg
+
+    def __len__(self) -> int:
+        return self.cfg.steps
+
+    def __getitem__(self, step: int) -> list:
+        c = self.cfg
+        return sample_batch(c.data, c.augment, c.seed, int(step), c.batch_size)
+
+
+def _as_is(item):
+    return item
+
+
+def _one_thread(_worker: int) -> None:
+    torch.set_num_threads(1)  # the workers render clips; the main process's threads train
+
+
+def step_batches(cfg: TrainConfig, start: int):
+    """The clips of steps ``start``..``cfg.steps - 1`` in order: sampled in this process
+    (``workers`` 0) or prefetched by ``workers`` processes (a ``DataLoader``)."""
+    if cfg.workers == 0:
+        return (sample_batch(cfg.data, cfg.augment, cfg.seed, k, cfg.batch_size) for k in range(start, cfg.steps))
+    return iter(torch.utils.data.DataLoader(
+        StepBatches(cfg), batch_size=None, sampler=range(start, cfg.steps), num_workers=cfg.workers,
+        collate_fn=_as_is, worker_init_fn=_one_thread, prefetch_factor=4,
+    ))
+
+
+def resolve_device(name: str) -> torch.device:
+    """``auto`` -> CUDA when available, else CPU; anything else as given (CUDA must exist)."""
+    if name == "auto":
+        return torch.device("cuda" if torch.cuda.is_available() else "cpu")
+    dev = torch.device(name)
+    if dev.type == "cuda" and not torch.cuda.is_available():
+        raise ValueError(f"device {name!r}: CUDA is not available here")
+    return dev
 
 
 def _rng_state() -> dict:
@@ -221,9 +285,10 @@ class Progress:
             return
         w = self.window
         sec = sum(r["sec"] for r in w)
-        cps = len(w) / sec if sec > 0 else float("nan")
+        sps = len(w) / sec if sec > 0 else float("nan")
+        cps = sum(r.get("clips", 1) for r in w) / sec if sec > 0 else float("nan")
         mean = _mean_terms(w)
-        eta = (self.total - step) / cps if cps > 0 else float("nan")
+        eta = (self.total - step) / sps if sps > 0 else float("nan")
         eta_s = time.strftime("%H:%M:%S", time.gmtime(eta)) if math.isfinite(eta) else "?"
         terms = " ".join(f"{k} {mean[k]:.4f}" for k in TERMS if math.isfinite(mean[k]))  # skipped heads: omitted
         live = max((r.get("cam_live", float("nan")) for r in w), default=float("nan"))
@@ -261,7 +326,7 @@ def summarize_log(log_path: Path, last: int = 100) -> dict:
     return {
         "steps": recs[-1]["step"] + 1,
         "train_seconds": float(sum(r["sec"] for r in recs)),
-        "clips_per_second": float(len(recs) / max(1e-9, sum(r["sec"] for r in recs))),
+        "clips_per_second": float(sum(r.get("clips", 1) for r in recs) / max(1e-9, sum(r["sec"] for r in recs))),
         "skipped_steps": int(sum(bool(r.get("skipped")) for r in recs)),
         f"final_losses_mean_last_{len(tail)}": _mean_terms(tail),
         f"initial_losses_mean_first_{len(first)}": _mean_terms(first),
@@ -303,21 +368,32 @@ def train(cfg: TrainConfig, resume: bool = False, stream=None) -> dict:
         raise FileExistsError(f"{ckpt} exists: pass --resume to continue the run, or choose another name")
     if resume and (run / "config.yaml").exists():
         saved = TrainConfig.load(run / "config.yaml")
-        if saved.to_dict() != cfg.to_dict():
-            raise ValueError(f"{run / 'config.yaml'} differs from the given config; a resumed run keeps its config")
+        differ = {k for k, v in saved.to_dict().items() if cfg.to_dict()[k] != v} - HARDWARE_KEYS
+        if differ:
+            raise ValueError(f"{run / 'config.yaml'} differs from the given config in {sorted(differ)}; a resumed run keeps its config")
     (run / "config.yaml").write_text(cfg.to_yaml())
 
-    model = build_model(cfg)
+    device = resolve_device(cfg.device)
+    model = build_model(cfg).to(device)
     opt, sched = build_optimizer(model, cfg)
     start, elapsed = 0, 0.0
     if resume and ckpt.exists():
         start, elapsed = load_state(ckpt, model, opt, sched)
     stream = stream or sys.stdout
-    stream.write(f"fourrc train {cfg.name}: steps {start}..{cfg.steps}, {sum(p.numel() for p in model.parameters()) / 1e6:.2f}M parameters, run dir {run}\n")
+    stream.write(
+        f"fourrc train {cfg.name}: steps {start}..{cfg.steps}, {sum(p.numel() for p in model.parameters()) / 1e6:.2f}M parameters, "
+        f"{cfg.batch_size} clip(s) per step, device {device}{' (bf16 autocast)' if cfg.amp else ''}, "
+        f"{cfg.workers} data worker(s), run dir {run}\n"
+    )
     progress = Progress(cfg.steps, cfg.log_every, stream)
     with open(run / LOG, "a") as log:
+        batches = step_batches(cfg, start)
         for step in range(start, cfg.steps):
-            rec = train_step(model, opt, sched, cfg, step)
+            t0 = time.perf_counter()
+            clips = next(batches)
+            wait = time.perf_counter() - t0
+            rec = train_step(model, opt, sched, cfg, step, clips)
+            rec["data_sec"], rec["sec"] = wait, rec["sec"] + wait
             elapsed += rec["sec"]
             log.write(json.dumps(rec) + "\n")
             log.flush()

@@ -47,6 +47,10 @@ class Targets:
     scale: float
     reference_view: int
 
+    def to(self, device) -> "Targets":
+        """The same targets with every tensor on ``device``."""
+        return Targets(**{k: v.to(device) if torch.is_tensor(v) else v for k, v in vars(self).items()})
+
 
 def rebase_extrinsics(extrinsics: torch.Tensor, ref: int) -> torch.Tensor:
     """(S, 3, 4) w2c -> w2c with camera ``ref``'s frame as the world: E_k E_ref⁻¹."""

@@ -118,3 +118,18 @@ def test_camera_speed_range_scales_camera_motion_only():
     ranged = DataConfig(**{**vars(slow_cfg), "camera_speed": [1.0, 3.0]})
     speeds = {sample_clip(ranged, None, seed=0, step=s).info["camera_speed"] for s in range(4)}
     assert len(speeds) == 4 and all(1.0 <= v <= 3.0 for v in speeds)
+
+
+def test_a_batch_is_clip_0_plus_clips_of_the_same_shape_from_their_own_streams():
+    from fourrc.train.data import sample_batch
+
+    data = DataConfig(frames=[2, 6], long_side=[42, 84], min_short_side=28)
+    for step in range(4):
+        batch = sample_batch(data, AugmentConfig(), 5, step, 3)
+        one = sample_clip(data, AugmentConfig(), 5, step)
+        assert torch.equal(batch[0].images, one.images) and batch[0].query == one.query  # batch 1 unchanged
+        assert len({c.images.shape for c in batch}) == 1  # one tensor for the encoder
+        assert len({c.info["scene_seed"] for c in batch}) == 3  # three different scenes
+        again = sample_batch(data, AugmentConfig(), 5, step, 3)
+        assert all(torch.equal(a.images, b.images) and a.query == b.query for a, b in zip(batch, again))
+        assert all(c.info["scene_seed"] >= TRAIN_SEED_MIN for c in batch)

@@ -58,3 +58,22 @@ def test_camera_decoder_training_init_gives_identity_rotation_and_sane_fov():
     assert torch.allclose(ext[:, :3, :3], torch.eye(3).expand(5, 3, 3), atol=0.2)
     fov = enc[:, 7:]
     assert (fov > 0.5).all() and (fov < 1.5).all()
+
+
+def test_a_batched_pass_equals_the_clips_passed_one_by_one():
+    from fourrc.train.forward import forward_train_batch
+
+    m = _model()
+    B, S, H, W = 2, 3, 28, 42
+    g = torch.Generator().manual_seed(2)
+    images = torch.randn(B, S, 3, H, W, generator=g)
+    ts = torch.arange(S, dtype=torch.float64).expand(B, S) / 12
+    queries = [0, 2]
+    with torch.no_grad():
+        batched = forward_train_batch(m, images, ts, queries)
+        single = [forward_train(m, images[b], ts[b], queries[b]) for b in range(B)]
+    for got, want in zip(batched, single):
+        assert got["targets"] == want["targets"] and got["reference_view"] == want["reference_view"]
+        for k in ("depth", "depth_conf", "rays", "ray_conf", "pose_enc", "motion", "motion_conf"):
+            torch.testing.assert_close(got[k], want[k], atol=1e-5, rtol=1e-4)
+    assert not torch.allclose(batched[0]["motion"], batched[1]["motion"])

@@ -68,6 +68,13 @@ def test_resume_reproduces_the_uninterrupted_run(tmp_path):
     loop.save_state(two.directory / loop.CHECKPOINT, model, opt, sched, 2, 0.0, two)
     with pytest.raises(FileExistsError):
         train(part, resume=False, stream=open("/dev/null", "w"))
+    other = _cfg(tmp_path, "part", steps=3)
+    other.checkpoint_every, other.optim.lr = 2, 1e-2
+    with pytest.raises(ValueError, match="optim"):
+        train(other, resume=True, stream=open("/dev/null", "w"))
+    # it may resume with other hardware settings (threads, device too; they change floats by
+    # rounding only): a loader worker changes nothing
+    part.workers = 1
     train(part, resume=True, stream=open("/dev/null", "w"))
     a = torch.load(full.directory / loop.CHECKPOINT, weights_only=False)
     b = torch.load(part.directory / loop.CHECKPOINT, weights_only=False)
@@ -101,9 +108,10 @@ def test_cli_trains_and_exports(tmp_path, capsys):
     cfg = _cfg(tmp_path, "cli", steps=2)
     path = tmp_path / "cfg.yaml"
     path.write_text(cfg.to_yaml())
-    assert main(["train", "--config", str(path)]) == 0
+    assert main(["train", "--config", str(path), "--device", "cpu", "--workers", "1"]) == 0
     out = capsys.readouterr().out
     assert "step 2/2" in out and "clips/s" in out and "depth" in out and "motion_grad" in out
+    assert "device cpu" in out and "1 data worker(s)" in out
     assert main(["train", "--config", str(path), "--export", str(tmp_path / "w")]) == 0
     _, info = load_checkpoint(tmp_path / "w")
     assert info.format == "fourrc" and info.trained
@@ -255,3 +263,53 @@ def test_zero_weighted_heads_are_skipped_and_the_camera_loss_is_unchanged(tmp_pa
     assert all(p.grad is None for p in model.geometry_head.dpt.parameters())
     assert all(p.grad is None for p in model.motion_head.parameters())
     assert model.geometry_head.camera.fc_t.weight.grad is not None
+
+
+def test_batched_run_with_loader_workers_equals_the_in_process_run(tmp_path):
+    """batch_size 2: both clips reach the loss and the log; prefetching them in a worker process
+    gives the same weights as rendering them in the training process."""
+    runs = {}
+    for workers in (0, 1):
+        cfg = _cfg(tmp_path, f"w{workers}", steps=2)
+        cfg.batch_size, cfg.workers, cfg.device = 2, workers, "cpu"
+        train(cfg, stream=open("/dev/null", "w"))
+        runs[workers] = torch.load(cfg.directory / "checkpoint.pt", weights_only=False)["model"]
+        recs = [json.loads(line) for line in (cfg.directory / "log.jsonl").read_text().splitlines()]
+        assert [r["clips"] for r in recs] == [2, 2] and all(len(r["batch"]) == 2 for r in recs)
+        assert recs[0]["batch"][0]["scene_seed"] == recs[0]["scene_seed"] != recs[0]["batch"][1]["scene_seed"]
+    for k, v in runs[0].items():
+        assert torch.equal(v, runs[1][k]), k
+    single = _cfg(tmp_path, "b1", steps=2)
+    train(single, stream=open("/dev/null", "w"))
+    b1 = torch.load(single.directory / "checkpoint.pt", weights_only=False)["model"]
+    assert not torch.equal(b1["encoder.patch_embed.proj.weight"], runs[0]["encoder.patch_embed.proj.weight"])
+
+
+def test_device_and_batch_settings_are_checked():
+    from fourrc.train.loop import resolve_device
+
+    for bad in ({"batch_size": 0}, {"workers": -1}, {"device": "tpu"}, {"device": "cuda:x"}):
+        cfg = TrainConfig.from_dict(bad)
+        with pytest.raises(ValueError):
+            cfg.validate()
+    TrainConfig.from_dict({"device": "cuda:1"}).validate()
+    assert resolve_device("cpu").type == "cpu"
+    assert resolve_device("auto").type == ("cuda" if torch.cuda.is_available() else "cpu")
+    if not torch.cuda.is_available():
+        with pytest.raises(ValueError, match="CUDA is not available"):
+            resolve_device("cuda")
+
+
+def test_bf16_autocast_step_stays_close_to_fp32(tmp_path):
+    from fourrc.train import loop
+
+    recs = {}
+    for amp in (False, True):
+        cfg = _cfg(tmp_path, f"amp{amp}", steps=1)
+        cfg.amp = amp
+        model = build_model(cfg)
+        opt, sched = build_optimizer(model, cfg)
+        recs[amp] = loop.train_step(model, opt, sched, cfg, 0)
+    assert not recs[True]["skipped"]
+    assert recs[True]["loss"] == pytest.approx(recs[False]["loss"], rel=0.05, abs=0.05)
+    assert recs[True]["cam"] == pytest.approx(recs[False]["cam"], rel=0.05)
