@@ -2,9 +2,10 @@
 
 Trains the model described by a YAML config (``configs/tiny.yaml``; keys: ``fourrc.train.config``)
 on on-the-fly synthetic clips, writing ``runs/<name>/`` (see ``fourrc.train.loop``).  ``--resume``
-continues from ``runs/<name>/checkpoint.pt`` (also on another ``--device`` / ``--workers``).  ``--export DIR`` writes the run's latest checkpoint
-as a shippable model directory (fp16 ``model.safetensors`` + ``config.json``, with the training
-config and a log summary beside it) without training.
+continues from ``runs/<name>/checkpoint.pt`` (also on another ``--device`` / ``--workers``).
+``--export DIR`` writes the run's latest checkpoint as a shippable model directory (fp16
+``model.safetensors`` + ``config.json``, with the training config and a log summary beside it)
+without training.
 """
 
 from __future__ import annotations

@@ -103,8 +103,8 @@ class OptimConfig:
 
 @dataclass
 class TrainConfig:
-    """A run.  ``steps``: total optimiser steps (``batch_size`` clips each).  ``init_from``: optional checkpoint directory (ours) to start from instead of the seeded
-    random init (used to continue a recipe with a new schedule).  ``default_resolution``: written
+    """A run.  ``steps``: total optimiser steps (``batch_size`` clips each).  ``init_from``:
+    optional checkpoint directory (ours) to start from instead of the seeded random init (used to continue a recipe with a new schedule).  ``default_resolution``: written
     into the exported ``ModelConfig`` (the long side the model is meant to run at).
     ``camera_encoder``: build DA3's pose-conditioning camera encoder.  This recipe never trains it
     (no pose-conditioned clips), so the shipped model is built without it (False) rather than
@@ -115,12 +115,12 @@ class TrainConfig:
     (``forward.init_camera_decoder_from_data``, on ``CAMERA_INIT_CLIPS`` clips of their own seed
     stream).
 
-    Hardware (none of it changes which clips a step sees): ``batch_size`` clips per optimiser step,
-    of one shape (``data.sample_batch``; the loss is their mean, the lr is not rescaled; 1 = the
-    paper's per-GPU batch); ``device``: ``auto`` (CUDA when available), ``cpu``, ``cuda[:N]``;
-    ``amp``: bf16 autocast of the forward pass (for CUDA; the losses stay fp32); ``workers``:
-    processes that render the next steps' clips while this one trains (0: in the training
-    process)."""
+    ``batch_size``: clips per optimiser step, of one shape (``data.sample_batch``; clip 0 is the
+    batch-1 clip; the loss is their mean, the lr is not rescaled; 1 = the paper's per-GPU batch).
+    Hardware, which changes how fast a step runs, not which clips it sees: ``device``: ``auto``
+    (CUDA when available), ``cpu``, ``cuda[:N]``; ``amp``: bf16 autocast of the forward pass (for
+    CUDA; the losses stay fp32); ``workers``: processes that render the next steps' clips while
+    this one trains (0: in the training process)."""
 
     name: str = "tiny"
     preset: str = "tiny"
