@@ -10,10 +10,10 @@ the printed loss says how much of the shift the model has learnt after how many 
 
 Why: camera pose needs cross-view correspondence, which DA3's global blocks must learn from the
 tokens' content and absolute position alone (no RoPE there).  The task is the simplest such
-signal, so the sample count it needs is a lower bound for the recipe's camera learning.  Measured
-2026-12-15 with this script's prototype (same task and data; CPU, from the shipped weights): batch 1 at lr 3e-4 learns nothing in 600 samples, at
-lr 1e-4 reaches 0.77 after 2400; batch 4 / 16 at lr 3e-4 reach 0.61 after 4400 / 0.53 after 6000
-samples and still fall.
+signal, so the sample count it needs is a lower bound for the recipe's camera learning.
+Measured 2026-12-15 with this script's prototype (same task and data; CPU, from the shipped
+weights): batch 1 at lr 3e-4 learns nothing in 600 samples, at lr 1e-4 reaches 0.77 after 2400;
+batch 4 / 16 at lr 3e-4 reach 0.61 after 4400 / 0.53 after 6000 samples and still fall.
 """
 
 from __future__ import annotations
