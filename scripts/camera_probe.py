@@ -23,9 +23,11 @@ import numpy as np
 import torch
 
 from fourrc.eval.evaluate import parse_seeds
-from fourrc.model import FourRC, ModelConfig, load_checkpoint
+from fourrc.model import FourRC, load_checkpoint
 from fourrc.synth import generate_scene
+from fourrc.train.config import TrainConfig
 from fourrc.train.data import Clip, normalize_images
+from fourrc.train.loop import model_config
 from fourrc.train.losses import camera_loss
 from fourrc.train.targets import build_targets
 
@@ -36,8 +38,7 @@ IDENTITY = torch.tensor([0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0])
 def load(path: str) -> FourRC:
     if path.endswith(".pt"):
         state = torch.load(path, map_location="cpu", weights_only=False)
-        m = state["config"]
-        model = FourRC(ModelConfig(preset=m["preset"], default_resolution=m["default_resolution"], camera_encoder=m["camera_encoder"]))
+        model = FourRC(model_config(TrainConfig.from_dict(state["config"])))  # as export_run builds it
         model.load_state_dict(state["model"])
         return model.eval()
     return load_checkpoint(path)[0].eval()
