@@ -1,10 +1,11 @@
 """Camera probe: has a checkpoint learnt ego-motion?  More sensitive than ATE / RPE at 12 fps.
 
-    python scripts/camera_probe.py CHECKPOINT [--seeds 500-515] [--strides 1 3 5]
+    python scripts/camera_probe.py CHECKPOINT [--seeds 500-515] [--strides 1 3 5] [--frames 8] [--camera-speed 1]
 
 CHECKPOINT is a model directory (ours) or a run's ``checkpoint.pt``.  On validation scenes (seeds
-below 10^6, never trained on; 500-515 are not in the README's evaluation 0-19), 8 frames of 84 x 112
-at 12 / stride fps, against the GT in the model's reference frame (``fourrc.train.targets``):
+below 10^6, never trained on; 500-515 are not in the README's evaluation 0-19), 8 frames
+(``--frames``) of 84 x 112 at 12 / stride fps (camera rates x ``--camera-speed``), against the GT
+in the model's reference frame (``fourrc.train.targets``):
 
 - camera loss (``fourrc.train.losses.camera_loss``, the recipe's part weights 20 / 5 / 1) of the
   model and of the identity camera given the model's FoV: a ratio ~1 means no ego-motion;
@@ -12,7 +13,8 @@ at 12 / stride fps, against the GT in the model's reference frame (``fourrc.trai
 - the mean rotation from the reference view, predicted vs GT (degrees).
 
 Measured 2026-12-15: the shipped weights (stage 4) give ratio 0.994, cosine 0.035, rotation
-0.12° vs 3-17°.
+0.12° vs 3-17°; with ``--frames 4 --camera-speed 3.5 --seeds 500-511`` ratio 0.994, cosine 0.070,
+rotation 0.10° vs 6-27°.
 """
 
 from __future__ import annotations
@@ -50,9 +52,11 @@ def rotation_deg(quat: np.ndarray) -> np.ndarray:
     return 2 * np.degrees(np.arccos(np.clip(np.abs(q[:, 3]), 0, 1)))
 
 
-def probe_scene(model, seed: int, stride: int, frames: int = 8, size=(84, 112)) -> tuple[float, float, float, float, float]:
+def probe_scene(
+    model, seed: int, stride: int, frames: int = 8, size=(84, 112), camera_speed: float = 1.0
+) -> tuple[float, float, float, float, float]:
     H, W = size
-    sc = generate_scene(seed, frames, H, W, fps=12.0 / stride)
+    sc = generate_scene(seed, frames, H, W, fps=12.0 / stride, camera_speed=camera_speed)
     rgb = torch.from_numpy(sc.rgb).permute(0, 3, 1, 2).float() / 255.0
     depth = np.where(sc.object_id >= 0, sc.depth, 0).astype(np.float32)
     clip = Clip(
@@ -78,12 +82,15 @@ def main() -> None:
     ap.add_argument("checkpoint")
     ap.add_argument("--seeds", default="500-515")
     ap.add_argument("--strides", type=int, nargs="+", default=[1, 3, 5])
+    ap.add_argument("--frames", type=int, default=8)
+    ap.add_argument("--camera-speed", type=float, default=1.0, help="multiplier of the camera's angular rates (synth)")
     args = ap.parse_args()
     torch.set_num_threads(1)
     model = load(args.checkpoint)
     rows = []
     for stride in args.strides:
-        r = np.array([probe_scene(model, s, stride) for s in parse_seeds(args.seeds)])
+        seeds = parse_seeds(args.seeds)
+        r = np.array([probe_scene(model, s, stride, args.frames, camera_speed=args.camera_speed) for s in seeds])
         rows.append(r)
         m = r.mean(0)
         print(f"stride {stride}: camera loss model {m[0]:.3f} identity {m[1]:.3f} | step cos {m[2]:.3f} | rotation pred {m[3]:.2f}° gt {m[4]:.2f}°")

@@ -1,0 +1,203 @@
+"""Cross-view probe: how many samples does a model need to learn two-frame motion?
+
+    python scripts/correspondence_probe.py [--task shift|orbit] [--model vit|cnn]
+        [--checkpoint weights/fourrc-tiny | --random] [--samples 6000] [--batch 16] [--lr 3e-4]
+
+Camera pose needs cross-view correspondence, which DA3's global blocks must learn from the tokens'
+content and absolute position alone (no RoPE positions there).  Two tasks, two models:
+
+- ``--task shift``: frame 1 is an 84 x 112 window of a synthetic frame (``fourrc.synth``, held-out
+  seeds), frame 2 the same window shifted by (dx, dy), uniform in [-28, 28] px (up to two
+  patches); the target is (dx, dy) / 28.  The simplest such signal.
+- ``--task orbit``: two consecutive 12 fps frames of a synthetic scene whose camera rates are
+  multiplied by 2-5 (``camera_speed``; 1.4-11° of orbit, the background moves 0.2-1.2 patch); the
+  target is the second camera's centre x in the first camera's frame over its mean |x| (its sign
+  is the orbit's direction).  The recipe's camera signal, on pairs.
+- ``--model vit``: the encoder + camera decoder (translation outputs) of a checkpoint, the
+  decoder at ``--camera-lr-scale`` of the lr as in the recipe; ``--model cnn``: a 4-block CNN
+  on the two frames stacked as channels, from scratch (a control: is the cue learnable at all).
+
+L1 on the target, AdamW, batch ``--batch``; predicting 0 scores 1.0.  Prints the training loss
+and, for ``orbit``, the loss and the direction's sign accuracy on 64 held-out clips (the training
+pool is ``--pool`` clips, so the held-out figure is the one that says the model generalises).
+
+Measured 2026-12-15 (CPU, 2 threads), from the shipped weights; the vit figures with this
+script's prototypes (same tasks and data):
+
+- shift, vit: batch 1 at lr 3e-4 learns nothing in 600 samples, at lr 1e-4 reaches 0.77 after
+  2400; batch 4 / 16 at lr 3e-4 reach 0.61 after 4400 / 0.53 after 6000 and still fall.
+- orbit, cnn (``--lr 1e-3``): flat up to ~3200 samples, then breaks through: held-out 0.62 at
+  4800, 0.45 at 6400, 0.29 with sign accuracy 1.00 at 11,200 (the prototype, without gradient
+  clipping, broke through at ~8000 and reached 0.19 at 19,200).  The cue is learnable.
+- orbit, vit, decoder output layers re-drawn (std 0.05 / √384) and ``--camera-lr-scale 1``:
+  held-out 0.9-1.0 up to 20,000 samples, 0.85 at 24,000 (training loss 0.95): it is only
+  starting where the CNN is done; without the re-draw, held-out ~1.0 over 4800 samples.  The
+  re-draw is there because the shipped decoder passes almost no gradient: its translation output
+  weights have decayed to ‖W‖ = 0.012, its pose varies by 6e-4 over a batch, and the encoder's
+  gradient norm is ~1000x smaller than the decoder's.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+import torch
+import torch.nn as nn
+
+from fourrc.model import FourRC, ModelConfig, load_checkpoint
+from fourrc.synth import generate_scene
+from fourrc.train.data import normalize_images
+from fourrc.train.forward import init_for_training
+from fourrc.train.targets import rebase_extrinsics
+
+MAX_SHIFT = 28
+H, W = 84, 112
+HELD_OUT = 64
+
+
+def shift_pool(n: int = 64) -> list[torch.Tensor]:
+    """Synthetic frames with a MAX_SHIFT margin, (3, H + 56, W + 56) in [0, 1]."""
+    pool = [generate_scene(100_000 + s, 1, H + 2 * MAX_SHIFT, W + 2 * MAX_SHIFT).rgb[0] for s in range(n)]
+    return [torch.from_numpy(p).permute(2, 0, 1).float() / 255.0 for p in pool]
+
+
+def shift_batch(pool: list[torch.Tensor], rng: np.random.Generator, batch: int) -> tuple[torch.Tensor, torch.Tensor]:
+    """(B, 2, 3, H, W) ImageNet-normalised pairs and (B, 2) targets (dx, dy) / MAX_SHIFT."""
+    clips, target = [], []
+    for _ in range(batch):
+        img = pool[rng.integers(len(pool))]
+        dx, dy = rng.integers(-MAX_SHIFT, MAX_SHIFT + 1, size=2)
+        a = img[:, MAX_SHIFT : MAX_SHIFT + H, MAX_SHIFT : MAX_SHIFT + W]
+        b = img[:, MAX_SHIFT + dy : MAX_SHIFT + dy + H, MAX_SHIFT + dx : MAX_SHIFT + dx + W]
+        clips.append(normalize_images(torch.stack([a, b])))
+        target.append([dx / MAX_SHIFT, dy / MAX_SHIFT])
+    return torch.stack(clips), torch.tensor(target)
+
+
+def orbit_pool(n: int, rng: np.random.Generator, speed=(2.0, 5.0)) -> tuple[torch.Tensor, torch.Tensor]:
+    """(n, 2, 3, H, W) pairs of consecutive 12 fps frames and (n, 1) targets: the second camera's
+    centre x in the first camera's frame (synth metres; scaled by the caller)."""
+    clips, target = [], []
+    for s in range(n):
+        sc = generate_scene(200_000 + s, 2, H, W, camera_speed=float(rng.uniform(*speed)))
+        E = rebase_extrinsics(torch.from_numpy(sc.extrinsics).double(), 0)
+        R, t = E[1, :3, :3], E[1, :3, 3]
+        target.append([float((-(R.T @ t))[0])])
+        clips.append(normalize_images(torch.from_numpy(sc.rgb).permute(0, 3, 1, 2).float() / 255.0))
+    return torch.stack(clips), torch.tensor(target)
+
+
+class PairCNN(nn.Module):
+    """Control model: 4 conv blocks (conv 3x3, GroupNorm, ReLU, max-pool) on the two frames stacked
+    as 6 channels, global average pool, linear.  (B, 2, 3, H, W) -> (B, outputs)."""
+
+    def __init__(self, outputs: int) -> None:
+        super().__init__()
+
+        def block(i: int, o: int) -> nn.Module:
+            return nn.Sequential(nn.Conv2d(i, o, 3, padding=1), nn.GroupNorm(8, o), nn.ReLU(), nn.MaxPool2d(2))
+
+        self.net = nn.Sequential(block(6, 32), block(32, 64), block(64, 128), block(128, 128),
+                                 nn.AdaptiveAvgPool2d(1), nn.Flatten(), nn.Linear(128, outputs))
+
+    def forward(self, pairs: torch.Tensor) -> torch.Tensor:
+        return self.net(pairs.flatten(1, 2))
+
+
+class PairViT(nn.Module):
+    """The checkpoint's encoder and camera decoder: (B, 2, 3, H, W) -> the first ``outputs``
+    translation components of the second frame's pose encoding."""
+
+    def __init__(self, model: FourRC, outputs: int) -> None:
+        super().__init__()
+        self.model, self.outputs = model, outputs
+
+    def forward(self, pairs: torch.Tensor) -> torch.Tensor:
+        times = torch.tensor([[0.0, 1 / 12]]).expand(pairs.shape[0], 2)
+        enc = self.model.encoder(pairs, times, None)
+        return self.model.geometry_head.camera(enc.camera_token[:, 1])[:, : self.outputs]
+
+
+def build(args: argparse.Namespace, outputs: int) -> tuple[nn.Module, torch.optim.Optimizer]:
+    torch.manual_seed(0)
+    if args.model == "cnn":
+        net = PairCNN(outputs)
+        return net, torch.optim.AdamW(net.parameters(), lr=args.lr, weight_decay=0.0)
+    if args.random:
+        model = FourRC(ModelConfig(preset="tiny", camera_encoder=False))
+        init_for_training(model)
+    else:
+        model, _ = load_checkpoint(args.checkpoint)
+    cam = model.geometry_head.camera
+    if args.redraw_output:
+        with torch.no_grad():
+            for layer in (cam.fc_t, cam.fc_qvec):
+                layer.weight.normal_(0.0, args.redraw_output / layer.in_features ** 0.5)
+    head = [p for n, p in model.named_parameters() if n.startswith("geometry_head.camera.")]
+    rest = [p for n, p in model.named_parameters() if not n.startswith("geometry_head.camera.")]
+    groups = [{"params": rest}, {"params": head, "lr": args.lr * args.camera_lr_scale}]
+    return PairViT(model, outputs), torch.optim.AdamW(groups, lr=args.lr, weight_decay=0.0)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--task", choices=("shift", "orbit"), default="shift")
+    ap.add_argument("--model", choices=("vit", "cnn"), default="vit")
+    ap.add_argument("--checkpoint", default="weights/fourrc-tiny")
+    ap.add_argument("--random", action="store_true", help="vit: start from the seeded random init instead")
+    ap.add_argument("--samples", type=int, default=6000)
+    ap.add_argument("--batch", type=int, default=16)
+    ap.add_argument("--lr", type=float, default=3e-4, help="learning rate (the cnn control used 1e-3)")
+    ap.add_argument("--camera-lr-scale", type=float, default=0.1)
+    ap.add_argument("--redraw-output", type=float, default=0.0,
+                    help="vit: re-draw the decoder's translation and rotation output weights with this std x 1/sqrt(fan-in)")
+    ap.add_argument("--pool", type=int, default=2048, help="orbit: training clips")
+    ap.add_argument("--threads", type=int, default=1)
+    args = ap.parse_args()
+    torch.set_num_threads(args.threads)
+    rng = np.random.default_rng(0)
+    t0 = time.perf_counter()
+
+    if args.task == "shift":
+        pool = shift_pool()
+        net, opt = build(args, 2)
+    else:
+        pairs, target = orbit_pool(args.pool + HELD_OUT, rng)
+        target = target / target[:-HELD_OUT].abs().mean()
+        held_pairs, held_target = pairs[-HELD_OUT:], target[-HELD_OUT:]
+        pairs, target = pairs[:-HELD_OUT], target[:-HELD_OUT]
+        net, opt = build(args, 1)
+        print(f"orbit pool: {len(pairs)} + {HELD_OUT} held-out clips in {time.perf_counter() - t0:.0f} s", flush=True)
+    net.train()
+
+    losses = []
+    steps = max(1, args.samples // args.batch)
+    every = max(1, 400 // args.batch) if args.task == "shift" else max(1, 1600 // args.batch)
+    for step in range(1, steps + 1):
+        if args.task == "shift":
+            x, y = shift_batch(pool, rng, args.batch)
+        else:
+            idx = torch.from_numpy(rng.integers(len(pairs), size=args.batch))
+            x, y = pairs[idx], target[idx]
+        loss = (net(x) - y).abs().sum(-1).mean()
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        torch.nn.utils.clip_grad_norm_(net.parameters(), 1.0)
+        opt.step()
+        losses.append(loss.item())
+        if step % every == 0 or step == steps:
+            line = f"samples {step * args.batch:6d} | L1 {np.mean(losses[-every:]):.3f} (predicting 0: 1.0)"
+            if args.task == "orbit":
+                net.eval()
+                with torch.no_grad():
+                    pred = torch.cat([net(held_pairs[a : a + 16]) for a in range(0, HELD_OUT, 16)])
+                net.train()
+                sign = ((pred > 0) == (held_target > 0)).float().mean()
+                line += f" | held-out L1 {(pred - held_target).abs().mean():.3f}, sign accuracy {sign:.2f}"
+            print(f"{line} | {time.perf_counter() - t0:.0f} s", flush=True)
+
+
+if __name__ == "__main__":
+    main()
