@@ -88,8 +88,8 @@ def main() -> None:
     torch.set_num_threads(1)
     model = load(args.checkpoint)
     rows = []
+    seeds = parse_seeds(args.seeds)
     for stride in args.strides:
-        seeds = parse_seeds(args.seeds)
         r = np.array([probe_scene(model, s, stride, args.frames, camera_speed=args.camera_speed) for s in seeds])
         rows.append(r)
         m = r.mean(0)
