@@ -35,6 +35,8 @@ script's prototypes (same tasks and data):
   re-draw is there because the shipped decoder passes almost no gradient: its translation output
   weights have decayed to ‖W‖ = 0.012, its pose varies by 6e-4 over a batch, and the encoder's
   gradient norm is ~1000x smaller than the decoder's.
+- orbit, vit from the seeded random init (``--random --camera-lr-scale 1``, this script): held-out
+  0.95, sign accuracy 0.53 after 17,600 samples; the depth-trained weights are not what slows it.
 """
 
 from __future__ import annotations
