@@ -37,6 +37,10 @@ script's prototypes (same tasks and data):
   gradient norm is ~1000x smaller than the decoder's.
 - orbit, vit from the seeded random init (``--random --camera-lr-scale 1``, this script): held-out
   0.95, sign accuracy 0.53 after 17,600 samples; the depth-trained weights are not what slows it.
+- orbit, vit, re-drawn and ``--camera-lr-scale 1`` as above, other settings: batch 4 (3600 steps,
+  14,400 samples) held-out 1.02, sign accuracy 0.55; ``--lr 1e-3`` unstable, held-out 1.7 at
+  19,200; VGGT's per-frame RoPE positions in the global blocks instead of DA3's constant ones
+  (the prototype, patching ``AnyViewEncoder.positions``) held-out 0.98 at 17,600.
 """
 
 from __future__ import annotations
