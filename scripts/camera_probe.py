@@ -26,9 +26,10 @@ import torch
 
 from fourrc.eval.evaluate import parse_seeds
 from fourrc.model import FourRC, load_checkpoint
+from fourrc.model.preprocess import normalize
 from fourrc.synth import generate_scene
 from fourrc.train.config import TrainConfig
-from fourrc.train.data import Clip, normalize_images
+from fourrc.train.data import Clip
 from fourrc.train.loop import model_config
 from fourrc.train.losses import camera_loss
 from fourrc.train.targets import build_targets
@@ -57,10 +58,9 @@ def probe_scene(
 ) -> tuple[float, float, float, float, float]:
     H, W = size
     sc = generate_scene(seed, frames, H, W, fps=12.0 / stride, camera_speed=camera_speed)
-    rgb = torch.from_numpy(sc.rgb).permute(0, 3, 1, 2).float() / 255.0
     depth = np.where(sc.object_id >= 0, sc.depth, 0).astype(np.float32)
     clip = Clip(
-        normalize_images(rgb), torch.from_numpy(sc.times.astype(np.float64)), torch.from_numpy(depth),
+        torch.from_numpy(normalize(sc.rgb)), torch.from_numpy(sc.times.astype(np.float64)), torch.from_numpy(depth),
         torch.from_numpy(sc.extrinsics.astype(np.float64)), torch.from_numpy(sc.intrinsics.astype(np.float64)),
         0, torch.zeros(frames, H, W, 3, dtype=torch.float64), {},
     )

@@ -53,6 +53,7 @@ import torch
 import torch.nn as nn
 
 from fourrc.model import FourRC, ModelConfig, load_checkpoint
+from fourrc.model.preprocess import normalize
 from fourrc.synth import generate_scene
 from fourrc.train.data import normalize_images
 from fourrc.train.forward import init_for_training
@@ -91,7 +92,7 @@ def orbit_pool(n: int, rng: np.random.Generator, speed=(2.0, 5.0)) -> tuple[torc
         E = rebase_extrinsics(torch.from_numpy(sc.extrinsics).double(), 0)
         R, t = E[1, :3, :3], E[1, :3, 3]
         target.append([float((-(R.T @ t))[0])])
-        clips.append(normalize_images(torch.from_numpy(sc.rgb).permute(0, 3, 1, 2).float() / 255.0))
+        clips.append(torch.from_numpy(normalize(sc.rgb)))
     return torch.stack(clips), torch.tensor(target)
 
 

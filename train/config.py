@@ -104,11 +104,12 @@ class OptimConfig:
 @dataclass
 class TrainConfig:
     """A run.  ``steps``: total optimiser steps (``batch_size`` clips each).  ``init_from``:
-    optional checkpoint directory (ours) to start from instead of the seeded random init (used to continue a recipe with a new schedule).  ``default_resolution``: written
-    into the exported ``ModelConfig`` (the long side the model is meant to run at).
-    ``camera_encoder``: build DA3's pose-conditioning camera encoder.  This recipe never trains it
-    (no pose-conditioned clips), so the shipped model is built without it (False) rather than
-    carrying 1.8M random parameters; ``init_from`` a checkpoint that has one simply drops it.
+    optional checkpoint directory (ours) to start from instead of the seeded random init (used to
+    continue a recipe with a new schedule).  ``default_resolution``: written into the exported
+    ``ModelConfig`` (the long side the model is meant to run at).  ``camera_encoder``: build DA3's
+    pose-conditioning camera encoder.  This recipe never trains it (no pose-conditioned clips), so
+    the shipped model is built without it (False) rather than carrying 1.8M random parameters;
+    ``init_from`` a checkpoint that has one simply drops it.
     ``position_signal``: scale of the sinusoidal table added to the encoder's position embedding at
     the start of the run (``forward.add_position_signal``; 0 = none).  ``camera_reinit``: restart the
     camera decoder from real camera tokens at the start of the run

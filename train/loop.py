@@ -368,7 +368,8 @@ def train(cfg: TrainConfig, resume: bool = False, stream=None) -> dict:
         raise FileExistsError(f"{ckpt} exists: pass --resume to continue the run, or choose another name")
     if resume and (run / "config.yaml").exists():
         saved = TrainConfig.load(run / "config.yaml")
-        differ = {k for k, v in saved.to_dict().items() if cfg.to_dict()[k] != v} - HARDWARE_KEYS
+        given = cfg.to_dict()
+        differ = {k for k, v in saved.to_dict().items() if given[k] != v} - HARDWARE_KEYS
         if differ:
             raise ValueError(f"{run / 'config.yaml'} differs from the given config in {sorted(differ)}; a resumed run keeps its config")
     (run / "config.yaml").write_text(cfg.to_yaml())

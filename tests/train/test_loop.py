@@ -311,5 +311,6 @@ def test_bf16_autocast_step_stays_close_to_fp32(tmp_path):
         opt, sched = build_optimizer(model, cfg)
         recs[amp] = loop.train_step(model, opt, sched, cfg, 0)
     assert not recs[True]["skipped"]
+    assert recs[True]["loss"] != recs[False]["loss"]  # autocast took effect (bf16 rounds differently)
     assert recs[True]["loss"] == pytest.approx(recs[False]["loss"], rel=0.05, abs=0.05)
     assert recs[True]["cam"] == pytest.approx(recs[False]["cam"], rel=0.05)
