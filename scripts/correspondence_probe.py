@@ -10,9 +10,9 @@ content and absolute position alone (no RoPE positions there).  Two tasks, two m
   seeds), frame 2 the same window shifted by (dx, dy), uniform in [-28, 28] px (up to two
   patches); the target is (dx, dy) / 28.  The simplest such signal.
 - ``--task orbit``: two consecutive 12 fps frames of a synthetic scene whose camera rates are
-  multiplied by 2-5 (``camera_speed``; 1.4-11° of orbit, the background moves 0.2-1.2 patch); the
-  target is the second camera's centre x in the first camera's frame over its mean |x| (its sign
-  is the orbit's direction).  The recipe's camera signal, on pairs.
+  multiplied by 2-5 (``camera_speed``; 1.4-11° of orbit; a distant point moves 0.1-1.8 patches
+  at the synth's focal lengths of 73-135 px); the target is the second camera's centre x in the
+  first camera's frame over its mean |x| (its sign is the orbit's direction).  The recipe's camera signal, on pairs.
 - ``--model vit``: the encoder + camera decoder (translation outputs) of a checkpoint, the
   decoder at ``--camera-lr-scale`` of the lr as in the recipe; ``--model cnn``: a 4-block CNN
   on the two frames stacked as channels, from scratch (a control: is the cue learnable at all).
