@@ -64,10 +64,15 @@ def model_config(cfg: TrainConfig) -> ModelConfig:
     return ModelConfig(preset=cfg.preset, default_resolution=cfg.default_resolution, camera_encoder=cfg.camera_encoder)
 
 
-def build_model(cfg: TrainConfig) -> FourRC:
+def build_model(cfg: TrainConfig, initialise: bool = True) -> FourRC:
     """The model a run starts from: ``init_from`` if set, else the seeded random init (+ the
-    camera-decoder training init of ``forward.init_for_training``)."""
+    camera-decoder training init of ``forward.init_for_training``), then ``position_signal`` and
+    ``camera_reinit``.  ``initialise=False`` gives only the architecture, for a resumed run whose
+    checkpoint overwrites every weight: it must not read ``init_from`` again (that directory may
+    have changed or gone since the run started) nor spend encoder passes on ``camera_reinit``."""
     config = model_config(cfg)
+    if not initialise:
+        return FourRC(config)
     if cfg.init_from:
         from fourrc.model import load_checkpoint
 
@@ -375,10 +380,11 @@ def train(cfg: TrainConfig, resume: bool = False, stream=None) -> dict:
     (run / "config.yaml").write_text(cfg.to_yaml())
 
     device = resolve_device(cfg.device)
-    model = build_model(cfg).to(device)
+    resuming = resume and ckpt.exists()
+    model = build_model(cfg, initialise=not resuming).to(device)
     opt, sched = build_optimizer(model, cfg)
     start, elapsed = 0, 0.0
-    if resume and ckpt.exists():
+    if resuming:
         start, elapsed = load_state(ckpt, model, opt, sched)
     stream = stream or sys.stdout
     stream.write(

@@ -131,6 +131,39 @@ def test_init_from_a_checkpoint_with_a_camera_encoder_drops_it(tmp_path):
     assert torch.equal(model.motion_head.dpt.scratch.output_conv2[0].weight, src.motion_head.dpt.scratch.output_conv2[0].weight)
 
 
+def test_resume_takes_every_weight_from_the_checkpoint_not_init_from(tmp_path):
+    """A resumed run of an ``init_from`` + ``camera_reinit`` recipe needs only its checkpoint:
+    ``init_from`` may be gone (shipped weights are replaced by the stage they produced) and the
+    run still equals the uninterrupted one."""
+    import shutil
+
+    from fourrc.model import FourRC, ModelConfig, save_checkpoint
+    from fourrc.train import loop
+
+    torch.manual_seed(1)
+    save_checkpoint(FourRC(ModelConfig(preset="tiny")), tmp_path / "start")
+
+    def cfg(name):
+        c = _cfg(tmp_path, name, steps=2)
+        c.init_from, c.camera_reinit, c.checkpoint_every = str(tmp_path / "start"), True, 1
+        return c
+
+    null = open("/dev/null", "w")
+    train(cfg("full"), stream=null)
+    part = cfg("part")
+    model = build_model(part)
+    opt, sched = build_optimizer(model, part)
+    part.directory.mkdir(parents=True)
+    (part.directory / "config.yaml").write_text(part.to_yaml())
+    loop.train_step(model, opt, sched, part, 0)
+    loop.save_state(part.directory / loop.CHECKPOINT, model, opt, sched, 1, 0.0, part)
+    shutil.rmtree(tmp_path / "start")
+    train(part, resume=True, stream=null)
+    a = torch.load(tmp_path / "full" / loop.CHECKPOINT, weights_only=False)["model"]
+    b = torch.load(part.directory / loop.CHECKPOINT, weights_only=False)["model"]
+    assert all(torch.equal(v, b[k]) for k, v in a.items())
+
+
 def test_position_signal_adds_the_sincos_table_to_the_patch_slots_only(tmp_path):
     from fourrc.train.forward import sincos_position_table
 
