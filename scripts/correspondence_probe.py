@@ -83,12 +83,17 @@ def shift_batch(pool: list[torch.Tensor], rng: np.random.Generator, batch: int) 
     return torch.stack(clips), torch.tensor(target)
 
 
-def orbit_pool(n: int, rng: np.random.Generator, speed=(2.0, 5.0)) -> tuple[torch.Tensor, torch.Tensor]:
+ORBIT_SEED = 200_000  # training pool and held-out clips; fresh clips (--pool 0) from FRESH_SEED on
+FRESH_SEED = 300_000
+
+
+def orbit_pool(n: int, rng: np.random.Generator, speed=(2.0, 5.0), first_seed: int = ORBIT_SEED,
+               floor: str = "checker") -> tuple[torch.Tensor, torch.Tensor]:
     """(n, 2, 3, H, W) pairs of consecutive 12 fps frames and (n, 1) targets: the second camera's
     centre x in the first camera's frame (synth metres; scaled by the caller)."""
     clips, target = [], []
     for s in range(n):
-        sc = generate_scene(200_000 + s, 2, H, W, camera_speed=float(rng.uniform(*speed)))
+        sc = generate_scene(first_seed + s, 2, H, W, camera_speed=float(rng.uniform(*speed)), floor_pattern=floor)
         E = rebase_extrinsics(torch.from_numpy(sc.extrinsics).double(), 0)
         R, t = E[1, :3, :3], E[1, :3, 3]
         target.append([float((-(R.T @ t))[0])])
@@ -160,7 +165,10 @@ def main() -> None:
     ap.add_argument("--camera-lr-scale", type=float, default=0.1)
     ap.add_argument("--redraw-output", type=float, default=0.0,
                     help="vit: re-draw the decoder's translation and rotation output weights with this std x 1/sqrt(fan-in)")
-    ap.add_argument("--pool", type=int, default=2048, help="orbit: training clips")
+    ap.add_argument("--pool", type=int, default=2048,
+                    help="orbit: training clips; 0 = a fresh clip for every sample (no clip seen twice)")
+    ap.add_argument("--floor", choices=("checker", "stripes", "noise"), default="checker",
+                    help="orbit: the floor's texture (the synth's floor_pattern; checker as in the evaluation scenes)")
     ap.add_argument("--threads", type=int, default=1)
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
@@ -171,8 +179,10 @@ def main() -> None:
         pool = shift_pool()
         net, opt = build(args, 2)
     else:
-        pairs, target = orbit_pool(args.pool + HELD_OUT, rng)
-        target = target / target[:-HELD_OUT].abs().mean()
+        # --pool 0: the target's normaliser comes from the 64 held-out clips instead
+        pairs, target = orbit_pool(args.pool + HELD_OUT, rng, floor=args.floor)
+        scale = target[:-HELD_OUT].abs().mean() if args.pool else target.abs().mean()
+        target = target / scale
         held_pairs, held_target = pairs[-HELD_OUT:], target[-HELD_OUT:]
         pairs, target = pairs[:-HELD_OUT], target[:-HELD_OUT]
         net, opt = build(args, 1)
@@ -185,9 +195,12 @@ def main() -> None:
     for step in range(1, steps + 1):
         if args.task == "shift":
             x, y = shift_batch(pool, rng, args.batch)
-        else:
+        elif args.pool:
             idx = torch.from_numpy(rng.integers(len(pairs), size=args.batch))
             x, y = pairs[idx], target[idx]
+        else:
+            x, y = orbit_pool(args.batch, rng, first_seed=FRESH_SEED + (step - 1) * args.batch, floor=args.floor)
+            y = y / scale
         loss = (net(x) - y).abs().sum(-1).mean()
         opt.zero_grad(set_to_none=True)
         loss.backward()

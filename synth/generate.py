@@ -34,7 +34,9 @@ class Options:
     (a fully static scene); static_camera: the camera stays at its first pose; fps: frame rate of
     ``times``; fov_range: range (deg) of the field of view across the longer image side;
     object_speed / camera_speed: multipliers of the angular rates of object and camera motion;
-    ambient: ambient light fraction of the Lambertian shading.
+    ambient: ambient light fraction of the Lambertian shading; floor_pattern: the floor's texture
+    pattern (one of ``texture.PATTERNS``; the evaluation scenes' is ``checker``, whose cells of
+    0.6-1.4 m image to about one 14 px patch, so patch tokens of the floor all look alike).
     """
 
     num_objects: int | None = None
@@ -45,6 +47,11 @@ class Options:
     object_speed: float = 1.0
     camera_speed: float = 1.0
     ambient: float = 0.35
+    floor_pattern: str = "checker"
+
+    def __post_init__(self) -> None:
+        if self.floor_pattern not in PATTERNS:
+            raise ValueError(f"floor_pattern must be one of {PATTERNS}, got {self.floor_pattern!r}")
 
     def to_dict(self) -> dict:
         return {
@@ -56,6 +63,7 @@ class Options:
             "object_speed": self.object_speed,
             "camera_speed": self.camera_speed,
             "ambient": self.ambient,
+            "floor_pattern": self.floor_pattern,
         }
 
 
@@ -161,7 +169,7 @@ def sample_layout(seed: int, options: Options) -> SceneLayout:
     """Draw the layout of scene ``seed`` (independent of clip length and resolution)."""
     rng = np.random.default_rng(seed)
     floor_tex = Texture(
-        "checker",
+        options.floor_pattern,
         _color(rng, (0.05, 0.35), (0.45, 0.85)),
         _color(rng, (0.05, 0.35), (0.15, 0.5)),
         float(rng.uniform(0.6, 1.4)),

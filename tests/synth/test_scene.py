@@ -168,3 +168,18 @@ def test_options_are_validated():
         generate_scene(0, 2, 16, 16, num_objects=9)
     s = generate_scene(0, 2, 16, 16, num_objects=1)
     assert s.num_objects == 3
+
+
+def test_floor_pattern_retextures_only_the_floor():
+    """``floor_pattern`` changes the floor's albedo and nothing else: same geometry, same other
+    surfaces, and the default is the evaluation scenes' checker."""
+    base = generate_scene(3, 2, 24, 32)
+    assert np.array_equal(generate_scene(3, 2, 24, 32, floor_pattern="checker").rgb, base.rgb)
+    noise = generate_scene(3, 2, 24, 32, floor_pattern="noise")
+    for k in ("depth", "object_id", "local", "poses", "intrinsics", "extrinsics"):
+        assert np.array_equal(getattr(noise, k), getattr(base, k)), k
+    floor = base.object_id == GROUND
+    assert floor.any() and not np.array_equal(noise.rgb[floor], base.rgb[floor])
+    assert np.array_equal(noise.rgb[~floor], base.rgb[~floor])
+    with pytest.raises(ValueError, match="floor_pattern"):
+        generate_scene(3, 2, 24, 32, floor_pattern="marble")
