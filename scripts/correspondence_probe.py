@@ -1,7 +1,8 @@
 """Cross-view probe: how many samples does a model need to learn two-frame motion?
 
-    python scripts/correspondence_probe.py [--task shift|orbit] [--model vit|cnn]
+    python scripts/correspondence_probe.py [--task shift|orbit] [--model vit|cnn|cnn-patch|cnn-late]
         [--checkpoint weights/fourrc-tiny | --random] [--samples 6000] [--batch 16] [--lr 3e-4]
+        [--pool 2048 | --pool 0] [--floor checker|stripes|noise]
 
 Camera pose needs cross-view correspondence, which DA3's global blocks must learn from the tokens'
 content and absolute position alone (no RoPE positions there).  Two tasks, two models:
@@ -15,11 +16,16 @@ content and absolute position alone (no RoPE positions there).  Two tasks, two m
   first camera's frame over its mean |x| (its sign is the orbit's direction).  The recipe's camera signal, on pairs.
 - ``--model vit``: the encoder + camera decoder (translation outputs) of a checkpoint, the
   decoder at ``--camera-lr-scale`` of the lr as in the recipe; ``--model cnn``: a 4-block CNN
-  on the two frames stacked as channels, from scratch (a control: is the cue learnable at all).
+  on the two frames stacked as channels, from scratch (a control: is the cue learnable at all);
+  ``cnn-patch``: the same behind a ViT-like 14 x 14 stride-14 conv stem (does patchifying hide
+  it?); ``cnn-late``: that stem run on each frame apart, the frames meeting only after it (late
+  fusion, as the ViT's frames meet only in its global blocks).
 
 L1 on the target, AdamW, batch ``--batch``; predicting 0 scores 1.0.  Prints the training loss
 and, for ``orbit``, the loss and the direction's sign accuracy on 64 held-out clips (the training
-pool is ``--pool`` clips, so the held-out figure is the one that says the model generalises).
+pool is ``--pool`` clips, or a fresh clip for every sample with ``--pool 0``; the held-out
+figure is the one that says the model generalises, and it swings by about ±0.1 between
+evaluations of a model that predicts one sign).
 
 Measured 2026-12-15 (CPU, 2 threads), from the shipped weights; the vit figures with this
 script's prototypes (same tasks and data):
@@ -30,8 +36,8 @@ script's prototypes (same tasks and data):
   4800, 0.45 at 6400, 0.29 with sign accuracy 1.00 at 11,200 (the prototype, without gradient
   clipping, broke through at ~8000 and reached 0.19 at 19,200).  The cue is learnable.
 - orbit, vit, decoder output layers re-drawn (std 0.05 / √384) and ``--camera-lr-scale 1``:
-  held-out 0.9-1.0 up to 20,000 samples, 0.85 at 24,000 (training loss 0.95): it is only
-  starting where the CNN is done; without the re-draw, held-out ~1.0 over 4800 samples.  The
+  held-out 0.9-1.0 up to 20,000 samples, 0.85 at 24,000 (training loss 0.95), which the longer
+  runs below show was a swing, not a start; without the re-draw, held-out ~1.0 over 4800 samples.  The
   re-draw is there because the shipped decoder passes almost no gradient: its translation output
   weights have decayed to ‖W‖ = 0.012, its pose varies by 6e-4 over a batch, and the encoder's
   gradient norm is ~1000x smaller than the decoder's.
@@ -41,6 +47,24 @@ script's prototypes (same tasks and data):
   14,400 samples) held-out 1.02, sign accuracy 0.55; ``--lr 1e-3`` unstable, held-out 1.7 at
   19,200; VGGT's per-frame RoPE positions in the global blocks instead of DA3's constant ones
   (the prototype, patching ``AnyViewEncoder.positions``) held-out 0.98 at 17,600.
+
+Measured 2026-12-15 later (this script; vit re-drawn 0.05 at ``--camera-lr-scale 1``, cnn* at
+``--lr 1e-3``):
+
+- vit, the default pool of 2048: held-out 0.88-1.11 (sign accuracy 0.34-0.62) at every
+  evaluation from 1600 to 44,800 samples, while the training L1 fell to 0.90-0.93: past ~20
+  passes over the pool it starts to memorise it, and it never generalises.
+- vit, fresh clips (``--pool 0``): held-out 0.91-1.16 up to 17,600 samples; with the floor's
+  checker (cells that image to about one patch) swapped for value noise (``--floor noise``),
+  0.89-1.16 up to 24,000.  The periodic floor is not what stops it.
+- controls, fresh clips: cnn held-out 0.56 (sign 0.89) at 8000 and 0.30 (0.97) at 12,800;
+  cnn-patch 0.55 (0.88) at 8000 and 0.38 (0.94) at 12,800, as fast: patchifying at 14 px does
+  not hide the cue; cnn-late 0.93-1.10 (sign 0.41-0.59) up to 27,200, then breaks through:
+  0.69 (0.72) at 28,800, 0.53 (0.86) at 38,400, 0.47 (0.86) at 48,000.  What slows the ViT is
+  late fusion: when each frame is embedded on its own, the sub-patch motion must first be
+  written into every frame's features before anything can compare them; that took the CNN
+  ~3.5x the samples of comparing the two frames' pixels, and DA3's frames meet later still
+  (after alt_start blocks, through attention rather than aligned channels).
 """
 
 from __future__ import annotations
@@ -118,6 +142,33 @@ class PairCNN(nn.Module):
         return self.net(pairs.flatten(1, 2))
 
 
+class PatchPairCNN(nn.Module):
+    """Control: ``PairCNN`` behind a ViT-like stem, a 14 x 14 stride-14 conv (``--model
+    cnn-patch``: the two frames stacked, early fusion) or the same stem and 3x3 convs run on each
+    frame apart with the features concatenated afterwards (``--model cnn-late``: late fusion, as
+    the ViT's frames only meet in its global blocks).  (B, 2, 3, H, W) -> (B, outputs)."""
+
+    def __init__(self, outputs: int, late: bool, width: int = 128) -> None:
+        super().__init__()
+        self.late = late
+
+        def conv(i: int, o: int) -> nn.Module:
+            return nn.Sequential(nn.Conv2d(i, o, 3, padding=1), nn.GroupNorm(8, o), nn.ReLU())
+
+        stem_in = 3 if late else 6
+        self.stem = nn.Sequential(nn.Conv2d(stem_in, width, 14, stride=14), nn.GroupNorm(8, width), nn.ReLU(),
+                                  conv(width, width))
+        self.head = nn.Sequential(conv(2 * width if late else width, width), conv(width, width),
+                                  nn.AdaptiveAvgPool2d(1), nn.Flatten(), nn.Linear(width, outputs))
+
+    def forward(self, pairs: torch.Tensor) -> torch.Tensor:
+        if not self.late:
+            return self.head(self.stem(pairs.flatten(1, 2)))
+        B = pairs.shape[0]
+        f = self.stem(pairs.flatten(0, 1))
+        return self.head(f.reshape(B, 2 * f.shape[1], *f.shape[2:]))
+
+
 class PairViT(nn.Module):
     """The checkpoint's encoder and camera decoder: (B, 2, 3, H, W) -> the first ``outputs``
     translation components of the second frame's pose encoding."""
@@ -134,8 +185,8 @@ class PairViT(nn.Module):
 
 def build(args: argparse.Namespace, outputs: int) -> tuple[nn.Module, torch.optim.Optimizer]:
     torch.manual_seed(0)
-    if args.model == "cnn":
-        net = PairCNN(outputs)
+    if args.model.startswith("cnn"):
+        net = PairCNN(outputs) if args.model == "cnn" else PatchPairCNN(outputs, late=args.model == "cnn-late")
         return net, torch.optim.AdamW(net.parameters(), lr=args.lr, weight_decay=0.0)
     if args.random:
         model = FourRC(ModelConfig(preset="tiny", camera_encoder=False))
@@ -156,7 +207,7 @@ def build(args: argparse.Namespace, outputs: int) -> tuple[nn.Module, torch.opti
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--task", choices=("shift", "orbit"), default="shift")
-    ap.add_argument("--model", choices=("vit", "cnn"), default="vit")
+    ap.add_argument("--model", choices=("vit", "cnn", "cnn-patch", "cnn-late"), default="vit")
     ap.add_argument("--checkpoint", default="weights/fourrc-tiny")
     ap.add_argument("--random", action="store_true", help="vit: start from the seeded random init instead")
     ap.add_argument("--samples", type=int, default=6000)
