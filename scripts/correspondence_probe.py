@@ -2,7 +2,7 @@
 
     python scripts/correspondence_probe.py [--task shift|orbit] [--model vit|cnn|cnn-patch|cnn-late]
         [--checkpoint weights/fourrc-tiny | --random] [--samples 6000] [--batch 16] [--lr 3e-4]
-        [--pool 2048 | --pool 0] [--floor checker|stripes|noise]
+        [--pool 2048 | --pool 0] [--floor checker|stripes|noise] [--shift-first 0]
 
 Camera pose needs cross-view correspondence, which DA3's global blocks must learn from the tokens'
 content and absolute position alone (no RoPE positions there).  Two tasks, two models:
@@ -65,6 +65,10 @@ Measured 2026-12-15 later (this script; vit re-drawn 0.05 at ``--camera-lr-scale
   written into every frame's features before anything can compare them; that took the CNN
   ~3.5x the samples of comparing the two frames' pixels, and DA3's frames meet later still
   (after alt_start blocks, through attention rather than aligned channels).
+- vit, fresh clips after 9600 samples of the shift task (``--shift-first 9600``; shift L1 0.56
+  at 4800, 0.32 at 9600: the ViT does learn whole-image shifts of up to two patches): orbit
+  held-out 0.92-1.14 (sign 0.41-0.59) up to 32,000.  Knowing large shifts does not carry over
+  to the orbit's sub-patch parallax (the wall moves 0.1-0.9 patch per pair).
 """
 
 from __future__ import annotations
@@ -220,6 +224,8 @@ def main() -> None:
                     help="orbit: training clips; 0 = a fresh clip for every sample (no clip seen twice)")
     ap.add_argument("--floor", choices=("checker", "stripes", "noise"), default="checker",
                     help="orbit: the floor's texture (the synth's floor_pattern; checker as in the evaluation scenes)")
+    ap.add_argument("--shift-first", type=int, default=0,
+                    help="orbit: train this many samples of the shift task first (a curriculum)")
     ap.add_argument("--threads", type=int, default=1)
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
@@ -236,9 +242,23 @@ def main() -> None:
         target = target / scale
         held_pairs, held_target = pairs[-HELD_OUT:], target[-HELD_OUT:]
         pairs, target = pairs[:-HELD_OUT], target[:-HELD_OUT]
-        net, opt = build(args, 1)
+        net, opt = build(args, 2 if args.shift_first else 1)
         print(f"orbit pool: {len(pairs)} + {HELD_OUT} held-out clips in {time.perf_counter() - t0:.0f} s", flush=True)
     net.train()
+
+    if args.task == "orbit" and args.shift_first:  # curriculum: the shift task's first, both outputs
+        pool, shift_losses = shift_pool(), []
+        for step in range(1, args.shift_first // args.batch + 1):
+            x, y = shift_batch(pool, rng, args.batch)
+            loss = (net(x) - y).abs().sum(-1).mean()
+            opt.zero_grad(set_to_none=True)
+            loss.backward()
+            torch.nn.utils.clip_grad_norm_(net.parameters(), 1.0)
+            opt.step()
+            shift_losses.append(loss.item())
+            if step % (1600 // args.batch) == 0:
+                print(f"shift samples {step * args.batch:6d} | L1 {np.mean(shift_losses[-100:]):.3f} "
+                      f"(predicting 0: 1.0) | {time.perf_counter() - t0:.0f} s", flush=True)
 
     losses = []
     steps = max(1, args.samples // args.batch)
@@ -252,7 +272,7 @@ def main() -> None:
         else:
             x, y = orbit_pool(args.batch, rng, first_seed=FRESH_SEED + (step - 1) * args.batch, floor=args.floor)
             y = y / scale
-        loss = (net(x) - y).abs().sum(-1).mean()
+        loss = (net(x)[:, : y.shape[1]] - y).abs().sum(-1).mean()
         opt.zero_grad(set_to_none=True)
         loss.backward()
         torch.nn.utils.clip_grad_norm_(net.parameters(), 1.0)
@@ -263,7 +283,7 @@ def main() -> None:
             if args.task == "orbit":
                 net.eval()
                 with torch.no_grad():
-                    pred = torch.cat([net(held_pairs[a : a + 16]) for a in range(0, HELD_OUT, 16)])
+                    pred = torch.cat([net(held_pairs[a : a + 16])[:, :1] for a in range(0, HELD_OUT, 16)])
                 net.train()
                 sign = ((pred > 0) == (held_target > 0)).float().mean()
                 line += f" | held-out L1 {(pred - held_target).abs().mean():.3f}, sign accuracy {sign:.2f}"
