@@ -68,7 +68,8 @@ Measured 2026-12-15 later (this script; vit re-drawn 0.05 at ``--camera-lr-scale
 - vit, fresh clips after 9600 samples of the shift task (``--shift-first 9600``; shift L1 0.56
   at 4800, 0.32 at 9600: the ViT does learn whole-image shifts of up to two patches): orbit
   held-out 0.92-1.14 (sign 0.41-0.59) up to 32,000.  Knowing large shifts does not carry over
-  to the orbit's sub-patch parallax (the wall moves 0.1-0.9 patch per pair).
+  to the orbit's sub-patch parallax: over the 64 held-out pairs the background's median image
+  motion (from the GT depth and cameras) is 0.43 patch (10-90 % of pairs: 0.24-0.70).
 """
 
 from __future__ import annotations
