@@ -2,7 +2,7 @@
 
     python scripts/correspondence_probe.py [--task shift|orbit] [--model vit|cnn|cnn-patch|cnn-late]
         [--checkpoint weights/fourrc-tiny | --random] [--samples 6000] [--batch 16] [--lr 3e-4]
-        [--pool 2048 | --pool 0] [--floor checker|stripes|noise] [--shift-first 0]
+        [--pool 2048 | --pool 0] [--floor checker|stripes|noise] [--shift-first 0] [--camera-speed 2 5]
 
 Camera pose needs cross-view correspondence, which DA3's global blocks must learn from the tokens'
 content and absolute position alone (no RoPE positions there).  Two tasks, two models:
@@ -70,6 +70,10 @@ Measured 2026-12-15 later (this script; vit re-drawn 0.05 at ``--camera-lr-scale
   held-out 0.92-1.14 (sign 0.41-0.59) up to 32,000.  Knowing large shifts does not carry over
   to the orbit's sub-patch parallax: over the 64 held-out pairs the background's median image
   motion (from the GT depth and cameras) is 0.43 patch (10-90 % of pairs: 0.24-0.70).
+- cnn-late, fresh clips at twice the motion (``--camera-speed 4 10``: background median 0.86
+  patch, 10-90 % 0.48-1.39): flat up to 20,800, then 0.66 (0.72) at 22,400 and 0.60-0.70
+  (0.69-0.81) up to 32,000.  Doubling the motion brings the break-through forward only from
+  ~28,000 to ~22,000 samples: late fusion, more than sub-patch motion, is what costs them.
 """
 
 from __future__ import annotations
@@ -225,6 +229,8 @@ def main() -> None:
                     help="orbit: training clips; 0 = a fresh clip for every sample (no clip seen twice)")
     ap.add_argument("--floor", choices=("checker", "stripes", "noise"), default="checker",
                     help="orbit: the floor's texture (the synth's floor_pattern; checker as in the evaluation scenes)")
+    ap.add_argument("--camera-speed", type=float, nargs=2, default=(2.0, 5.0), metavar=("LO", "HI"),
+                    help="orbit: range of the synth's camera_speed (2 5: 1.4-11 degrees of orbit per pair)")
     ap.add_argument("--shift-first", type=int, default=0,
                     help="orbit: train this many samples of the shift task first (a curriculum)")
     ap.add_argument("--threads", type=int, default=1)
@@ -238,7 +244,7 @@ def main() -> None:
         net, opt = build(args, 2)
     else:
         # --pool 0: the target's normaliser comes from the 64 held-out clips instead
-        pairs, target = orbit_pool(args.pool + HELD_OUT, rng, floor=args.floor)
+        pairs, target = orbit_pool(args.pool + HELD_OUT, rng, args.camera_speed, floor=args.floor)
         scale = target[:-HELD_OUT].abs().mean() if args.pool else target.abs().mean()
         target = target / scale
         held_pairs, held_target = pairs[-HELD_OUT:], target[-HELD_OUT:]
@@ -271,7 +277,7 @@ def main() -> None:
             idx = torch.from_numpy(rng.integers(len(pairs), size=args.batch))
             x, y = pairs[idx], target[idx]
         else:
-            x, y = orbit_pool(args.batch, rng, first_seed=FRESH_SEED + (step - 1) * args.batch, floor=args.floor)
+            x, y = orbit_pool(args.batch, rng, args.camera_speed, FRESH_SEED + (step - 1) * args.batch, args.floor)
             y = y / scale
         loss = (net(x)[:, : y.shape[1]] - y).abs().sum(-1).mean()
         opt.zero_grad(set_to_none=True)
