@@ -35,8 +35,8 @@ class Options:
     ``times``; fov_range: range (deg) of the field of view across the longer image side;
     object_speed / camera_speed: multipliers of the angular rates of object and camera motion;
     ambient: ambient light fraction of the Lambertian shading; floor_pattern: the floor's texture
-    pattern (one of ``texture.PATTERNS``; the evaluation scenes' is ``checker``, whose cells of
-    0.6-1.4 m image to about one 14 px patch, so patch tokens of the floor all look alike).
+    pattern, one of ``texture.PATTERNS`` (the evaluation and training scenes use ``checker``;
+    ``scripts/correspondence_probe.py --floor`` compares others).
     """
 
     num_objects: int | None = None
