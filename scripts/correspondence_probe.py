@@ -213,6 +213,16 @@ def build(args: argparse.Namespace, outputs: int) -> tuple[nn.Module, torch.opti
     return PairViT(model, outputs), torch.optim.AdamW(groups, lr=args.lr, weight_decay=0.0)
 
 
+def train_step(net: nn.Module, opt: torch.optim.Optimizer, x: torch.Tensor, y: torch.Tensor) -> float:
+    """One AdamW step of L1 on the first ``y.shape[1]`` outputs (clipped at grad norm 1)."""
+    loss = (net(x)[:, : y.shape[1]] - y).abs().sum(-1).mean()
+    opt.zero_grad(set_to_none=True)
+    loss.backward()
+    torch.nn.utils.clip_grad_norm_(net.parameters(), 1.0)
+    opt.step()
+    return loss.item()
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--task", choices=("shift", "orbit"), default="shift")
@@ -255,16 +265,11 @@ def main() -> None:
 
     if args.task == "orbit" and args.shift_first:  # curriculum: the shift task's first, both outputs
         pool, shift_losses = shift_pool(), []
+        shift_every = max(1, 1600 // args.batch)
         for step in range(1, args.shift_first // args.batch + 1):
-            x, y = shift_batch(pool, rng, args.batch)
-            loss = (net(x) - y).abs().sum(-1).mean()
-            opt.zero_grad(set_to_none=True)
-            loss.backward()
-            torch.nn.utils.clip_grad_norm_(net.parameters(), 1.0)
-            opt.step()
-            shift_losses.append(loss.item())
-            if step % (1600 // args.batch) == 0:
-                print(f"shift samples {step * args.batch:6d} | L1 {np.mean(shift_losses[-100:]):.3f} "
+            shift_losses.append(train_step(net, opt, *shift_batch(pool, rng, args.batch)))
+            if step % shift_every == 0:
+                print(f"shift samples {step * args.batch:6d} | L1 {np.mean(shift_losses[-shift_every:]):.3f} "
                       f"(predicting 0: 1.0) | {time.perf_counter() - t0:.0f} s", flush=True)
 
     losses = []
@@ -279,12 +284,7 @@ def main() -> None:
         else:
             x, y = orbit_pool(args.batch, rng, args.camera_speed, FRESH_SEED + (step - 1) * args.batch, args.floor)
             y = y / scale
-        loss = (net(x)[:, : y.shape[1]] - y).abs().sum(-1).mean()
-        opt.zero_grad(set_to_none=True)
-        loss.backward()
-        torch.nn.utils.clip_grad_norm_(net.parameters(), 1.0)
-        opt.step()
-        losses.append(loss.item())
+        losses.append(train_step(net, opt, x, y))
         if step % every == 0 or step == steps:
             line = f"samples {step * args.batch:6d} | L1 {np.mean(losses[-every:]):.3f} (predicting 0: 1.0)"
             if args.task == "orbit":
