@@ -52,9 +52,9 @@ Measured 2026-12-15 later (this script; vit re-drawn 0.05 at ``--camera-lr-scale
 ``--lr 1e-3``):
 
 - vit, the default pool of 2048: held-out 0.88-1.11 (sign accuracy 0.34-0.62) at every
-  evaluation from 1600 to 44,800 samples, while the training L1 fell to 0.90-0.93: past ~20
+  evaluation from 1600 to 46,400 samples, while the training L1 fell to 0.90-0.94: past ~20
   passes over the pool it starts to memorise it, and it never generalises.
-- vit, fresh clips (``--pool 0``): held-out 0.91-1.16 up to 17,600 samples; with the floor's
+- vit, fresh clips (``--pool 0``): held-out 0.91-1.13 up to 17,600 samples; with the floor's
   checker (cells that image to about one patch) swapped for value noise (``--floor noise``),
   0.89-1.16 up to 24,000.  The periodic floor is not what stops it.
 - controls, fresh clips: cnn held-out 0.56 (sign 0.89) at 8000 and 0.30 (0.97) at 12,800;
@@ -71,8 +71,8 @@ Measured 2026-12-15 later (this script; vit re-drawn 0.05 at ``--camera-lr-scale
   to the orbit's sub-patch parallax: over the 64 held-out pairs the background's median image
   motion (from the GT depth and cameras) is 0.43 patch (10-90 % of pairs: 0.24-0.70).
 - cnn-late, fresh clips at twice the motion (``--camera-speed 4 10``: background median 0.86
-  patch, 10-90 % 0.48-1.39): flat up to 20,800, then 0.66 (0.72) at 22,400 and 0.60-0.70
-  (0.69-0.81) up to 32,000.  Doubling the motion brings the break-through forward only from
+  patch, 10-90 % 0.48-1.39): flat up to 20,800, then 0.66 (0.72) at 22,400 and 0.60-0.78
+  (0.67-0.81) from 24,000 to 32,000.  Doubling the motion brings the break-through forward only from
   ~28,000 to ~22,000 samples: late fusion, more than sub-patch motion, is what costs them.
 """
 
