@@ -17,9 +17,10 @@ content and absolute position alone (no RoPE positions there).  Two tasks, two m
 - ``--model vit``: the encoder + camera decoder (translation outputs) of a checkpoint, the
   decoder at ``--camera-lr-scale`` of the lr as in the recipe; ``--model cnn``: a 4-block CNN
   on the two frames stacked as channels, from scratch (a control: is the cue learnable at all);
-  ``cnn-patch``: the same behind a ViT-like 14 x 14 stride-14 conv stem (does patchifying hide
-  it?); ``cnn-late``: that stem run on each frame apart, the frames meeting only after it (late
-  fusion, as the ViT's frames meet only in its global blocks).
+  ``cnn-patch``: a CNN whose first layer is a ViT-like 14 x 14 stride-14 conv on the two frames
+  stacked (does patchifying hide it?); ``cnn-late``: the same CNN with its stem run on each frame
+  apart, the frames meeting only after it (late fusion, as the ViT's frames meet only in its
+  global blocks).
 
 L1 on the target, AdamW, batch ``--batch``; predicting 0 scores 1.0.  Prints the training loss
 and, for ``orbit``, the loss and the direction's sign accuracy on 64 held-out clips (the training
@@ -152,10 +153,11 @@ class PairCNN(nn.Module):
 
 
 class PatchPairCNN(nn.Module):
-    """Control: ``PairCNN`` behind a ViT-like stem, a 14 x 14 stride-14 conv (``--model
-    cnn-patch``: the two frames stacked, early fusion) or the same stem and 3x3 convs run on each
-    frame apart with the features concatenated afterwards (``--model cnn-late``: late fusion, as
-    the ViT's frames only meet in its global blocks).  (B, 2, 3, H, W) -> (B, outputs)."""
+    """Control on the ViT's 6 x 8 patch grid: a stem (14 x 14 stride-14 conv, GroupNorm, ReLU, one
+    3x3 conv block), then two 3x3 conv blocks, global average pool, linear.  ``--model
+    cnn-patch``: the stem sees the two frames stacked (early fusion); ``--model cnn-late``: it runs
+    on each frame apart and the head sees their features concatenated (late fusion, as the ViT's
+    frames only meet in its global blocks).  (B, 2, 3, H, W) -> (B, outputs)."""
 
     def __init__(self, outputs: int, late: bool, width: int = 128) -> None:
         super().__init__()
