@@ -91,10 +91,14 @@ def test_shipped_evaluation_reproduces_on_a_scene(shipped):
         torch.set_num_threads(threads)
     recorded = result["scenes"][0]["model"]
     fresh = again["scenes"][0]["model"]
-    for family in ("depth", "pose", "sparse_global", "dense_global"):
+    # The depth family's scale is CUT3R's Weiszfeld L1 fit, whose 1/|residual| weights amplify
+    # float-level differences between CPU kernels: 1.3e-3 relative in sq_rel (8e-4 in the scale)
+    # on an AVX2-only machine against the one that wrote eval.json.  A stale table is off by far more.
+    rel = {"depth": 1e-2, "pose": 1e-3, "sparse_global": 1e-3, "dense_global": 1e-3}
+    for family, tol in rel.items():
         for key, value in recorded[family].items():
             if isinstance(value, float) and np.isfinite(value):
-                assert fresh[family][key] == pytest.approx(value, rel=1e-3, abs=1e-6), (family, key)
+                assert fresh[family][key] == pytest.approx(value, rel=tol, abs=1e-6), (family, key)
 
 
 @pytest.mark.parametrize("committed, shipped_as", [("tiny-s1", "stage1"), ("tiny-s2", "stage2"), ("tiny-s3", "stage3"), ("tiny", "train")])
