@@ -89,6 +89,31 @@ def test_resume_reproduces_the_uninterrupted_run(tmp_path):
     assert TrainConfig.load(full.directory / "final" / "train_config.yaml").to_dict() == full.to_dict()
 
 
+def test_time_limit_stops_as_an_interruption_that_resume_continues(tmp_path, capsys):
+    full = _cfg(tmp_path, "full", steps=3)
+    train(full, stream=open("/dev/null", "w"))
+    cut = _cfg(tmp_path, "cut", steps=3)
+    path = tmp_path / "cut.yaml"
+    path.write_text(cut.to_yaml())
+    # a limit of 0 s is past after the first step: checkpoint and final/ hold step 1 of 3
+    assert main(["train", "--config", str(path), "--time-limit", "0"]) == 0
+    assert "time limit of 0 s reached after step 1 of 3" in capsys.readouterr().out
+    from fourrc.train import loop
+
+    assert torch.load(cut.directory / loop.CHECKPOINT, weights_only=False)["step"] == 1
+    summary = json.loads((cut.directory / "final" / "train_summary.json").read_text())
+    assert summary["checkpoint_step"] == 1 and summary["steps"] == 1
+    load_checkpoint(cut.directory / "final")
+    # resuming finishes the same run: the weights of the uninterrupted one
+    assert main(["train", "--config", str(path), "--resume"]) == 0
+    a = torch.load(full.directory / loop.CHECKPOINT, weights_only=False)
+    b = torch.load(cut.directory / loop.CHECKPOINT, weights_only=False)
+    assert b["step"] == 3
+    for k, v in a["model"].items():
+        assert torch.equal(v, b["model"][k]), k
+    assert json.loads((cut.directory / "final" / "train_summary.json").read_text())["checkpoint_step"] == 3
+
+
 def test_lr_schedule_warms_up_then_decays():
     cfg = TrainConfig(steps=100)
     cfg.optim.warmup_steps, cfg.optim.min_lr_ratio = 10, 0.1
