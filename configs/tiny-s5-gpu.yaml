@@ -7,7 +7,7 @@
 # would give ~6x10^4 clips with the full objective (depth and motion kept in step with the
 # camera), if the GPU keeps up; the script prints the step time it measured.
 # One device call, from the repository root there:
-#   python3 scripts/device_train.py --config configs/tiny-s5-gpu.yaml --seconds 420 --fit-steps 20 --out "$OUT"
+#   python3 scripts/device_train.py --config configs/tiny-s5-gpu.yaml --seconds 420 --fit-steps 60 --out "$OUT"
 # --fit-steps sets `steps` to what fits in the time; the value below is only the fallback.
 name: tiny-s5-gpu
 preset: tiny
