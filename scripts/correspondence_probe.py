@@ -3,6 +3,7 @@
     python scripts/correspondence_probe.py [--task shift|orbit] [--model vit|cnn|cnn-patch|cnn-late]
         [--checkpoint weights/fourrc-tiny | --random] [--samples 6000] [--batch 16] [--lr 3e-4]
         [--pool 2048 | --pool 0] [--floor checker|stripes|noise] [--shift-first 0] [--camera-speed 2 5]
+        [--flow-weight 0] [--global-rope da3|per-frame]
 
 Camera pose needs cross-view correspondence, which DA3's global blocks must learn from the tokens'
 content and absolute position alone (no RoPE positions there).  Two tasks, two models:
@@ -21,6 +22,12 @@ content and absolute position alone (no RoPE positions there).  Two tasks, two m
   stacked (does patchifying hide it?); ``cnn-late``: the same CNN with its stem run on each frame
   apart, the frames meeting only after it (late fusion, as the ViT's frames meet only in its
   global blocks).
+
+``--flow-weight W`` adds a dense target: each patch's image motion to the other frame (GT, in
+patches, the mean over the patch's pixels), read out linearly from the last out layer's patch
+tokens (vit) or by a 1x1 conv before the pooling (cnn-patch, cnn-late), weighted W; its L1 is
+printed beside predicting no motion.  ``--global-rope per-frame`` gives the vit's global blocks
+VGGT's RoPE positions (each patch its own) instead of DA3's (all at (1, 1)).
 
 L1 on the target, AdamW, batch ``--batch``; predicting 0 scores 1.0.  Prints the training loss
 and, for ``orbit``, the loss and the direction's sign accuracy on 64 held-out clips (the training
@@ -75,6 +82,19 @@ Measured 2026-12-15 later (this script; vit re-drawn 0.05 at ``--camera-lr-scale
   patch, 10-90 % 0.48-1.39): flat up to 20,800, then 0.66 (0.72) at 22,400 and 0.60-0.78
   (0.67-0.81) from 24,000 to 32,000.  Doubling the motion brings the break-through forward only from
   ~28,000 to ~22,000 samples: late fusion, more than sub-patch motion, is what costs them.
+
+Measured 2026-12-17 (this script, fresh clips, 2 threads; vit re-drawn 0.05 at
+``--camera-lr-scale 1``, cnn-late at ``--lr 1e-3``; the held-out pairs' median patch flow is
+0.30 patch):
+
+- dense patch flow as a second target (``--flow-weight 5``): neither the vit (to 9600 samples)
+  nor cnn-late (to 9600) learns it: held-out flow L1 0.199-0.210 against 0.200 for predicting no
+  motion, and the camera's held-out L1 stays 0.92-1.04 (vit) and 0.92-1.07 (cnn-late).  A dense
+  target does not shortcut the search for correspondence.
+- vit with VGGT's per-frame RoPE positions in its global blocks (``--global-rope per-frame``),
+  which lets attention find the same place in the other view: held-out 0.91-1.48, sign accuracy
+  0.41-0.59 (one sign throughout) at every evaluation to 35,200 samples, past where cnn-late
+  broke through (~28,000).  The positions are not what the ViT lacks either.
 """
 
 from __future__ import annotations
@@ -89,6 +109,7 @@ import torch.nn as nn
 from fourrc.model import FourRC, ModelConfig, load_checkpoint
 from fourrc.model.preprocess import normalize
 from fourrc.synth import generate_scene
+from fourrc.synth import geometry as synth_geometry
 from fourrc.train.data import normalize_images
 from fourrc.train.forward import init_for_training
 from fourrc.train.targets import rebase_extrinsics
@@ -121,18 +142,43 @@ ORBIT_SEED = 200_000  # training pool and held-out clips; fresh clips (--pool 0)
 FRESH_SEED = 300_000
 
 
+def patch_flow(sc, patch: int = 14) -> torch.Tensor:
+    """(2, h, w, 2) image motion in patches of the points each frame of a two-frame scene sees to
+    where the other frame sees them (u, v; mean over the patch's pixels; NaN where none lands)."""
+    out = []
+    for src, tgt in ((0, 1), (1, 0)):
+        world = sc.positions(src, tgt, dtype=np.float64).reshape(-1, 3)
+        cam = synth_geometry.transform_points(sc.extrinsics[tgt], world)
+        with np.errstate(invalid="ignore"):
+            uv = synth_geometry.project(cam, sc.intrinsics[tgt])
+        v, u = np.mgrid[0 : sc.height, 0 : sc.width]
+        flow = (uv - np.stack([u.ravel(), v.ravel()], -1)) / patch
+        flow[~(cam[:, 2] > 0)] = np.nan
+        f = flow.reshape(sc.height // patch, patch, sc.width // patch, patch, 2)
+        out.append(np.nanmean(f, axis=(1, 3)))
+    return torch.from_numpy(np.stack(out)).float()
+
+
 def orbit_pool(n: int, rng: np.random.Generator, speed=(2.0, 5.0), first_seed: int = ORBIT_SEED,
-               floor: str = "checker") -> tuple[torch.Tensor, torch.Tensor]:
-    """(n, 2, 3, H, W) pairs of consecutive 12 fps frames and (n, 1) targets: the second camera's
-    centre x in the first camera's frame (synth metres; scaled by the caller)."""
-    clips, target = [], []
+               floor: str = "checker") -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    """(n, 2, 3, H, W) pairs of consecutive 12 fps frames, (n, 1) targets: the second camera's
+    centre x in the first camera's frame (synth metres; scaled by the caller), and (n, 2, h, w, 2)
+    patch flow (``patch_flow``)."""
+    clips, target, flows = [], [], []
     for s in range(n):
         sc = generate_scene(first_seed + s, 2, H, W, camera_speed=float(rng.uniform(*speed)), floor_pattern=floor)
         E = rebase_extrinsics(torch.from_numpy(sc.extrinsics).double(), 0)
         R, t = E[1, :3, :3], E[1, :3, 3]
         target.append([float((-(R.T @ t))[0])])
         clips.append(torch.from_numpy(normalize(sc.rgb)))
-    return torch.stack(clips), torch.tensor(target)
+        flows.append(patch_flow(sc))
+    return torch.stack(clips), torch.tensor(target), torch.stack(flows)
+
+
+def flows_norm_median(flow: torch.Tensor) -> float:
+    """Median length of the defined patch flows (in patches)."""
+    n = flow.norm(dim=-1)
+    return float(n[torch.isfinite(n)].median())
 
 
 class PairCNN(nn.Module):
@@ -169,29 +215,61 @@ class PatchPairCNN(nn.Module):
         stem_in = 3 if late else 6
         self.stem = nn.Sequential(nn.Conv2d(stem_in, width, 14, stride=14), nn.GroupNorm(8, width), nn.ReLU(),
                                   conv(width, width))
-        self.head = nn.Sequential(conv(2 * width if late else width, width), conv(width, width),
-                                  nn.AdaptiveAvgPool2d(1), nn.Flatten(), nn.Linear(width, outputs))
+        self.trunk = nn.Sequential(conv(2 * width if late else width, width), conv(width, width))
+        self.head = nn.Sequential(nn.AdaptiveAvgPool2d(1), nn.Flatten(), nn.Linear(width, outputs))
+        self.flow = nn.Conv2d(width, 4, 1)  # --flow-weight: both frames' patch flow, from no motion
+        nn.init.zeros_(self.flow.weight)
+        nn.init.zeros_(self.flow.bias)
+
+    def forward_with_flow(self, pairs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        B = pairs.shape[0]
+        if self.late:
+            f = self.stem(pairs.flatten(0, 1))
+            f = self.trunk(f.reshape(B, 2 * f.shape[1], *f.shape[2:]))
+        else:
+            f = self.trunk(self.stem(pairs.flatten(1, 2)))
+        flow = self.flow(f)  # (B, 4, h, w) -> (B, 2, h, w, 2)
+        return self.head(f), flow.reshape(B, 2, 2, *flow.shape[2:]).permute(0, 1, 3, 4, 2)
 
     def forward(self, pairs: torch.Tensor) -> torch.Tensor:
-        if not self.late:
-            return self.head(self.stem(pairs.flatten(1, 2)))
-        B = pairs.shape[0]
-        f = self.stem(pairs.flatten(0, 1))
-        return self.head(f.reshape(B, 2 * f.shape[1], *f.shape[2:]))
+        return self.forward_with_flow(pairs)[0]
 
 
 class PairViT(nn.Module):
     """The checkpoint's encoder and camera decoder: (B, 2, 3, H, W) -> the first ``outputs``
     translation components of the second frame's pose encoding."""
 
-    def __init__(self, model: FourRC, outputs: int) -> None:
+    def __init__(self, model: FourRC, outputs: int, flow: bool = False) -> None:
         super().__init__()
         self.model, self.outputs = model, outputs
+        # --flow-weight: a linear read-out of each patch's image motion from the last out layer
+        self.flow = nn.Linear(2 * model.encoder.embed_dim, 2) if flow else None
+        if self.flow is not None:  # starts at predicting no motion
+            nn.init.zeros_(self.flow.weight)
+            nn.init.zeros_(self.flow.bias)
 
-    def forward(self, pairs: torch.Tensor) -> torch.Tensor:
+    def forward_with_flow(self, pairs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor | None]:
         times = torch.tensor([[0.0, 1 / 12]]).expand(pairs.shape[0], 2)
         enc = self.model.encoder(pairs, times, None)
-        return self.model.geometry_head.camera(enc.camera_token[:, 1])[:, : self.outputs]
+        pose = self.model.geometry_head.camera(enc.camera_token[:, 1])[:, : self.outputs]
+        flow = self.flow(enc.patch_tokens[:, :, -1]) if self.flow is not None else None
+        return pose, flow
+
+    def forward(self, pairs: torch.Tensor) -> torch.Tensor:
+        return self.forward_with_flow(pairs)[0]
+
+
+def use_patch_positions_in_global_blocks(encoder) -> None:
+    """VGGT's RoPE positions in the global blocks: every view's patches at their own (y+1, x+1),
+    so that attention between views sees the tokens' relative position; DA3 puts every patch at
+    (1, 1) there.  Patches this encoder instance only."""
+    frame_wise = encoder.positions
+
+    def positions(h: int, w: int, extra: int, device: torch.device) -> tuple[torch.Tensor, torch.Tensor]:
+        local, _ = frame_wise(h, w, extra, device)
+        return local, local
+
+    encoder.positions = positions
 
 
 def build(args: argparse.Namespace, outputs: int) -> tuple[nn.Module, torch.optim.Optimizer]:
@@ -204,6 +282,8 @@ def build(args: argparse.Namespace, outputs: int) -> tuple[nn.Module, torch.opti
         init_for_training(model)
     else:
         model, _ = load_checkpoint(args.checkpoint)
+    if args.global_rope == "per-frame":
+        use_patch_positions_in_global_blocks(model.encoder)
     cam = model.geometry_head.camera
     if args.redraw_output:
         with torch.no_grad():
@@ -212,17 +292,28 @@ def build(args: argparse.Namespace, outputs: int) -> tuple[nn.Module, torch.opti
     head = [p for n, p in model.named_parameters() if n.startswith("geometry_head.camera.")]
     rest = [p for n, p in model.named_parameters() if not n.startswith("geometry_head.camera.")]
     groups = [{"params": rest}, {"params": head, "lr": args.lr * args.camera_lr_scale}]
-    return PairViT(model, outputs), torch.optim.AdamW(groups, lr=args.lr, weight_decay=0.0)
+    net = PairViT(model, outputs, flow=args.flow_weight > 0)
+    if net.flow is not None:
+        groups.append({"params": list(net.flow.parameters())})
+    return net, torch.optim.AdamW(groups, lr=args.lr, weight_decay=0.0)
 
 
-def train_step(net: nn.Module, opt: torch.optim.Optimizer, x: torch.Tensor, y: torch.Tensor) -> float:
-    """One AdamW step of L1 on the first ``y.shape[1]`` outputs (clipped at grad norm 1)."""
-    loss = (net(x)[:, : y.shape[1]] - y).abs().sum(-1).mean()
+def train_step(net: nn.Module, opt: torch.optim.Optimizer, x: torch.Tensor, y: torch.Tensor,
+               flow: torch.Tensor | None = None, flow_weight: float = 0.0) -> tuple[float, float]:
+    """One AdamW step of L1 on the first ``y.shape[1]`` outputs (clipped at grad norm 1), plus
+    ``flow_weight`` x the L1 of the patch flow where it is defined.  Returns (L1, flow L1)."""
+    if flow is not None and flow_weight > 0:
+        pred, flow_pred = net.forward_with_flow(x)
+        ok = torch.isfinite(flow)
+        flow_loss = (flow_pred - flow.nan_to_num()).abs()[ok].mean()
+    else:
+        pred, flow_loss = net(x), torch.zeros(())
+    loss = (pred[:, : y.shape[1]] - y).abs().sum(-1).mean()
     opt.zero_grad(set_to_none=True)
-    loss.backward()
+    (loss + flow_weight * flow_loss).backward()
     torch.nn.utils.clip_grad_norm_(net.parameters(), 1.0)
     opt.step()
-    return loss.item()
+    return loss.item(), flow_loss.item()
 
 
 def main() -> None:
@@ -245,8 +336,14 @@ def main() -> None:
                     help="orbit: range of the synth's camera_speed (2 5: 1.4-11 degrees of orbit per pair)")
     ap.add_argument("--shift-first", type=int, default=0,
                     help="orbit: train this many samples of the shift task first (a curriculum)")
+    ap.add_argument("--flow-weight", type=float, default=0.0,
+                    help="orbit (vit, cnn-patch, cnn-late): also regress each patch's image motion (GT, in patches) with this weight")
+    ap.add_argument("--global-rope", choices=("da3", "per-frame"), default="da3",
+                    help="vit: RoPE positions in the global blocks: DA3's (every patch at (1, 1)) or VGGT's (each patch's own)")
     ap.add_argument("--threads", type=int, default=1)
     args = ap.parse_args()
+    if args.flow_weight and (args.task != "orbit" or args.model == "cnn"):
+        ap.error("--flow-weight needs --task orbit and a model with a patch grid (vit, cnn-patch, cnn-late)")
     torch.set_num_threads(args.threads)
     rng = np.random.default_rng(0)
     t0 = time.perf_counter()
@@ -256,11 +353,13 @@ def main() -> None:
         net, opt = build(args, 2)
     else:
         # --pool 0: the target's normaliser comes from the 64 held-out clips instead
-        pairs, target = orbit_pool(args.pool + HELD_OUT, rng, args.camera_speed, floor=args.floor)
+        pairs, target, flows = orbit_pool(args.pool + HELD_OUT, rng, args.camera_speed, floor=args.floor)
         scale = target[:-HELD_OUT].abs().mean() if args.pool else target.abs().mean()
         target = target / scale
         held_pairs, held_target = pairs[-HELD_OUT:], target[-HELD_OUT:]
-        pairs, target = pairs[:-HELD_OUT], target[:-HELD_OUT]
+        held_flow = flows[-HELD_OUT:]
+        pairs, target, flows = pairs[:-HELD_OUT], target[:-HELD_OUT], flows[:-HELD_OUT]
+        print(f"held-out patch flow: median |flow| {flows_norm_median(held_flow):.2f} patch", flush=True)
         net, opt = build(args, 2 if args.shift_first else 1)
         print(f"orbit pool: {len(pairs)} + {HELD_OUT} held-out clips in {time.perf_counter() - t0:.0f} s", flush=True)
     net.train()
@@ -269,31 +368,42 @@ def main() -> None:
         pool, shift_losses = shift_pool(), []
         shift_every = max(1, 1600 // args.batch)
         for step in range(1, args.shift_first // args.batch + 1):
-            shift_losses.append(train_step(net, opt, *shift_batch(pool, rng, args.batch)))
+            shift_losses.append(train_step(net, opt, *shift_batch(pool, rng, args.batch))[0])
             if step % shift_every == 0:
                 print(f"shift samples {step * args.batch:6d} | L1 {np.mean(shift_losses[-shift_every:]):.3f} "
                       f"(predicting 0: 1.0) | {time.perf_counter() - t0:.0f} s", flush=True)
 
-    losses = []
+    losses, flow_losses = [], []
     steps = max(1, args.samples // args.batch)
     every = max(1, 400 // args.batch) if args.task == "shift" else max(1, 1600 // args.batch)
     for step in range(1, steps + 1):
         if args.task == "shift":
             x, y = shift_batch(pool, rng, args.batch)
+            f = None
         elif args.pool:
             idx = torch.from_numpy(rng.integers(len(pairs), size=args.batch))
-            x, y = pairs[idx], target[idx]
+            x, y, f = pairs[idx], target[idx], flows[idx]
         else:
-            x, y = orbit_pool(args.batch, rng, args.camera_speed, FRESH_SEED + (step - 1) * args.batch, args.floor)
+            x, y, f = orbit_pool(args.batch, rng, args.camera_speed, FRESH_SEED + (step - 1) * args.batch, args.floor)
             y = y / scale
-        losses.append(train_step(net, opt, x, y))
+        loss, flow_loss = train_step(net, opt, x, y, f, args.flow_weight)
+        losses.append(loss)
+        flow_losses.append(flow_loss)
         if step % every == 0 or step == steps:
             line = f"samples {step * args.batch:6d} | L1 {np.mean(losses[-every:]):.3f} (predicting 0: 1.0)"
+            if args.flow_weight:
+                line += f" | flow L1 {np.mean(flow_losses[-every:]):.3f}"
             if args.task == "orbit":
                 net.eval()
                 with torch.no_grad():
-                    pred = torch.cat([net(held_pairs[a : a + 16])[:, :1] for a in range(0, HELD_OUT, 16)])
+                    outs = [net.forward_with_flow(held_pairs[a : a + 16]) if args.flow_weight else (net(held_pairs[a : a + 16]), None)
+                            for a in range(0, HELD_OUT, 16)]
                 net.train()
+                pred = torch.cat([o[0][:, :1] for o in outs])
+                if args.flow_weight:
+                    fp, ok = torch.cat([o[1] for o in outs]), torch.isfinite(held_flow)
+                    line += (f" | held-out flow L1 {(fp - held_flow.nan_to_num()).abs()[ok].mean():.3f}"
+                             f" (predicting 0: {held_flow[ok].abs().mean():.3f})")
                 sign = ((pred > 0) == (held_target > 0)).float().mean()
                 line += f" | held-out L1 {(pred - held_target).abs().mean():.3f}, sign accuracy {sign:.2f}"
             print(f"{line} | {time.perf_counter() - t0:.0f} s", flush=True)
