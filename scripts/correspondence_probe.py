@@ -93,8 +93,8 @@ Measured 2026-12-17 (this script, fresh clips, 2 threads; vit re-drawn 0.05 at
   target does not shortcut the search for correspondence.
 - vit with VGGT's per-frame RoPE positions in its global blocks (``--global-rope per-frame``),
   which lets attention find the same place in the other view: held-out 0.91-1.48, sign accuracy
-  0.41-0.59 (one sign throughout) at every evaluation to 35,200 samples, past where cnn-late
-  broke through (~28,000).  The positions are not what the ViT lacks either.
+  0.41 or 0.59 (one sign) at 21 of the 22 evaluations to 35,200 samples and 0.56 once, past
+  where cnn-late broke through (~28,000).  The positions are not what the ViT lacks either.
 """
 
 from __future__ import annotations
@@ -344,6 +344,8 @@ def main() -> None:
     args = ap.parse_args()
     if args.flow_weight and (args.task != "orbit" or args.model == "cnn"):
         ap.error("--flow-weight needs --task orbit and a model with a patch grid (vit, cnn-patch, cnn-late)")
+    if args.global_rope != "da3" and args.model != "vit":
+        ap.error("--global-rope changes the vit's encoder; the cnn models have none")
     torch.set_num_threads(args.threads)
     rng = np.random.default_rng(0)
     t0 = time.perf_counter()
