@@ -160,10 +160,10 @@ def patch_flow(sc, patch: int = 14) -> torch.Tensor:
 
 
 def orbit_pool(n: int, rng: np.random.Generator, speed=(2.0, 5.0), first_seed: int = ORBIT_SEED,
-               floor: str = "checker") -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+               floor: str = "checker", with_flow: bool = True) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor | None]:
     """(n, 2, 3, H, W) pairs of consecutive 12 fps frames, (n, 1) targets: the second camera's
     centre x in the first camera's frame (synth metres; scaled by the caller), and (n, 2, h, w, 2)
-    patch flow (``patch_flow``)."""
+    patch flow (``patch_flow``; None without ``with_flow``: ~6 ms a clip)."""
     clips, target, flows = [], [], []
     for s in range(n):
         sc = generate_scene(first_seed + s, 2, H, W, camera_speed=float(rng.uniform(*speed)), floor_pattern=floor)
@@ -171,8 +171,9 @@ def orbit_pool(n: int, rng: np.random.Generator, speed=(2.0, 5.0), first_seed: i
         R, t = E[1, :3, :3], E[1, :3, 3]
         target.append([float((-(R.T @ t))[0])])
         clips.append(torch.from_numpy(normalize(sc.rgb)))
-        flows.append(patch_flow(sc))
-    return torch.stack(clips), torch.tensor(target), torch.stack(flows)
+        if with_flow:
+            flows.append(patch_flow(sc))
+    return torch.stack(clips), torch.tensor(target), torch.stack(flows) if with_flow else None
 
 
 def flows_norm_median(flow: torch.Tensor) -> float:
@@ -205,7 +206,7 @@ class PatchPairCNN(nn.Module):
     on each frame apart and the head sees their features concatenated (late fusion, as the ViT's
     frames only meet in its global blocks).  (B, 2, 3, H, W) -> (B, outputs)."""
 
-    def __init__(self, outputs: int, late: bool, width: int = 128) -> None:
+    def __init__(self, outputs: int, late: bool, width: int = 128, flow: bool = False) -> None:
         super().__init__()
         self.late = late
 
@@ -217,17 +218,21 @@ class PatchPairCNN(nn.Module):
                                   conv(width, width))
         self.trunk = nn.Sequential(conv(2 * width if late else width, width), conv(width, width))
         self.head = nn.Sequential(nn.AdaptiveAvgPool2d(1), nn.Flatten(), nn.Linear(width, outputs))
-        self.flow = nn.Conv2d(width, 4, 1)  # --flow-weight: both frames' patch flow, from no motion
-        nn.init.zeros_(self.flow.weight)
-        nn.init.zeros_(self.flow.bias)
+        # --flow-weight: both frames' patch flow, starting at predicting no motion
+        self.flow = nn.Conv2d(width, 4, 1) if flow else None
+        if self.flow is not None:
+            nn.init.zeros_(self.flow.weight)
+            nn.init.zeros_(self.flow.bias)
 
-    def forward_with_flow(self, pairs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    def forward_with_flow(self, pairs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor | None]:
         B = pairs.shape[0]
         if self.late:
             f = self.stem(pairs.flatten(0, 1))
             f = self.trunk(f.reshape(B, 2 * f.shape[1], *f.shape[2:]))
         else:
             f = self.trunk(self.stem(pairs.flatten(1, 2)))
+        if self.flow is None:
+            return self.head(f), None
         flow = self.flow(f)  # (B, 4, h, w) -> (B, 2, h, w, 2)
         return self.head(f), flow.reshape(B, 2, 2, *flow.shape[2:]).permute(0, 1, 3, 4, 2)
 
@@ -275,7 +280,7 @@ def use_patch_positions_in_global_blocks(encoder) -> None:
 def build(args: argparse.Namespace, outputs: int) -> tuple[nn.Module, torch.optim.Optimizer]:
     torch.manual_seed(0)
     if args.model.startswith("cnn"):
-        net = PairCNN(outputs) if args.model == "cnn" else PatchPairCNN(outputs, late=args.model == "cnn-late")
+        net = PairCNN(outputs) if args.model == "cnn" else PatchPairCNN(outputs, late=args.model == "cnn-late", flow=args.flow_weight > 0)
         return net, torch.optim.AdamW(net.parameters(), lr=args.lr, weight_decay=0.0)
     if args.random:
         model = FourRC(ModelConfig(preset="tiny", camera_encoder=False))
@@ -355,15 +360,16 @@ def main() -> None:
         net, opt = build(args, 2)
     else:
         # --pool 0: the target's normaliser comes from the 64 held-out clips instead
-        pairs, target, flows = orbit_pool(args.pool + HELD_OUT, rng, args.camera_speed, floor=args.floor)
-        scale = target[:-HELD_OUT].abs().mean() if args.pool else target.abs().mean()
-        target = target / scale
-        held_pairs, held_target = pairs[-HELD_OUT:], target[-HELD_OUT:]
-        held_flow = flows[-HELD_OUT:]
-        pairs, target, flows = pairs[:-HELD_OUT], target[:-HELD_OUT], flows[:-HELD_OUT]
+        # (the pool's clips are seeds ORBIT_SEED.., the held-out ones the next HELD_OUT seeds)
+        pairs, target, flows = (orbit_pool(args.pool, rng, args.camera_speed, floor=args.floor, with_flow=args.flow_weight > 0)
+                                if args.pool else (None, None, None))
+        held_pairs, held_target, held_flow = orbit_pool(HELD_OUT, rng, args.camera_speed, ORBIT_SEED + args.pool, args.floor)
+        scale = target.abs().mean() if args.pool else held_target.abs().mean()
+        target = target / scale if args.pool else None
+        held_target = held_target / scale
         print(f"held-out patch flow: median |flow| {flows_norm_median(held_flow):.2f} patch", flush=True)
         net, opt = build(args, 2 if args.shift_first else 1)
-        print(f"orbit pool: {len(pairs)} + {HELD_OUT} held-out clips in {time.perf_counter() - t0:.0f} s", flush=True)
+        print(f"orbit pool: {args.pool} + {HELD_OUT} held-out clips in {time.perf_counter() - t0:.0f} s", flush=True)
     net.train()
 
     if args.task == "orbit" and args.shift_first:  # curriculum: the shift task's first, both outputs
@@ -384,9 +390,10 @@ def main() -> None:
             f = None
         elif args.pool:
             idx = torch.from_numpy(rng.integers(len(pairs), size=args.batch))
-            x, y, f = pairs[idx], target[idx], flows[idx]
+            x, y, f = pairs[idx], target[idx], flows[idx] if flows is not None else None
         else:
-            x, y, f = orbit_pool(args.batch, rng, args.camera_speed, FRESH_SEED + (step - 1) * args.batch, args.floor)
+            x, y, f = orbit_pool(args.batch, rng, args.camera_speed, FRESH_SEED + (step - 1) * args.batch, args.floor,
+                                 with_flow=args.flow_weight > 0)
             y = y / scale
         loss, flow_loss = train_step(net, opt, x, y, f, args.flow_weight)
         losses.append(loss)
