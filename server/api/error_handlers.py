@@ -11,13 +11,13 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.responses import JSONResponse
 from starlette.routing import Match
 
-from fourrc.server.errors import APIError, Unavailable
+from fourrc.server.errors import APIError, BadRequest, Unavailable, UnsupportedMediaType
 from fourrc.server.store import StoreUnavailable
 
 log = logging.getLogger("fourrc.api")
 
 _HTTP_CODES = {404: "not_found", 405: "method_not_allowed", 406: "not_acceptable", 413: "too_large",
-               415: "unsupported_media_type", 400: "bad_request", 401: "unauthorized"}
+               415: "unsupported_media_type", 401: "unauthorized"}
 
 
 def _count(request: Request, status: int) -> None:
@@ -35,6 +35,23 @@ def _allowed_methods(request: Request) -> list[str]:
     return sorted(methods)
 
 
+def body_error(errors: list[dict]) -> APIError | None:
+    """The 400 / 415 for a JSON body FastAPI could not read (it reports them as 422 validation
+    errors): not JSON or not UTF-8 (400 malformed_body), absent (400 empty_body), or sent with a
+    content type other than JSON, which FastAPI leaves unparsed (415).  None for a body that is
+    JSON but invalid (422)."""
+    for e in errors:
+        loc = tuple(e.get("loc", ()))
+        if e.get("type") == "json_invalid":
+            reason = (e.get("ctx") or {}).get("error", "JSON decode error")
+            return BadRequest(f"the body is not valid UTF-8 JSON: {reason}", code="malformed_body")
+        if loc == ("body",) and e.get("type") == "missing":
+            return BadRequest("this endpoint needs a JSON body", code="empty_body")
+        if loc == ("body",) and isinstance(e.get("input"), (bytes, bytearray)):
+            return UnsupportedMediaType("send the body as JSON (Content-Type: application/json)")
+    return None
+
+
 def install(app: FastAPI) -> None:
     @app.exception_handler(APIError)
     async def api_error(request: Request, exc: APIError):
@@ -48,8 +65,11 @@ def install(app: FastAPI) -> None:
 
     @app.exception_handler(RequestValidationError)
     async def validation_error(request: Request, exc: RequestValidationError):
-        _count(request, 422)
         errors = exc.errors()
+        body = body_error(errors)
+        if body is not None:
+            return await api_error(request, body)
+        _count(request, 422)
         parts = []
         for e in errors[:5]:
             where = ".".join(str(x) for x in e.get("loc", ()) if x not in ("body", "query", "path"))
@@ -62,6 +82,8 @@ def install(app: FastAPI) -> None:
     async def http_error(request: Request, exc: StarletteHTTPException):
         _count(request, exc.status_code)
         code = _HTTP_CODES.get(exc.status_code, "http_error")
+        if exc.status_code == 400:  # only FastAPI's body parsing raises these (e.g. a body that is not UTF-8)
+            code, exc.detail = "malformed_body", f"the body is not valid UTF-8 JSON ({exc.detail})"
         headers = dict(getattr(exc, "headers", None) or {})
         if exc.status_code == 405:  # Starlette names the methods of one route; a path may have several
             headers["Allow"] = ", ".join(_allowed_methods(request))

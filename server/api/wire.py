@@ -32,7 +32,9 @@ def _le(a: np.ndarray) -> np.ndarray:
 def _to_msgpack_tree(obj: Any) -> Any:
     if isinstance(obj, np.ndarray):
         a = _le(obj)
-        return {"dtype": a.dtype.str, "shape": list(a.shape), "data": memoryview(a).cast("B")}
+        # (memoryview cannot cast an empty array: no bytes to give, e.g. tracks with no targets)
+        data = memoryview(a).cast("B") if a.size else b""
+        return {"dtype": a.dtype.str, "shape": list(a.shape), "data": data}
     if isinstance(obj, dict):
         return {k: _to_msgpack_tree(v) for k, v in obj.items()}
     if isinstance(obj, (list, tuple)):

@@ -60,7 +60,7 @@ def _too_large_early(request: Request, max_bytes: int) -> None:
 async def receive_upload(request: Request, upload_dir: Path, max_bytes: int) -> ReceivedUpload:
     """Stream the request body to ``upload_dir``; raise the documented 4xx on a bad body."""
     ctype, params = parse_options_header(request.headers.get("content-type", ""))
-    ctype = ctype.decode().lower()
+    ctype = ctype.decode("latin-1").lower()  # header bytes are latin-1 (RFC 9110); a stray byte is a 415, not a 500
     multipart = ctype == "multipart/form-data"
     if not (multipart or ctype in RAW_TYPES or ctype.startswith("video/")):
         raise UnsupportedMediaType(
@@ -157,4 +157,6 @@ async def _receive_multipart(request: Request, sink: _Sink, boundary: bytes | No
         raise BadRequest(f"malformed multipart body: {exc}", code="bad_multipart") from exc
     if not state["taken"]:
         raise BadRequest("multipart body has no 'file' part", code="bad_multipart")
+    if not state["done"]:  # no closing boundary: the body was cut short
+        raise BadRequest("multipart body ends before its closing boundary", code="bad_multipart")
     return state["filename"]

@@ -175,9 +175,19 @@ def test_tracks(video):
     some = video.tracks(1, xy, targets=[6, 2])
     assert list(some.targets) == [6, 2] and some.tracks.shape == (2, 4, 3)
     np.testing.assert_allclose(some.tracks[0], tr.tracks[6], **TOL)
+    none = video.tracks(1, xy, targets=[])  # no targets: empty arrays (msgpack, as the SDK reads)
+    assert none.tracks.shape == (0, 4, 3) and none.confidence.shape == (0, 4) and len(none.targets) == 0
     src = video.tracks(1, [(39.5, 31.5)], targets=[1], coords="source")  # decoded-video pixels
     H0, W0 = video.source_size
     np.testing.assert_allclose(src.points[0], [(39.5 + 0.5) * W / W0 - 0.5, (31.5 + 0.5) * H / H0 - 0.5], atol=1e-4)
+    # every source pixel is valid, the edge ones too: they map up to half a processed pixel past
+    # the outermost processed pixel centres and are clamped onto them
+    corners = video.tracks(1, [(0, 0), (W0 - 1, H0 - 1)], targets=[1], coords="source")
+    expected = np.clip((np.array([[0, 0], [W0 - 1, H0 - 1]]) + 0.5) * [W / W0, H / H0] - 0.5, 0, [W - 1, H - 1])
+    np.testing.assert_allclose(corners.points, expected, atol=1e-4)
+    with pytest.raises(BadRequestError) as err:
+        video.tracks(1, [(W0 - 0.5, 0)], targets=[1], coords="source")
+    assert err.value.status_code == 422 and err.value.code == "point_out_of_range" and f"x <= {W0 - 1}" in str(err.value)
 
 
 def test_cameras(video):

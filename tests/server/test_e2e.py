@@ -191,6 +191,10 @@ def test_bad_input_gets_documented_errors_and_the_server_keeps_serving(embedded_
         check(http.post("/videos", params={"resolution": 30}, content=data), 422, "resolution_too_small")
         check(http.get("/videos/0123456789abcdef"), 404, "not_found")
         check(http.get("/query", params={"video_id": "nope", "source": 0}), 404, "not_found")
+        cut = (b'--xyz\r\nContent-Disposition: form-data; name="file"; filename="a.mp4"\r\n'
+               b"Content-Type: video/mp4\r\n\r\n" + data)  # no closing boundary
+        check(http.post("/videos", content=cut, headers={"Content-Type": "multipart/form-data; boundary=xyz"}),
+              400, "bad_multipart")
         # multipart works too
         r = http.post("/videos", params={"max_frames": FRAMES, "resolution": RESOLUTION},
                       files={"file": ("scene.mp4", data, "video/mp4")})
@@ -203,9 +207,22 @@ def test_bad_input_gets_documented_errors_and_the_server_keeps_serving(embedded_
         check(http.get("/query", params={"video_id": vid, "source": -1}), 422, "invalid_request")
         check(http.get("/query", params={"video_id": vid, "source": 0, "fields": "depth,colour"}), 422, "invalid_fields")
         check(http.post("/query", json={"video_id": vid, "pairs": []}), 422, "invalid_request")
-        check(http.post("/query", content=b"{not json", headers={"Content-Type": "application/json"}), 422)
+        json_type = {"Content-Type": "application/json"}
+        check(http.post("/query", content=b"{not json", headers=json_type), 400, "malformed_body")
+        check(http.post("/query", content=b'{"video_id": "\xff"}', headers=json_type), 400, "malformed_body")
+        check(http.post("/query", content=b"", headers=json_type), 400, "empty_body")
+        check(http.post(f"/videos/{vid}/tracks", content=b'{"source": 0}', headers={"Content-Type": "text/plain"}),
+              415, "unsupported_media_type")
+        check(http.post("/query", content=b"[1, 2]", headers=json_type), 422, "invalid_request")  # JSON, wrong shape
+        check(http.post("/videos", content=data, headers={"Content-Type": b"application/\xe9"}), 415, "unsupported_media_type")
         check(http.post(f"/videos/{vid}/tracks", json={"source": 0, "points": [[500, 5]]}), 422, "point_out_of_range")
         check(http.get("/no/such/route"), 404)
+        # a misspelt parameter is refused, not ignored; the operations endpoints take none, and
+        # accept what probes and scrapers add
+        check(http.get("/query", params={"video_id": vid, "source": 0, "feilds": "depth"}), 422, "unknown_parameter")
+        check(http.post("/videos", params={"max_frame": 8}, content=data), 422, "unknown_parameter")
+        for path in ("/healthz", "/readyz", "/metrics", "/limits", "/model"):
+            assert http.get(path, params={"probe": "1"}).status_code == 200, path
         # and it still answers
         ok = http.get("/query", params={"video_id": vid, "source": 1, "fields": "depth"})
         assert ok.status_code == 200 and len(ok.json()["fields"]["depth"]) == 84

@@ -7,13 +7,15 @@ from fastapi import APIRouter, Depends
 from fastapi.responses import JSONResponse, Response
 from prometheus_client import CONTENT_TYPE_LATEST, generate_latest
 
-from fourrc.server.api.deps import get_services, get_tenant, reject_unknown_query
+from fourrc.server.api.deps import get_services, get_tenant
 from fourrc.server.api.docs import errors
 from fourrc.server.api.schemas import Health, Limits, ModelInfo, Readiness
 from fourrc.server.errors import Forbidden
 
-router = APIRouter(tags=["operations"], dependencies=[Depends(reject_unknown_query)])
-authed = APIRouter(tags=["operations"], dependencies=[Depends(get_tenant), Depends(reject_unknown_query)])
+# No reject_unknown_query here: these endpoints take no parameters, so there is no typo to catch,
+# and probes and scrapers add their own (Prometheus' `params:`, cache-busting).
+router = APIRouter(tags=["operations"])
+authed = APIRouter(tags=["operations"], dependencies=[Depends(get_tenant)])
 
 
 @router.get("/healthz", response_model=Health, summary="The process is alive")

@@ -50,7 +50,7 @@ async def get_query(
 @router.post(
     "/query",
     summary="A batch of (source, target) pairs, answered with batched head calls",
-    responses={200: with_msgpack(BatchResult), **errors(400, 401, 404, 409, 410, 413, 422, 429, 503)},
+    responses={200: with_msgpack(BatchResult), **errors(400, 401, 404, 409, 410, 413, 415, 422, 429, 503)},
 )
 async def post_query(body: BatchQuery, request: Request, caller: QueryCaller = Depends(query_caller)):
     with caller.timer("batch"):

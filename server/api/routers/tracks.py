@@ -11,13 +11,27 @@ from fourrc.server.api.schemas import CamerasResult, TracksRequest, TracksResult
 from fourrc.server.api.wire import array_response
 from fourrc.server.errors import Unprocessable
 
+def source_to_processed(xy: np.ndarray, source_size: tuple[int, int], image_size: tuple[int, int]) -> np.ndarray:
+    """Pixels (K, 2) of the decoded video (``source_size`` (H0, W0)) -> pixels of the processed
+    frames (``image_size`` (H, W)), pixel centre to pixel centre.  Any pixel of the source frame is
+    valid (422 outside it); the edge rows and columns map up to half a processed pixel outside the
+    outermost processed pixel centres, and are clamped onto them (the nearest point the heads
+    decoded)."""
+    (H0, W0), (H, W) = source_size, image_size
+    if xy.size and (xy.min() < 0 or (xy[:, 0] > W0 - 1).any() or (xy[:, 1] > H0 - 1).any()):
+        raise Unprocessable(f"points must lie inside the source frame: 0 <= x <= {W0 - 1}, 0 <= y <= {H0 - 1}",
+                            code="point_out_of_range")
+    out = (xy + 0.5) * np.array([W / W0, H / H0]) - 0.5
+    return np.clip(out, 0.0, np.array([W - 1, H - 1], dtype=np.float64))
+
+
 router = APIRouter(tags=["tracks"], dependencies=[Depends(get_tenant), Depends(reject_unknown_query)])
 
 
 @router.post(
     "/videos/{video_id}/tracks",
     summary="3D trajectories (world) of pixels of a source frame at the target frames",
-    responses={200: with_msgpack(TracksResult), **errors(400, 401, 404, 409, 410, 413, 422, 429, 503)},
+    responses={200: with_msgpack(TracksResult), **errors(400, 401, 404, 409, 410, 413, 415, 422, 429, 503)},
 )
 async def tracks(video_id: str, body: TracksRequest, request: Request, caller: QueryCaller = Depends(query_caller)):
     with caller.timer("tracks"):
@@ -34,9 +48,8 @@ async def tracks(video_id: str, body: TracksRequest, request: Request, caller: Q
         for t in targets:
             query.frame_index(meta, t, "target")
         xy = np.asarray(body.points, dtype=np.float64).reshape(-1, 2)
-        if body.coords == "source":  # decoded-video pixels -> processed-frame pixels (pixel centres)
-            (H, W), (H0, W0) = meta.image_size, meta.source_size
-            xy = (xy + 0.5) * np.array([W / W0, H / H0]) - 0.5
+        if body.coords == "source":
+            xy = source_to_processed(xy, tuple(meta.source_size), tuple(meta.image_size))
         result = await query.tracks(meta, body.source, xy, targets)
         result["video_id"] = video_id
         return array_response(request, result)
