@@ -23,7 +23,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="seconds a running job gets to finish on shutdown")
     add_settings_arguments(parser, only={
         "redis_url", "state_redis_url", "key_prefix", "checkpoint", "torch_threads", "latent_dtype",
-        "video_ttl_s", "redis_part_bytes", "job_max_attempts", "job_claim_idle_ms", "job_heartbeat_ms",
+        "video_ttl_s", "record_keep_s", "redis_part_bytes", "job_max_attempts", "job_claim_idle_ms", "job_heartbeat_ms",
         "max_source_frames", "max_duration_s", "max_source_pixels", "upload_dir",
     })
 

@@ -3,8 +3,9 @@ state Redis so that every replica draws from the same bucket, or in process memo
 embedded server) and the number of encodes a tenant may have queued or running.
 
 The encode limit is enforced atomically where the job is created
-(:meth:`~fourrc.server.encode.jobs.JobStore.create`); :meth:`TenantLimits.before_upload` only
-refuses early, before a large upload is received, when the tenant is already at its limit.
+(:meth:`~fourrc.server.encode.jobs.JobStore.create`), after the upload is received: only then is
+its id known, and an upload of a video that is already queued, encoding or encoded is answered
+200 with that video at any limit (clients replay uploads whose answer they lost).
 On an open server every caller is the one anonymous tenant ``""``.
 """
 
@@ -101,20 +102,8 @@ class RedisTokenBucket(TokenBucket):
 class TenantLimits:
     """``services.limits``: the checks the routers make before accepting work."""
 
-    def __init__(self, bucket: TokenBucket | None, jobs, max_encodes: int):
+    def __init__(self, bucket: TokenBucket | None):
         self.bucket = bucket
-        self.jobs = jobs
-        self.max_encodes = max_encodes
-
-    async def before_upload(self, tenant: str) -> None:
-        if not self.max_encodes:
-            return
-        try:
-            active = await self.jobs.active_count(tenant)
-        except StoreUnavailable as exc:
-            raise Unavailable(str(exc), retry_after_s=2) from exc
-        if active >= self.max_encodes:
-            raise too_many_encodes(self.max_encodes)
 
     async def before_query(self, tenant: str) -> None:
         if self.bucket is None:
@@ -140,9 +129,6 @@ def too_many_encodes(limit: int) -> RateLimited:
 
 
 class NoLimits:
-    async def before_upload(self, tenant: str) -> None:
-        return None
-
     async def before_query(self, tenant: str) -> None:
         return None
 

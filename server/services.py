@@ -44,7 +44,7 @@ def build_stores(settings: Settings) -> tuple[LatentStore, JobStore, JobQueue]:
     return store, jobs, queue
 
 
-def build_limits(settings: Settings, jobs: JobStore) -> TenantLimits:
+def build_limits(settings: Settings) -> TenantLimits:
     bucket = None
     if settings.query_rate_per_s > 0:
         if settings.uses_redis:  # the state Redis (noeviction): every replica draws from one bucket
@@ -52,7 +52,7 @@ def build_limits(settings: Settings, jobs: JobStore) -> TenantLimits:
                                                prefix=settings.key_prefix)
         else:
             bucket = MemoryTokenBucket(settings.query_rate_per_s, settings.query_burst)
-    return TenantLimits(bucket, jobs, settings.max_encodes_per_tenant)
+    return TenantLimits(bucket)
 
 
 def remove_stale_uploads(upload_dir: Path, older_than_s: float) -> int:
@@ -108,7 +108,7 @@ def build_worker(settings: Settings, model, info, jobs, queue, store, metrics=No
 
     return EncodeWorker(
         ModelEncoder(model, info, threads=settings.torch_threads), jobs, queue, store,
-        latent_dtype=settings.latent_dtype, video_ttl_s=settings.video_ttl_s,
+        latent_dtype=settings.latent_dtype, video_ttl_s=settings.video_ttl_s, record_keep_s=settings.record_keep_s,
         max_attempts=settings.job_max_attempts, heartbeat_ms=settings.job_heartbeat_ms,
         max_scan_frames=settings.max_source_frames, max_duration_s=settings.max_duration_s,
         max_pixels=settings.max_source_pixels, name=name, metrics=metrics,
@@ -126,7 +126,7 @@ class Services:
         self.hot_cache = HotFrameCache(settings.hot_cache_bytes)
         keys = KeyRing.from_settings(settings.api_keys, settings.api_keys_file)  # KeyConfigError: refuse to start
         self.auth = ApiKeyAuth(keys) if keys is not None else None
-        self.limits = build_limits(settings, self.jobs)
+        self.limits = build_limits(settings)
         self.model_info: ModelInfo | None = None
         self.default_resolution = settings.default_resolution or 0
         self.query: QueryService | None = None

@@ -84,6 +84,11 @@ class Settings(BaseSettings):
     # --- latent store -----------------------------------------------------------------------
     latent_dtype: Literal["float16", "float32"] = Field("float16", description="dtype of cached latents")
     video_ttl_s: int = Field(24 * 3600, gt=0, description="how long an encoded video stays cached")
+    record_keep_s: int = Field(
+        7 * 24 * 3600, ge=0,
+        description="how long a video's record (id, status) outlives its cached latents: an expired video "
+        "answers 410 (upload again) for this long, then 404",
+    )
     memory_store_bytes: int = Field(2048 * MiB, gt=0, description="embedded store capacity (LRU by bytes)")
     hot_cache_bytes: int = Field(256 * MiB, ge=0, description="in-process LRU of hot frames in front of Redis")
     redis_part_bytes: int = Field(

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import abc
 import json
+import math
 import threading
 import time
 from dataclasses import asdict, dataclass, field
@@ -72,10 +73,13 @@ class JobStore(abc.ABC):
     async def get(self, video_id: str) -> JobRecord | None: ...
 
     @abc.abstractmethod
-    async def create(self, record: JobRecord, *, replace_generation: str | None, ttl_s: int,
+    async def create(self, record: JobRecord, *, replace_generation: str | None, index_ttl_s: int,
                      max_active: int = 0, queue=None) -> bool:
         """Store ``record`` if there is no record (``replace_generation`` None) or the current
         record has generation ``replace_generation``.  False when another request won the race.
+        The record does not expire (an accepted upload is never dropped, however long the queue):
+        it gets its lifetime from :meth:`update` ``ttl_s`` when it is done (ready or failed).
+        ``index_ttl_s``: how long the tenant's index of videos lives after its latest upload.
         With ``max_active`` > 0, raise :class:`TooManyActive` (storing nothing) when the record's
         tenant already has that many jobs queued or encoding; check and insert are atomic.
         With ``queue``, the job is also submitted to it, atomically with the record where the
@@ -139,7 +143,7 @@ class MemoryJobStore(JobStore):
                 out.append(rec)
         return out
 
-    async def create(self, record: JobRecord, *, replace_generation: str | None, ttl_s: int,
+    async def create(self, record: JobRecord, *, replace_generation: str | None, index_ttl_s: int,
                      max_active: int = 0, queue=None) -> bool:
         with self._lock:
             current = self._live(record.video_id)
@@ -150,7 +154,7 @@ class MemoryJobStore(JobStore):
             if max_active and sum(r.status in ACTIVE and r.video_id != record.video_id
                                   for r in self._tenant_records(record.tenant)) >= max_active:
                 raise TooManyActive(record.tenant)
-            self._records[record.video_id] = (record.to_json(), self._clock() + ttl_s)
+            self._records[record.video_id] = (record.to_json(), math.inf)
         if queue is not None:  # in-process: record and queue live and die with this process
             await queue.submit(record.video_id, record.generation)
         return True
@@ -200,8 +204,9 @@ class MemoryJobStore(JobStore):
 # expired or left the active states are pruned when the sets are read.
 #
 # KEYS: job hash, tenant's video index, tenant's active set, job stream ('' = do not enqueue).
-# ARGV: record, generation to replace ('' = none), new generation, ttl, status, member, score,
-#       max active (0 = no limit), job key prefix.
+# ARGV: record, generation to replace ('' = none), new generation, index ttl, status, member, score,
+#       max active (0 = no limit), job key prefix.  The job hash is made persistent (a replaced
+#       record may have had a lifetime): it gets one when it is done (_SET_IF_GENERATION).
 # Storing the record and adding its message to the job stream happen in one script, so no crash
 # can leave a queued record that no worker will ever receive.  (The script reads the job hashes
 # of the active set's members, keys it is not given: fine on one Redis, not on a Redis Cluster.)
@@ -226,12 +231,12 @@ if limit > 0 then
   if n >= limit then return -1 end
 end
 redis.call('HSET', KEYS[1], 'gen', ARGV[3], 'st', ARGV[5], 'rec', ARGV[1])
-redis.call('EXPIRE', KEYS[1], ARGV[4])
+redis.call('PERSIST', KEYS[1])
 redis.call('ZADD', KEYS[2], ARGV[7], ARGV[6])
-redis.call('EXPIRE', KEYS[2], ARGV[4])
+if redis.call('TTL', KEYS[2]) < tonumber(ARGV[4]) then redis.call('EXPIRE', KEYS[2], ARGV[4]) end
 if ARGV[5] == 'queued' or ARGV[5] == 'encoding' then
   redis.call('SADD', KEYS[3], ARGV[6])
-  redis.call('EXPIRE', KEYS[3], ARGV[4])
+  redis.call('PERSIST', KEYS[3])
 end
 if KEYS[4] ~= '' then
   redis.call('XADD', KEYS[4], '*', 'video_id', ARGV[6], 'generation', ARGV[3])
@@ -294,7 +299,7 @@ class RedisJobStore(JobStore):
         raw = await self._call(self._r.hget(self.key(video_id), "rec"))
         return None if raw is None else JobRecord.from_json(raw)
 
-    async def create(self, record: JobRecord, *, replace_generation: str | None, ttl_s: int,
+    async def create(self, record: JobRecord, *, replace_generation: str | None, index_ttl_s: int,
                      max_active: int = 0, queue=None) -> bool:
         stream = ""
         if queue is not None:
@@ -303,7 +308,7 @@ class RedisJobStore(JobStore):
                 raise TypeError("a Redis job store enqueues atomically only onto a Redis job stream")
             await queue.ensure_ready()
         keys = [self.key(record.video_id), self._index_key(record.tenant), self._active_key(record.tenant), stream]
-        args = [record.to_json(), replace_generation or "", record.generation, ttl_s, record.status,
+        args = [record.to_json(), replace_generation or "", record.generation, index_ttl_s, record.status,
                 record.video_id, repr(record.created_at), max_active, f"{self._prefix}:job:"]
         result = await self._call(self._create(keys=keys, args=args))
         if result == -1:

@@ -70,6 +70,7 @@ class EncodeWorker:
         *,
         latent_dtype: str = "float16",
         video_ttl_s: int = 86400,
+        record_keep_s: int = 7 * 86400,
         max_attempts: int = 3,
         heartbeat_ms: int = 5000,
         max_scan_frames: int | None = None,
@@ -84,6 +85,7 @@ class EncodeWorker:
         self.store = store
         self.latent_dtype = latent_dtype
         self.video_ttl_s = video_ttl_s
+        self.record_keep_s = record_keep_s
         self.max_attempts = max_attempts
         self.heartbeat_s = heartbeat_ms / 1000
         self.max_scan_frames = max_scan_frames
@@ -230,7 +232,8 @@ class EncodeWorker:
         await self.store.commit(meta, ttl_s=self.video_ttl_s)
         seconds = time.monotonic() - started
         done = await self.jobs.update(
-            vid, record.generation, ttl_s=self.video_ttl_s, status="ready", stage="done", progress=1.0,
+            # the record outlives the latents, so that an expired video answers 410 (upload again)
+            vid, record.generation, ttl_s=self.video_ttl_s + self.record_keep_s, status="ready", stage="done", progress=1.0,
             error=None, error_code=None, image_size=list(encoded.image_size), patch_grid=list(encoded.patch_grid),
             expires_at=time.time() + self.video_ttl_s, encode_seconds=round(seconds, 3),
         )
@@ -244,8 +247,8 @@ class EncodeWorker:
         Path(record.upload_path).unlink(missing_ok=True)
 
     async def _fail(self, delivery: Delivery, record: JobRecord, message: str, code: str) -> None:
-        done = await self.jobs.update(record.video_id, record.generation, status="failed", stage="failed",
-                                      error=message, error_code=code)
+        done = await self.jobs.update(record.video_id, record.generation, ttl_s=self.video_ttl_s + self.record_keep_s,
+                                      status="failed", stage="failed", error=message, error_code=code)
         if done is not None:
             # latents half-written by this job's attempts (a failed video has no committed ones:
             # a ready video is never re-encoded while its latents are cached)

@@ -104,6 +104,11 @@ def test_concurrent_encodes_per_tenant(limited, tmp_path):
         for r in refused:
             assert_error(r, 429, "too_many_encodes")
             assert int(r.headers["retry-after"]) >= 1
+        # at the limit, a replay of an accepted upload (a client that lost the answer) is no new
+        # encode: it gets 200 with the queued video, not 429
+        first = next(k for k, r in enumerate(answers) if r.status_code == 202)
+        replay = upload(g1, clips[first])
+        assert replay.status_code == 200 and replay.json()["id"] == answers[first].json()["id"], replay.text
         listed = g1.get("/videos").json()
         assert sorted(v["id"] for v in listed["videos"]) == sorted(r.json()["id"] for r in accepted)
         assert all(v["status"] == "queued" for v in listed["videos"])  # no worker: they wait

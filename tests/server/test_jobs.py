@@ -26,15 +26,15 @@ async def jobs(request, redis_url, key_prefix):
 
 async def test_create_is_compare_and_set_on_generation(jobs):
     first = JobRecord(video_id="v", generation="g1", sampling={"max_frames": 4}, timestamps=None)
-    assert await jobs.create(first, replace_generation=None, ttl_s=60)
-    assert not await jobs.create(JobRecord(video_id="v", generation="g2"), replace_generation=None, ttl_s=60)
-    assert not await jobs.create(JobRecord(video_id="v", generation="g3"), replace_generation="wrong", ttl_s=60)
-    assert await jobs.create(JobRecord(video_id="v", generation="g4"), replace_generation="g1", ttl_s=60)
+    assert await jobs.create(first, replace_generation=None, index_ttl_s=60)
+    assert not await jobs.create(JobRecord(video_id="v", generation="g2"), replace_generation=None, index_ttl_s=60)
+    assert not await jobs.create(JobRecord(video_id="v", generation="g3"), replace_generation="wrong", index_ttl_s=60)
+    assert await jobs.create(JobRecord(video_id="v", generation="g4"), replace_generation="g1", index_ttl_s=60)
     assert (await jobs.get("v")).generation == "g4"
 
 
 async def test_update_only_for_the_current_generation_and_round_trips_fields(jobs):
-    await jobs.create(JobRecord(video_id="v", generation="g", sampling={"stride": None}), replace_generation=None, ttl_s=60)
+    await jobs.create(JobRecord(video_id="v", generation="g", sampling={"stride": None}), replace_generation=None, index_ttl_s=60)
     rec = await jobs.update("v", "g", status="ready", progress=1.0, timestamps=[], image_size=[28, 42], error=None)
     assert rec.status == "ready" and rec.timestamps == [] and rec.image_size == [28, 42]
     got = await jobs.get("v")
@@ -98,12 +98,32 @@ async def test_memory_queue():
     assert await q.depth() == 0 and await q.receive("w", block_ms=10) is None
 
 
-async def test_memory_job_store_expiry():
+async def test_memory_record_never_expires_while_queued_then_lives_its_ttl_once_done():
     now = [time.time()]
     jobs = MemoryJobStore(clock=lambda: now[0])
-    await jobs.create(JobRecord(video_id="v", generation="g"), replace_generation=None, ttl_s=10)
-    now[0] += 11
+    await jobs.create(JobRecord(video_id="v", generation="g"), replace_generation=None, index_ttl_s=10)
+    now[0] += 10**8  # an accepted upload is never dropped, however long the queue
+    assert (await jobs.get("v")).status == "queued"
+    await jobs.update("v", "g", ttl_s=10, status="ready")
+    now[0] += 9
+    assert (await jobs.get("v")).status == "ready"
+    now[0] += 2
     assert await jobs.get("v") is None
+
+
+async def test_redis_record_is_persistent_while_queued_then_lives_its_ttl_once_done(redis_url, key_prefix):
+    jobs = RedisJobStore.from_url(redis_url, prefix=key_prefix)
+    try:
+        await jobs.create(JobRecord(video_id="v", generation="g1"), replace_generation=None, index_ttl_s=5)
+        assert await jobs._r.ttl(jobs.key("v")) == -1  # no expiry
+        await jobs.update("v", "g1", ttl_s=100, status="ready")
+        assert 90 < await jobs._r.ttl(jobs.key("v")) <= 100
+        # re-uploading a ready video (its latents gone) queues it again: persistent again
+        assert await jobs.create(JobRecord(video_id="v", generation="g2"), replace_generation="g1", index_ttl_s=5)
+        assert await jobs._r.ttl(jobs.key("v")) == -1
+        assert 0 < await jobs._r.ttl(jobs._index_key("")) <= 5
+    finally:
+        await jobs.close()
 
 
 @pytest.fixture
@@ -124,9 +144,9 @@ async def queue_for(request, redis_url, key_prefix):
 async def test_create_enqueues_with_the_record_and_only_then(jobs, queue_for):
     queue = queue_for(jobs)
     rec = JobRecord(video_id="t.v1", generation="g1", tenant="t")
-    assert await jobs.create(rec, replace_generation=None, ttl_s=60, queue=queue)
+    assert await jobs.create(rec, replace_generation=None, index_ttl_s=60, queue=queue)
     assert not await jobs.create(JobRecord(video_id="t.v1", generation="g2", tenant="t"), replace_generation=None,
-                                 ttl_s=60, queue=queue)  # lost the race: no message either
+                                 index_ttl_s=60, queue=queue)  # lost the race: no message either
     d = await queue.receive("w", block_ms=100)
     assert (d.video_id, d.generation) == ("t.v1", "g1")
     await queue.ack(d)
@@ -136,18 +156,18 @@ async def test_create_enqueues_with_the_record_and_only_then(jobs, queue_for):
 async def test_active_limit_listing_and_delete_per_tenant(jobs):
     for k in range(2):
         await jobs.create(JobRecord(video_id=f"a.v{k}", generation="g", tenant="a", created_at=100 + k),
-                          replace_generation=None, ttl_s=60, max_active=2)
+                          replace_generation=None, index_ttl_s=60, max_active=2)
     with pytest.raises(TooManyActive):
         await jobs.create(JobRecord(video_id="a.v2", generation="g", tenant="a"), replace_generation=None,
-                          ttl_s=60, max_active=2)
+                          index_ttl_s=60, max_active=2)
     assert await jobs.get("a.v2") is None  # refused: nothing stored
     assert await jobs.create(JobRecord(video_id="b.v0", generation="g", tenant="b"), replace_generation=None,
-                             ttl_s=60, max_active=2)  # another tenant's allowance
+                             index_ttl_s=60, max_active=2)  # another tenant's allowance
     assert await jobs.active_count("a") == 2 and await jobs.active_count("b") == 1
     await jobs.update("a.v0", "g", status="failed")  # no longer active
     assert await jobs.active_count("a") == 1
     assert await jobs.create(JobRecord(video_id="a.v2", generation="g", tenant="a", created_at=102),
-                             replace_generation=None, ttl_s=60, max_active=2)
+                             replace_generation=None, index_ttl_s=60, max_active=2)
     records, total = await jobs.list_videos("a", limit=2)
     assert [r.video_id for r in records] == ["a.v2", "a.v1"] and total == 3  # newest first
     records, _ = await jobs.list_videos("a", limit=2, offset=2)
@@ -163,8 +183,8 @@ async def test_active_limit_listing_and_delete_per_tenant(jobs):
 async def test_orphan_uploads_are_removed(jobs, tmp_path):
     from fourrc.server.services import remove_orphan_uploads
 
-    await jobs.create(JobRecord(video_id="t.live", generation="g1", tenant="t"), replace_generation=None, ttl_s=60)
-    await jobs.create(JobRecord(video_id="t.done", generation="g1", tenant="t"), replace_generation=None, ttl_s=60)
+    await jobs.create(JobRecord(video_id="t.live", generation="g1", tenant="t"), replace_generation=None, index_ttl_s=60)
+    await jobs.create(JobRecord(video_id="t.done", generation="g1", tenant="t"), replace_generation=None, index_ttl_s=60)
     await jobs.update("t.done", "g1", status="ready")
     files = {name: tmp_path / name for name in ("t.live-g1.video", "t.live-g0.video", "t.done-g1.video",
                                                  "t.gone-g1.video", "upload-x.video")}

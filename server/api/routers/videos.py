@@ -128,7 +128,6 @@ async def upload_video(
         raise Unprocessable(f"resolution {resolution} exceeds the limit of {settings.max_resolution}",
                             code="resolution_too_large")
     sampling = Sampling(max_frames=max_frames, stride=stride, fps=fps, start=start, end=end)
-    await _guard(services.limits.before_upload(tenant))  # early 429, before a large body is read
     upload = await receive_upload(request, settings.upload_dir, settings.max_upload_bytes)
     try:
         try:
@@ -166,7 +165,8 @@ async def upload_video(
         )
         try:  # the record and its queue message, together
             created = await _guard(services.jobs.create(
-                record, replace_generation=existing.generation if existing else None, ttl_s=settings.video_ttl_s,
+                record, replace_generation=existing.generation if existing else None,
+                index_ttl_s=settings.video_ttl_s + settings.record_keep_s,
                 max_active=settings.max_encodes_per_tenant, queue=services.queue))
         except TooManyActive:
             services.metrics.uploads.labels(outcome="limited").inc()
