@@ -75,6 +75,9 @@ class _Call:
     timeout: httpx.Timeout | None = None
     max_retries: int | None = None
     ok_statuses: frozenset = frozenset()  # non-2xx statuses that are answers, not errors
+    # ... and statuses that are answers once an earlier attempt may have reached the server (a
+    # DELETE's 404 after a lost answer: the first attempt deleted it)
+    ok_after_replay: frozenset = frozenset()
 
 
 @dataclass
@@ -370,17 +373,20 @@ class _BaseClient:
         """Run ``call`` with retries: yields I/O actions, returns the parsed answer."""
         retries = self.max_retries if call.max_retries is None else call.max_retries
         attempt = 0
+        maybe_delivered = False  # an earlier attempt may have been carried out, its answer lost
         while True:
             request = self._build_request(call)
             response, exc = yield _Send(request, call.stream)
             if exc is not None:
                 if (attempt < retries and self._replayable(call) and (call.idempotent or self._unsent(exc))):
+                    maybe_delivered = maybe_delivered or not self._unsent(exc)
                     yield _Sleep(self._retry_delay(attempt, None))
                     attempt += 1
                     continue
                 raise self._connection_error(exc, request) from exc
             status = response.status_code
-            if response.is_success or status in call.ok_statuses:
+            if (response.is_success or status in call.ok_statuses
+                    or (maybe_delivered and status in call.ok_after_replay)):
                 return response if call.parse is None else call.parse(response)
             if attempt < retries and status in RETRY_STATUSES and self._replayable(call):
                 delay = self._retry_delay(attempt, parse_retry_after(response.headers.get("retry-after")))
@@ -450,7 +456,7 @@ class _BaseClient:
         return _Call("GET", _video_path(video_id), parse=lambda r: r.json())
 
     def _delete_call(self, video_id: str) -> _Call:
-        return _Call("DELETE", _video_path(video_id), parse=lambda r: None)
+        return _Call("DELETE", _video_path(video_id), parse=lambda r: None, ok_after_replay=frozenset({404}))
 
     def _query_get(self, video_id: str, source: int, *, target: int | None, target_time: float | None,
                    fields: Any, cls: type[QueryResult]) -> _Call:

@@ -272,7 +272,9 @@ class Client(_BaseClient):
         return self._run(self._get_video_call(video_id))
 
     def delete_video(self, video_id: str) -> None:
-        """Delete a video by id (works for evicted videos too).
+        """Delete a video by id (works for evicted videos too).  :class:`NotFoundError` for an
+        unknown id, except on a retry after an attempt whose answer was lost (it deleted the
+        video): that 404 means done.
 
         Example::
 

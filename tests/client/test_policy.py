@@ -127,6 +127,19 @@ def test_connection_error_is_retried_then_raised():
     assert time.monotonic() - started >= 0.3  # one backoff (0.5 s minus jitter)
 
 
+def test_delete_replayed_after_a_lost_answer_takes_404_as_done():
+    """The first DELETE times out after reaching the server (it deleted the video); the replay's
+    404 means done.  A 404 with no earlier attempt that could have deleted it is still an error."""
+    gone = Answer(404, {"error": "not_found", "message": "no video with id v1"})
+    with ScriptedServer([Answer(204, None, delay_s=1.0), gone]) as srv:
+        with Client(srv.url, timeout=0.3, max_retries=2) as client:
+            assert client.delete_video("v1") is None
+        assert [r.method for r in srv.received] == ["DELETE", "DELETE"]
+    with ScriptedServer([BUSY_NOW, gone]) as srv:  # a 503 did nothing: the 404 stands
+        with Client(srv.url, max_retries=2) as client, pytest.raises(NotFoundError):
+            client.delete_video("v1")
+
+
 def test_timeout_maps_to_api_timeout_error():
     with ScriptedServer([Answer(200, VIDEO_DOC, delay_s=1.5)]) as srv:
         with Client(srv.url, timeout=0.3, max_retries=0) as client, pytest.raises(APITimeoutError):
