@@ -2,7 +2,7 @@
 ``.copy()`` an array to modify it).
 
 Conventions (the server's): OpenCV camera axes (x right, y down, z forward), extrinsics
-world-to-camera 3x4 with world = the reference view's camera, intrinsics and pixel coordinates
+world-to-camera 3x4 with world = frame 0's camera (the paper's), intrinsics and pixel coordinates
 (x, y) = (column, row) in the *processed* frame (``Video.image_size``), depth planar and of
 relative scale, time in seconds from the start of the video.
 """
@@ -353,7 +353,8 @@ class Tracks:
 @dataclass
 class Cameras:
     """Every frame's camera: ``extrinsics`` (S, 3, 4) world-to-camera, ``intrinsics`` (S, 3, 3),
-    ``timestamps`` (S,); world = the camera of ``reference_view``."""
+    ``timestamps`` (S,); world = frame 0's camera (``extrinsics[0]`` is [I | 0]; ``reference_view``
+    is the encoder's internal reference, for information)."""
 
     video_id: str
     extrinsics: np.ndarray

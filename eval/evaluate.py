@@ -6,9 +6,10 @@ the processed size of a 4:3 video at the requested long side (e.g. 84 x 112 at 1
 exact at the prediction's resolution.  Frames are consecutive at the synth's 12 fps.
 
 The model runs as it is served: ``encode`` (reference view chosen by DA3's saddle_balanced rule),
-``decode_geometry`` (camera-decoder cameras), ``decode_motion``.  Its world is the reference
-view's camera; every point is moved to the *predicted* camera of frame 0 (the WorldTrack world)
-with the predicted frame-0 extrinsics, and the GT to the true camera of frame 0.
+``decode_geometry`` (camera-decoder cameras), ``decode_motion``.  Their world is the reference
+view's camera; every point is moved to the *predicted* camera of frame 0 (the paper's world frame
+and WorldTrack's, as the server answers: ``fourrc.model.world_frame``) with the predicted frame-0
+extrinsics, and the GT to the true camera of frame 0.
 
 Every number comes from ``fourrc.eval.metrics`` under a named protocol:
 
@@ -37,6 +38,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from fourrc.eval import metrics as M
+from fourrc.model.world_frame import rebase_points
 
 from . import baselines
 
@@ -156,8 +158,7 @@ def predict_model(model, scene) -> Prediction:
 
 def to_first_camera(points: np.ndarray, extrinsics: np.ndarray) -> np.ndarray:
     """World points (..., 3) -> the frame of camera 0 of ``extrinsics`` (T, 3, 4) w2c."""
-    R, t = extrinsics[0, :3, :3], extrinsics[0, :3, 3]
-    return (np.asarray(points, np.float64) @ R.T + t).astype(np.float64)
+    return rebase_points(np.asarray(points, np.float64), np.asarray(extrinsics[0], np.float64))
 
 
 def sparse_queries(seed: int, height: int, width: int, n: int) -> np.ndarray:

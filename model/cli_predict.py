@@ -19,12 +19,13 @@ h = H/14, w = W/14.  Float arrays are float32.
 - ``rays`` (S, 8h, 8w, 6): ray map, channels 0-2 world ray direction, 3-5 ray origin (camera centre).
 - ``ray_conf`` (S, 8h, 8w): ray confidence (>= 1).
 - ``extrinsics`` (S, 3, 4): world-to-camera [R | t], OpenCV axes (x right, y down, z forward);
-  the world frame is the reference view's camera.
+  the world frame is frame 0's camera (the paper's; ``extrinsics[0]`` is [I | 0]).
 - ``intrinsics`` (S, 3, 3): pinhole K in pixels of the processed H x W image.
 - ``points`` (S, H, W, 3): world point map (depth unprojected with the cameras above).
 - ``timestamps`` (S,) float64: seconds of each frame.
 - ``frame_indices`` (S,) int64: index of each frame in the input (decoded video frames or image order).
-- ``reference_view`` () int64: the frame whose camera is the world frame (0 for < 3 frames).
+- ``reference_view`` () int64: the frame DA3's reference-view selection made the encoder's
+  reference (0 for < 3 frames); the outputs are re-expressed in frame 0's camera regardless.
 - ``images`` (S, H, W, 3) uint8: the processed RGB frames the outputs are aligned with.
 - with ``--motion-source I`` also ``motion`` (S, H, W, 3): world displacement ΔP of frame I's
   points from its time to each frame's time (zero for frame I itself), and ``motion_conf`` (S, H, W).

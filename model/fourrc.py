@@ -28,7 +28,9 @@ from .config import ModelConfig
 from .encoder import AnyViewEncoder, EncoderOutput
 from .heads.camera_encoder import CameraEncoder
 from .heads.geometry_head import GeometryHead
+from . import world_frame
 from .latent import VideoLatent
+
 
 
 def _chunked(fn, n: int, chunk_size: int) -> dict[str, torch.Tensor]:
@@ -220,7 +222,11 @@ class FourRC(nn.Module):
     ) -> dict[str, torch.Tensor]:
         """End to end on one clip ``images`` (S, 3, H, W): the geometry outputs of every frame,
         ``reference_view`` (0-d long) and, with ``motion_source=i``, ``motion`` /
-        ``motion_conf`` (S, H, W, ...) = ΔP from frame i to every frame's time."""
+        ``motion_conf`` (S, H, W, ...) = ΔP from frame i to every frame's time.
+
+        Unlike ``decode_*`` (the encoder's reference-view frame, as DA3), everything is in frame
+        0's camera, the paper's world frame (``world_frame``; what the server answers), unless
+        camera poses were given (then the world is theirs)."""
         if images.ndim != 4:
             raise ValueError("forward takes one clip (S, 3, H, W); use encode() for batches")
         if motion_source is not None:
@@ -235,4 +241,11 @@ class FourRC(nn.Module):
             i = motion_source % S
             src = latent.select([i] * S)
             out.update(self.decode_motion(src, latent, out["depth_conf"][i : i + 1].expand(S, -1, -1)))
+        if extrinsics is None:
+            first = out["extrinsics"][0].clone()
+            out["extrinsics"] = world_frame.rebase_extrinsics(out["extrinsics"], first)
+            out["points"] = world_frame.rebase_points(out["points"], first)
+            out["rays"] = world_frame.rebase_rays(out["rays"], first)
+            if "motion" in out:
+                out["motion"] = world_frame.rebase_vectors(out["motion"], first)
         return out

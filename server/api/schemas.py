@@ -146,7 +146,8 @@ class CamerasResult(BaseModel):
     extrinsics: Array = Field(description="(S, 3, 4) world-to-camera, world = reference camera")
     intrinsics: Array = Field(description="(S, 3, 3) pixel intrinsics of the processed frames")
     timestamps: Array = Field(description="(S,) seconds")
-    reference_view: int = Field(description="the frame whose camera defines the world frame")
+    reference_view: int = Field(description="the frame DA3's reference-view selection made the encoder's reference "
+                                "(the network's own world frame); every answer is re-expressed in frame 0's camera")
     image_size: list[int]
 
 

@@ -3,6 +3,10 @@
 The encoder never runs here.  Frames come from the hot-frame cache or the latent store (one
 round trip for all frames of a request); head calls go through the per-head batchers, so
 concurrent requests share ONNX Runtime calls.
+
+Every answer is in the world frame of frame 0's camera (the paper's; ``fourrc.model.world_frame``):
+the heads answer in the encoder's reference view, and the answers are re-expressed with frame 0's
+camera, decoded once per video from the cached camera tokens (the ``cams`` extra, hot-cached).
 """
 
 from __future__ import annotations
@@ -14,6 +18,7 @@ import msgpack
 import numpy as np
 
 from fourrc.model.latent import FrameLatent, LatentFormatError
+from fourrc.model.world_frame import rebase_extrinsics, rebase_points, rebase_rays, rebase_vectors
 from fourrc.server.encode.jobs import ACTIVE, JobStore
 from fourrc.server.errors import NotReady, Unavailable, Unprocessable, unknown_video, video_gone
 from fourrc.server.ingest.identity import public_id
@@ -139,14 +144,22 @@ class QueryService:
             raise Unavailable(f"{exc}; retry shortly", retry_after_s=1) from exc
 
     # -- head calls --------------------------------------------------------------------------
-    async def geometry(self, frames: list[FrameLatent]) -> dict[str, np.ndarray]:
+    async def geometry(self, meta: VideoMeta, frames: list[FrameLatent]) -> dict[str, np.ndarray]:
+        """The geometry head's outputs for ``frames``, in frame 0's camera."""
         feeds = {
             "patch_tokens": np.stack([f.patch_tokens for f in frames]).astype(np.float32),
             "camera_token": np.stack([f.camera_token for f in frames]).astype(np.float32),
         }
-        return await self._call(self.heads.geometry, feeds)
+        out, first = await asyncio.gather(self._call(self.heads.geometry, feeds), self.first_camera(meta))
+        out = dict(out)
+        out["extrinsics"] = rebase_extrinsics(out["extrinsics"], first)
+        out["points"] = rebase_points(out["points"], first)
+        if "rays" in out:
+            out["rays"] = rebase_rays(out["rays"], first)
+        return out
 
-    async def motion(self, sources: list[FrameLatent], targets: list[FrameLatent]) -> dict[str, np.ndarray]:
+    async def motion(self, meta: VideoMeta, sources: list[FrameLatent], targets: list[FrameLatent]) -> dict[str, np.ndarray]:
+        """ΔP of each (source, target) pair, in frame 0's camera."""
         if self.heads.motion is None or any(t.time_token is None for t in targets):
             raise Unprocessable("this model has no motion head (a geometry-only checkpoint): motion queries "
                                 "are not available", code="motion_unavailable")
@@ -155,7 +168,8 @@ class QueryService:
             "target_tokens": np.stack([f.patch_tokens for f in targets]).astype(np.float32),
             "target_time_token": np.stack([f.time_token for f in targets]).astype(np.float32),
         }
-        return await self._call(self.heads.motion, feeds)
+        out, first = await asyncio.gather(self._call(self.heads.motion, feeds), self.first_camera(meta))
+        return {**out, "motion": rebase_vectors(out["motion"], first)}
 
     # -- queries -----------------------------------------------------------------------------
     async def query_pairs(self, meta: VideoMeta, pairs: list[tuple[int, int]], fields: tuple[str, ...]) -> list[dict]:
@@ -168,8 +182,8 @@ class QueryService:
             want_motion and len(moving) < len(pairs))  # motion_conf at tau = t_i is depth_conf
         needed = set(sources) | ({t for k, (_, t) in enumerate(pairs) if k in moving} if want_motion else set())
         frames = await self.frames(meta, sorted(needed))
-        geo_task = self.geometry([frames[s] for s in sources]) if needed_geo else None
-        mot_task = (self.motion([frames[pairs[k][0]] for k in moving], [frames[pairs[k][1]] for k in moving])
+        geo_task = self.geometry(meta, [frames[s] for s in sources]) if needed_geo else None
+        mot_task = (self.motion(meta, [frames[pairs[k][0]] for k in moving], [frames[pairs[k][1]] for k in moving])
                     if want_motion and moving else None)
         geo, mot = await asyncio.gather(geo_task or _none(), mot_task or _none())
         row_of = {s: r for r, s in enumerate(sources)}
@@ -207,7 +221,7 @@ class QueryService:
             raise Unprocessable(f"points must lie inside the processed frame: 0 <= x <= {W - 1}, 0 <= y <= {H - 1}",
                                 code="point_out_of_range")
         frames = await self.frames(meta, sorted({source, *targets}))
-        geo = await self.geometry([frames[source]])
+        geo = await self.geometry(meta, [frames[source]])
         base = bilinear(geo["points"], xy)[0]  # (K, 3)
         base_conf = bilinear(geo["depth_conf"], xy)[0]
         tracks = np.empty((len(targets), xy.shape[0], 3), np.float32)
@@ -220,7 +234,7 @@ class QueryService:
         calls = []
         for c in range(0, len(moving), chunk):
             rows = moving[c : c + chunk]
-            calls.append((rows, self.motion([frames[source]] * len(rows), [frames[targets[r]] for r in rows])))
+            calls.append((rows, self.motion(meta, [frames[source]] * len(rows), [frames[targets[r]] for r in rows])))
         outs = await asyncio.gather(*(call for _, call in calls))
         for (rows, _), out in zip(calls, outs):
             tracks[rows] = base[None] + bilinear(out["motion"], xy)
@@ -229,6 +243,18 @@ class QueryService:
                 "points": xy.astype(np.float32), "tracks": tracks, "confidence": conf}
 
     async def cameras(self, meta: VideoMeta) -> dict:
+        """Every frame's extrinsics (in frame 0's camera) and intrinsics."""
+        raw = await self._raw_cameras(meta)
+        return {"extrinsics": rebase_extrinsics(raw["extrinsics"], raw["extrinsics"][0]),
+                "intrinsics": raw["intrinsics"],
+                "timestamps": np.asarray(meta.timestamps, np.float64), "reference_view": meta.reference_view}
+
+    async def first_camera(self, meta: VideoMeta) -> np.ndarray:
+        """Frame 0's world-to-camera extrinsic (3, 4) in the encoder's reference-view frame."""
+        return (await self._raw_cameras(meta))["extrinsics"][0]
+
+    async def _raw_cameras(self, meta: VideoMeta) -> dict[str, np.ndarray]:
+        """The camera head on every frame's camera token (the encoder's frame), hot-cached."""
         cached = self.hot.get(meta.video_id, meta.generation, -1)
         if cached is None:
             try:
@@ -247,8 +273,7 @@ class QueryService:
             size = np.asarray(meta.image_size, np.int64)  # (2,) [H, W], one value for the whole video
             cached = await self._call(self.heads.camera, {"camera_token": tokens, "image_size": size})
             self.hot.put(meta.video_id, meta.generation, -1, cached, sum(v.nbytes for v in cached.values()))
-        return {"extrinsics": cached["extrinsics"], "intrinsics": cached["intrinsics"],
-                "timestamps": np.asarray(meta.timestamps, np.float64), "reference_view": meta.reference_view}
+        return cached
 
 
 async def _none():

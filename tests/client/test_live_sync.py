@@ -196,6 +196,10 @@ def test_cameras(video):
     assert cams.extrinsics.shape == (FRAMES, 3, 4) and cams.intrinsics.shape == (FRAMES, 3, 3)
     np.testing.assert_allclose(cams.timestamps, video.timestamps)
     assert 0 <= cams.reference_view < FRAMES and cams.image_size == video.image_size
+    # the world is frame 0's camera (the paper's), whichever view the encoder used as reference
+    np.testing.assert_allclose(cams.extrinsics[0], np.hstack([np.eye(3), np.zeros((3, 1))]), atol=1e-4)
+    np.testing.assert_allclose(video.geometry(0).extrinsics, cams.extrinsics[0], atol=1e-4)
+    np.testing.assert_allclose(video.geometry(FRAMES - 1).extrinsics, cams.extrinsics[-1], atol=1e-4)
     E = np.concatenate([cams.extrinsics, np.tile([[[0, 0, 0, 1]]], (FRAMES, 1, 1))], axis=1)
     np.testing.assert_allclose(E @ cams.camera_to_world(), np.tile(np.eye(4), (FRAMES, 1, 1)), atol=1e-4)
     assert cams.centers.shape == (FRAMES, 3)

@@ -8,6 +8,7 @@ import torch
 
 from fourrc.model import FourRC, ModelConfig, MotionUnavailableError
 from fourrc.model.latent import FrameLatent, VideoLatent
+from fourrc.model.world_frame import rebase_extrinsics, rebase_points, rebase_rays, rebase_vectors
 
 H, W = 28, 42
 S = 3
@@ -73,22 +74,26 @@ def test_per_frame_latent_round_trip_equals_end_to_end(model, images):
     frames = [FrameLatent.from_bytes(f.to_bytes(dtype="float32")) for f in lat.split()]
     subset = VideoLatent.from_frames([frames[2], frames[0]])
     geo = model.decode_geometry(subset)
+    # forward answers in frame 0's camera (as the server does with the cached frames)
+    first = geo["extrinsics"][1].clone()
+    geo["extrinsics"] = rebase_extrinsics(geo["extrinsics"], first)
+    geo["points"], geo["rays"] = rebase_points(geo["points"], first), rebase_rays(geo["rays"], first)
     for k in ("depth", "depth_conf", "rays", "ray_conf", "extrinsics", "intrinsics", "points"):
         # same numbers; a tolerance only for batch-size dependent kernels
         torch.testing.assert_close(geo[k], full[k][[2, 0]], atol=1e-5, rtol=1e-5, msg=k)
     # frames are decoded independently: chunking changes nothing
-    chunked = model.decode_geometry(lat, chunk_size=1)
+    chunked, whole = model.decode_geometry(lat, chunk_size=1), model.decode_geometry(lat)
     for k in ("depth", "rays", "extrinsics", "points"):
-        torch.testing.assert_close(chunked[k], full[k], atol=1e-5, rtol=1e-5, msg=k)
+        torch.testing.assert_close(chunked[k], whole[k], atol=1e-5, rtol=1e-5, msg=k)
     # motion from decoded records == motion from the in-memory latent
     src = VideoLatent.from_frames([frames[0], frames[0], frames[1]])
     tgt = VideoLatent.from_frames([frames[1], frames[2], frames[2]])
     ref = model.decode_motion(lat.select([0, 0, 1]), lat.select([1, 2, 2]), chunk_size=2)
     got = model.decode_motion(src, tgt)
     torch.testing.assert_close(got["motion"], ref["motion"], atol=1e-6, rtol=1e-5)
-    # and from the end-to-end forward (source 0 to every frame)
+    # and from the end-to-end forward (source 0 to every frame; in frame 0's camera)
     e2e = model(images, TS, motion_source=0)
-    torch.testing.assert_close(got["motion"][:2], e2e["motion"][1:], atol=1e-5, rtol=1e-5)
+    torch.testing.assert_close(rebase_vectors(got["motion"][:2], first), e2e["motion"][1:], atol=1e-5, rtol=1e-5)
 
 
 def test_zero_motion_at_the_source_time_without_running_the_head(model, images):
@@ -192,3 +197,25 @@ def test_state_dict_prefixes():
             "encoder.time_embed.base_token", "geometry_head.dpt.norm.weight",
             "geometry_head.camera.fc_qvec.weight", "camera_encoder.trunk.3.ls2.gamma"} <= keys
     assert "encoder.blocks.1.attn.q_norm.weight" not in keys  # qk-norm from alt_start only
+
+
+def test_forward_answers_in_frame_zeros_camera_while_decode_keeps_the_reference_view(model, images):
+    """The paper's world frame (frame 0's camera) for forward / ``fourrc predict`` and the server;
+    ``decode_*`` stay in the encoder's reference view (DA3's outputs, what training supervises).
+    With the middle frame as reference, frame 0's camera is not the identity there."""
+    out = model(images, TS, motion_source=1, ref_view_strategy="middle")
+    lat = model.encode(images, TS, ref_view_strategy="middle")
+    assert int(out["reference_view"]) == lat.reference_view == 1
+    geo = model.decode_geometry(lat)
+    first = geo["extrinsics"][0]
+    eye = torch.cat([torch.eye(3), torch.zeros(3, 1)], dim=1)
+    assert not torch.allclose(first, eye, atol=1e-3)
+    torch.testing.assert_close(out["extrinsics"][0], eye, atol=1e-5, rtol=0)
+    torch.testing.assert_close(out["extrinsics"], rebase_extrinsics(geo["extrinsics"], first))
+    torch.testing.assert_close(out["points"], rebase_points(geo["points"], first))
+    mot = model.decode_motion(lat.select([1] * S), lat)["motion"]
+    torch.testing.assert_close(out["motion"], rebase_vectors(mot, first))
+    # each camera still sees its own points at its depth
+    R, t = out["extrinsics"][:, :, :3], out["extrinsics"][:, :, 3]
+    z = (torch.einsum("kij,khwj->khwi", R, out["points"]) + t[:, None, None])[..., 2]
+    torch.testing.assert_close(z, out["depth"], atol=1e-4, rtol=1e-4)
