@@ -58,6 +58,8 @@ COLUMNS = {
     "dense_dyn_epe": ("tracking", "Dyn EPE↓", False),
     "sparse_global_apd": ("tracking", "Sparse APD↑", True),
     "sparse_global_epe": ("tracking", "Sparse EPE↓", False),
+    "sparse_sim3_apd": ("tracking", "Sparse APD↑", True),
+    "sparse_sim3_epe": ("tracking", "Sparse EPE↓", False),
     "abs_rel": ("depth", "AbsRel↓", False),
     "delta_1_25": ("depth", "δ<1.25↑", True),
     "ate": ("pose", "ATE↓", False),
@@ -203,6 +205,8 @@ def score(pred: Prediction, gt: dict, ransac_seed: int = 0) -> dict:
         "dense_global": M.worldtrack_metrics(dense, gt_dense, alignment="global"),
         "dense_dyn": M.worldtrack_metrics(dense, gt_dense, alignment="global", subset="dynamic"),
         "sparse_global": M.worldtrack_metrics(sparse, gt_sparse, alignment="global"),
+        # the paper's Tab. 1b: sparse tracks "aligned ... using a global Sim(3) transformation via RANSAC"
+        "sparse_sim3": M.worldtrack_metrics(sparse, gt_sparse, alignment="sim3", seed=ransac_seed),
         "depth": M.depth_metrics(pred.depth, gt["depth"], alignment="scale"),
         "pose": pose,
     }
@@ -211,7 +215,7 @@ def score(pred: Prediction, gt: dict, ransac_seed: int = 0) -> dict:
 def aggregate(per_scene: list[dict]) -> dict:
     """Means over scenes of one method: tracking/pose plain means, depth valid-pixel-weighted."""
     out: dict = {}
-    for key in ("dense_sim3", "dense_global", "dense_dyn", "sparse_global"):
+    for key in ("dense_sim3", "dense_global", "dense_dyn", "sparse_global", "sparse_sim3"):
         agg = M.mean_over_sequences([s[key] for s in per_scene])
         out[f"{key}_apd"], out[f"{key}_epe"] = agg["apd"], agg["epe"]
         out[f"{key}_protocol"] = agg["protocol"]
@@ -289,7 +293,7 @@ def markdown_table(result: dict, model_label: str | None = None) -> str:
     keys = list(COLUMNS)
     head1 = [
         "method", "Dense sim3", "", "Dense median", "", "Dense dyn median", "", "Sparse median", "",
-        "Depth", "", "Camera", "", "",
+        "Sparse sim3", "", "Depth", "", "Camera", "", "",
     ]
     head2 = ["", *[COLUMNS[k][1] for k in keys]]
     lines = ["| " + " | ".join(head1) + " |", "|" + "---|" * len(head1), "| " + " | ".join(head2) + " |"]
@@ -310,7 +314,8 @@ def markdown_table(result: dict, model_label: str | None = None) -> str:
         f"{s['tracks']} sparse tracks from frame 0.",
         f"Protocols: Dense sim3 = `{any_m['dense_sim3_protocol']}` (paper Tab. 1a); Dense median = "
         f"`{any_m['dense_global_protocol']}`; Dense dyn = `{any_m['dense_dyn_protocol']}` (moving points only); "
-        f"Sparse = `{any_m['sparse_global_protocol']}` (WorldTrack headline); depth `{any_m['depth_protocol']}` "
+        f"Sparse median = `{any_m['sparse_global_protocol']}` (WorldTrack headline); Sparse sim3 = "
+        f"`{any_m['sparse_sim3_protocol']}` (paper Tab. 1b); depth `{any_m['depth_protocol']}` "
         f"(valid-pixel-weighted); camera `{any_m['pose_protocol']}` (plain mean).  APD and δ in %, EPE/ATE/RPE_t in "
         "GT metres, RPE_r in degrees.",
         "\"= model\": the zero-motion baseline reuses the checkpoint's depth and cameras.  The identity camera "
