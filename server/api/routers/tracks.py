@@ -11,6 +11,7 @@ from fourrc.server.api.schemas import CamerasResult, TracksRequest, TracksResult
 from fourrc.server.api.wire import array_response
 from fourrc.server.errors import Unprocessable
 
+
 def source_to_processed(xy: np.ndarray, source_size: tuple[int, int], image_size: tuple[int, int]) -> np.ndarray:
     """Pixels (K, 2) of the decoded video (``source_size`` (H0, W0)) -> pixels of the processed
     frames (``image_size`` (H, W)), pixel centre to pixel centre.  Any pixel of the source frame is
