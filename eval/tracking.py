@@ -280,7 +280,7 @@ def tapvid3d_metrics(
     gt_norms = np.sqrt(np.maximum(1e-12, np.sum(gt**2, axis=-1)))
     if scaling in ("median", "mean"):
         both = ~(gt_occ | pred_occ)
-        agg = np.median if scaling == "median" else np.mean
+        agg = np.nanmedian if scaling == "median" else np.nanmean  # tapnet's: a NaN prediction does not void the scale
         scale = float(agg(gt_norms[both]) / agg(pred_norms[both])) if both.any() else float("nan")
     elif scaling == "none":
         scale = 1.0

@@ -173,6 +173,18 @@ def test_dense_tracking_on_a_synthetic_scene_end_to_end():
     assert M.worldtrack_metrics(pred, gt, alignment="global").apd < 0.9
 
 
+def test_tapvid3d_median_scale_ignores_a_nan_prediction_as_tapnet_does():
+    rng = np.random.default_rng(3)
+    gt = rng.uniform(1.0, 3.0, size=(2, 3, 3))
+    vis = np.ones((2, 3), bool)
+    pred = 0.5 * gt
+    pred[1, 2] = np.nan  # one point without a prediction: a miss, the scale of the others stands
+    r = M.tapvid3d_metrics(pred, gt, vis, np.eye(3) * 256, (256, 256))
+    norms = np.linalg.norm(gt, axis=-1), np.linalg.norm(pred, axis=-1)
+    assert r.scale == pytest.approx(np.nanmedian(norms[0]) / np.nanmedian(norms[1]))  # tapnet's medians
+    assert 0 < r.apd < 1 and np.isfinite(r.apd)  # the NaN point counts as a miss
+
+
 def test_tapvid3d_per_trajectory_scaling_uses_each_query_frame():
     pred, gt, vis = _tapvid_case()
     pred = gt.copy()
