@@ -126,6 +126,7 @@ def probe(path: Path, max_scan_frames: int | None = None, max_duration_s: float 
     cap = _open(path, max_pixels)
     try:
         announced = cap.get(cv2.CAP_PROP_FRAME_COUNT)
+        rate = cap.get(cv2.CAP_PROP_FPS)
         ok, frame = cap.read()
         if not ok or frame is None or frame.ndim != 3:
             raise UndecodableVideo("the upload has no decodable video frame")
@@ -141,13 +142,44 @@ def probe(path: Path, max_scan_frames: int | None = None, max_duration_s: float 
                 raise _too_long(last - first, max_duration_s)
     finally:
         cap.release()
-    if announced and announced > 0 and count < 0.9 * announced - 1:
+    if _truncated(count, last - first, announced, rate):
         raise UndecodableVideo(
             f"the video is truncated: {count} of the {int(announced)} frames its container announces decode",
             code="truncated_video",
         )
     return Probe(width=int(frame.shape[1]), height=int(frame.shape[0]), frame_count=count,
                  duration_s=max(last - first, 0.0))
+
+
+def _truncated(count: int, span_s: float, announced: float, rate: float) -> bool:
+    """A file cut short decodes fewer frames *and* less time than its container announces.
+    Both must fall short: for Matroska/WebM, OpenCV announces duration x a guessed rate as the
+    frame count, which a complete variable-frame-rate file does not reach (its duration it does)."""
+    if not (announced and announced > 0):
+        return False  # no count announced (raw streams): nothing to compare with
+    if count >= 0.9 * announced - 1:
+        return False
+    if rate and math.isfinite(rate) and rate > 0:
+        return span_s + 1.0 / rate < 0.9 * announced / rate
+    return True
+
+
+def _repair_timestamps(ts: np.ndarray, fps: float) -> np.ndarray:
+    """Strictly increasing timestamps from the container's: an entry not after every one before it
+    (a repeated or missing time) is interpolated between its good neighbours, or continued at the
+    container's rate after the last good one; only with fewer than two good entries (no real
+    timestamps at all) is the whole clip spaced at that rate."""
+    before = np.maximum.accumulate(np.concatenate([[-np.inf], ts[:-1]]))
+    good = ts > before
+    if good.sum() < 2:
+        return ts[0] + np.arange(ts.size) / fps
+    idx = np.arange(ts.size)
+    out = ts.copy()
+    last = int(np.flatnonzero(good)[-1])
+    inner = ~good & (idx < last)
+    out[inner] = np.interp(idx[inner], idx[good], ts[good])
+    out[last + 1 :] = ts[last] + (idx[last + 1 :] - last) / fps
+    return out
 
 
 def _timestamps(path: Path, max_scan_frames: int | None = None, max_pixels: int | None = None) -> np.ndarray:
@@ -162,10 +194,8 @@ def _timestamps(path: Path, max_scan_frames: int | None = None, max_pixels: int 
         cap.release()
     ts = np.asarray(stamps, dtype=np.float64)
     if ts.size and not np.all(np.diff(ts) > 0):
-        # Some containers report no or repeated timestamps: fall back to monotone spacing
-        # at the container's rate (the only information left), keeping the first timestamp.
-        fps = _container_fps(path)
-        ts = ts[0] + np.arange(ts.size) / fps
+        # Some containers report no or repeated timestamps: repair those entries only
+        ts = _repair_timestamps(ts, _container_fps(path))
     return ts
 
 
@@ -174,6 +204,20 @@ def _container_fps(path: Path) -> float:
     fps = cap.get(cv2.CAP_PROP_FPS)
     cap.release()
     return fps if fps and math.isfinite(fps) and fps > 0 else 30.0
+
+
+def _nearest_distinct(t: np.ndarray, m: int) -> np.ndarray:
+    """Positions of m distinct frames of ``t`` (n > m increasing times), in order: the nearest to
+    each of m evenly spaced times over [t[0], t[-1]] (ties to the later frame), pushed apart where
+    a variable frame rate puts two targets on one frame."""
+    n = t.size
+    target = np.linspace(t[0], t[-1], m)
+    right = np.clip(np.searchsorted(t, target), 1, n - 1)
+    left = right - 1
+    pos = np.where(target - t[left] < t[right] - target - 1e-9, left, right)
+    k = np.arange(m)
+    slack = np.clip(pos - k, 0, n - m)  # room for the k frames before and the m-k-1 after
+    return np.maximum.accumulate(slack) + k
 
 
 def select_frames(timestamps: np.ndarray, sampling: Sampling) -> np.ndarray:
@@ -186,16 +230,13 @@ def select_frames(timestamps: np.ndarray, sampling: Sampling) -> np.ndarray:
     if sampling.stride is not None:
         picked = window[:: sampling.stride]
     elif sampling.fps is not None:
-        slot = np.floor((t[window] - t[window[0]]) * sampling.fps + 1e-6).astype(np.int64)
+        slot = np.floor((t[window] - sampling.start) * sampling.fps + 1e-6).astype(np.int64)
         first_of_slot = np.concatenate([[True], slot[1:] != slot[:-1]])
         picked = window[first_of_slot]
     else:
         if window.size <= sampling.max_frames:
             return window
-        # nearest frame to each of max_frames evenly spaced times; duplicates cannot occur
-        # because there are more frames than targets and positions are strictly increasing
-        pos = np.floor(np.linspace(0, window.size - 1, sampling.max_frames) + 0.5).astype(np.int64)
-        picked = window[pos]
+        picked = window[_nearest_distinct(t[window], sampling.max_frames)]
     return picked[: sampling.max_frames]
 
 

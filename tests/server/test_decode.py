@@ -8,7 +8,9 @@ import pytest
 
 from support import TEST_DATA
 from fourrc.server.errors import Unprocessable
-from fourrc.server.ingest.decode import Sampling, UndecodableVideo, decode, probe, select_frames
+from fourrc.server.ingest.decode import (
+    Sampling, UndecodableVideo, _repair_timestamps, _truncated, decode, probe, select_frames,
+)
 from fourrc.server.ingest.identity import video_id
 
 BIKES = TEST_DATA / "bikes.mp4"  # 250 frames, 25 fps, 10 s
@@ -42,6 +44,34 @@ def test_select_frames_uses_real_timestamps_not_a_fixed_rate():
     t = np.concatenate([np.arange(0, 1, 0.01), 1 + np.arange(0, 2, 0.5)])
     picked = select_frames(t, Sampling(max_frames=100, fps=2.0))
     assert np.allclose(t[picked], [0.0, 0.5, 1.0, 1.5, 2.0, 2.5])
+
+
+def test_uniform_sampling_spreads_by_time_and_fps_counts_from_start():
+    # variable frame rate: 0.0-1.0 s every 0.1 s, then one frame a second to 10 s
+    t = np.concatenate([np.arange(11) / 10, np.arange(2.0, 11.0)])
+    picked = select_frames(t, Sampling(max_frames=5))  # targets 0, 2.5, 5, 7.5, 10 s
+    assert t[picked].tolist() == [0.0, 3.0, 5.0, 8.0, 10.0]  # ties (2.5, 7.5) to the later frame
+    dense = select_frames(t, Sampling(max_frames=8))  # several targets nearest one frame: pushed apart
+    assert len(set(dense.tolist())) == 8 and np.all(np.diff(dense) > 0) and dense[0] == 0 and dense[-1] == 19
+    # fps slots are multiples of 1/f from start, not from the first frame kept
+    t10 = np.arange(20) / 10
+    assert np.allclose(t10[select_frames(t10, Sampling(fps=3, start=0.05))], [0.1, 0.4, 0.8, 1.1, 1.4, 1.8])
+
+
+def test_repeated_timestamps_are_repaired_where_they_are_wrong_only():
+    ts = np.array([0.0, 0.1, 0.2, 0.2, 0.3, 1.3, 2.3, 2.3])  # a repeat inside, one at the end
+    fixed = _repair_timestamps(ts, fps=10.0)
+    assert np.allclose(fixed, [0.0, 0.1, 0.2, 0.25, 0.3, 1.3, 2.3, 2.4]) and np.all(np.diff(fixed) > 0)
+    assert np.allclose(_repair_timestamps(np.zeros(4), fps=4.0), [0, 0.25, 0.5, 0.75])  # no times at all
+
+
+def test_a_complete_vfr_matroska_is_not_truncated():
+    # OpenCV announces Matroska's frame count as duration x a guessed rate: a complete VFR file has
+    # fewer frames but its whole duration; a file cut short is short of both
+    assert not _truncated(count=20, span_s=9.9, announced=100, rate=10.0)
+    assert _truncated(count=13, span_s=1.2, announced=20, rate=10.0)
+    assert not _truncated(count=20, span_s=1.9, announced=20, rate=10.0)
+    assert not _truncated(count=5, span_s=0.2, announced=-1, rate=25.0)  # raw stream: nothing announced
 
 
 @pytest.mark.parametrize("bad", [dict(stride=2, fps=3.0), dict(max_frames=0), dict(fps=-1.0),
