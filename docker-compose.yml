@@ -68,6 +68,8 @@ services:
     volumes:
       - uploads:/data/uploads
     stop_grace_period: 60s   # a running encode gets FOURRC_WORKER_GRACE_S (30 s) to finish, then is handed back
+    healthcheck:
+      disable: true   # the image's check asks port 8000, which a worker does not open
     depends_on:
       api:
         condition: service_healthy   # also: the image is built by the api service

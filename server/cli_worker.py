@@ -19,12 +19,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     from fourrc.server.cli_settings import add_settings_arguments
 
     parser.add_argument("--name", default=None, help="consumer name in the job stream (default: host-pid)")
-    parser.add_argument("--grace", type=float, default=float(os.environ.get("FOURRC_WORKER_GRACE_S", 30)),
-                        help="seconds a running job gets to finish on shutdown")
+    parser.add_argument("--grace", type=float, default=None,
+                        help="seconds a running job gets to finish on shutdown (default: FOURRC_WORKER_GRACE_S, 30)")
     add_settings_arguments(parser, only={
         "redis_url", "state_redis_url", "key_prefix", "checkpoint", "torch_threads", "latent_dtype",
         "video_ttl_s", "record_keep_s", "redis_part_bytes", "job_max_attempts", "job_claim_idle_ms", "job_heartbeat_ms",
-        "max_source_frames", "max_duration_s", "max_source_pixels", "upload_dir",
+        "max_source_frames", "max_duration_s", "max_source_pixels", "upload_dir", "worker_grace_s",
     })
 
 
@@ -50,7 +50,7 @@ async def _main(args: argparse.Namespace) -> int:
         loop.add_signal_handler(sig, stop.set)
     log.info("worker %s ready: model %s (%s)", name, info.preset, info.hash[:12])
     try:
-        await worker.run(stop, grace_s=args.grace)
+        await worker.run(stop, grace_s=settings.worker_grace_s if args.grace is None else args.grace)
     finally:
         for c in (store, jobs, queue):
             await c.close()

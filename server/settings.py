@@ -103,6 +103,9 @@ class Settings(BaseSettings):
         60_000, gt=0, description="a job unacknowledged and without heartbeat this long is claimed by another worker"
     )
     job_heartbeat_ms: int = Field(5_000, gt=0, description="how often a worker refreshes its claim on a running job")
+    worker_grace_s: float = Field(
+        30.0, ge=0, description="seconds a worker's running encode gets to finish on SIGTERM before it is handed back"
+    )
     max_encodes_per_tenant: int = Field(
         4, ge=0, description="videos a tenant may have queued or encoding at once (429 above; 0 = no limit)"
     )

@@ -48,7 +48,10 @@ def test_compose_services_and_their_wiring():
     assert "/readyz" in " ".join(services["api"]["healthcheck"]["test"])
     assert "gpu" in (ROOT / "docker-compose.yml").read_text()  # the GPU reservation, commented, for GPU hosts
     for svc in services.values():
-        assert "healthcheck" in svc or svc is services["worker"]
+        assert "healthcheck" in svc
+    # the image's HEALTHCHECK asks port 8000: a worker opens none, so it must not inherit it
+    assert services["worker"]["healthcheck"] == {"disable": True}
+    assert "8000" in (ROOT / "Dockerfile").read_text().split("HEALTHCHECK", 1)[1].splitlines()[1]
     nginx = (ROOT / "deploy" / "nginx.conf").read_text()
     assert "http://api:8000" in nginx and "proxy_request_buffering off" in nginx
 
