@@ -48,13 +48,19 @@ def run(args: argparse.Namespace) -> int:
 
     from .evaluate import METHODS, EvalSettings, evaluate, markdown_table, parse_seeds
 
-    if args.threads:
-        torch.set_num_threads(args.threads)
     methods = tuple(m.strip() for m in args.methods.split(",") if m.strip())
     unknown = set(methods) - set(METHODS)
-    if unknown:
-        print(f"fourrc eval: unknown methods {sorted(unknown)}; choose from {', '.join(METHODS)}", file=sys.stderr)
+    if unknown or not methods:
+        print(f"fourrc eval: unknown or no methods {sorted(unknown)}; choose from {', '.join(METHODS)}", file=sys.stderr)
         return 2
+    if args.threads is not None and args.threads < 1:
+        print("fourrc eval: --threads must be >= 1", file=sys.stderr)
+        return 2
+    if args.json_path and args.json_path != "-" and not Path(args.json_path).resolve().parent.is_dir():
+        print(f"fourrc eval: --json {args.json_path}: its folder does not exist", file=sys.stderr)  # not after the run
+        return 2
+    if args.threads:
+        torch.set_num_threads(args.threads)
     try:
         seeds = parse_seeds(args.seeds)
     except ValueError as exc:

@@ -112,19 +112,17 @@ def parse_seeds(spec: str) -> list[int]:
         part = part.strip()
         if not part:
             continue
-        if "-" in part:
-            a, b = part.split("-", 1)
-            lo, hi = int(a), int(b)
-            if hi < lo:
-                raise ValueError(f"bad seed range {part!r}")
-            seeds.update(range(lo, hi + 1))
-        else:
-            seeds.add(int(part))
+        try:
+            lo, hi = (int(v) for v in part.split("-", 1)) if "-" in part.lstrip("-") else (int(part), int(part))
+        except ValueError:
+            raise ValueError(f"bad seeds {part!r}: give seeds as 0-19 or 0,5,7-9 (non-negative integers)") from None
+        if hi < lo:
+            raise ValueError(f"bad seed range {part!r}")
+        if not (0 <= lo and hi < EVAL_SEED_LIMIT):  # checked before the range is built: 0-10**11 is refused at once
+            raise ValueError(f"evaluation seeds must be in [0, {EVAL_SEED_LIMIT}) (training uses >= {EVAL_SEED_LIMIT}); got {part!r}")
+        seeds.update(range(lo, hi + 1))
     if not seeds:
         raise ValueError("no seeds given")
-    bad = [s for s in seeds if not 0 <= s < EVAL_SEED_LIMIT]
-    if bad:
-        raise ValueError(f"evaluation seeds must be in [0, {EVAL_SEED_LIMIT}) (training uses >= {EVAL_SEED_LIMIT}); got {sorted(bad)[:5]}")
     return sorted(seeds)
 
 

@@ -6,13 +6,22 @@ subcommand never pays for another's imports.  A subcommand module provides::
 
     def add_arguments(parser: argparse.ArgumentParser) -> None
     def run(args: argparse.Namespace) -> int | None
+
+A mistake in what the user gave (a bad value, a missing or unwritable file, a checkpoint folder that
+is not one) raises ``ValueError`` or ``OSError`` from wherever it is found; ``main`` prints it as
+``fourrc NAME: error: ...`` and exits 2, without a traceback (``FOURRC_DEBUG=1`` shows it).
 """
 
 from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
+
+# The user's mistakes, as the subcommands raise them (config validation, pydantic settings and
+# CheckpointError are ValueErrors; missing, existing or unwritable paths are OSErrors).
+USER_ERRORS = (ValueError, OSError)
 
 # name -> (module, one-line help).  Modules are imported lazily.
 COMMANDS: dict[str, tuple[str, str]] = {
@@ -38,8 +47,11 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
-    if not argv or argv[0] not in COMMANDS:
-        build_parser().parse_args(argv or ["--help"])
+    if not argv:
+        build_parser().print_help(sys.stderr)
+        return 2
+    if argv[0] not in COMMANDS:
+        build_parser().parse_args(argv)  # --help: exit 0; an unknown command: its error, exit 2
         return 2
     name, rest = argv[0], argv[1:]
     module_name, help_ = COMMANDS[name]
@@ -57,7 +69,14 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog=f"fourrc {name}", description=help_)
     module.add_arguments(parser)
     args = parser.parse_args(rest)
-    result = module.run(args)
+    try:
+        result = module.run(args)
+    except USER_ERRORS as exc:
+        if os.environ.get("FOURRC_DEBUG"):
+            raise
+        message = " ".join(str(exc).split()) or type(exc).__name__
+        print(f"fourrc {name}: error: {message}  (FOURRC_DEBUG=1 for the traceback)", file=sys.stderr)
+        return 2
     return int(result or 0)
 
 

@@ -39,6 +39,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .preprocess import PATCH
+
 VIDEO_EXTENSIONS = {".mp4", ".mov", ".avi", ".mkv", ".webm", ".m4v", ".mpg", ".mpeg", ".wmv", ".flv", ".3gp"}
 
 
@@ -167,6 +169,13 @@ def run(args: argparse.Namespace) -> int:
     from .default import load_default_model
     from .fourrc import MotionUnavailableError
 
+    if args.resolution is not None and args.resolution < 2 * PATCH:
+        print(f"fourrc predict: --resolution {args.resolution} is below {2 * PATCH} (two patches; the server's minimum)",
+              file=sys.stderr)
+        return 2
+    out = Path(args.out)
+    if out.suffix != ".npz":  # np.savez would add it: name the file it writes
+        out = out.with_name(out.name + ".npz")
     try:
         frames, ts, idx = load_inputs(args)
     except ValueError as exc:
@@ -184,7 +193,6 @@ def run(args: argparse.Namespace) -> int:
     except MotionUnavailableError as exc:
         print(f"fourrc predict: {exc}", file=sys.stderr)
         return 2
-    out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     np.savez(out, **result)
     H, W = result["depth"].shape[1:]

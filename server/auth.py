@@ -52,7 +52,7 @@ def parse_entry(text: str, where: str) -> _Entry:
     tenant, sep, secret = text.strip().partition(":")
     if not sep or not secret:
         raise KeyConfigError(f"{where}: expected TENANT:KEY or TENANT:sha256:HEX")
-    if not TENANT_RE.match(tenant):
+    if not TENANT_RE.fullmatch(tenant):  # fullmatch: "$" alone lets a trailing newline through
         raise KeyConfigError(f"{where}: tenant name {tenant!r} must match {TENANT_RE.pattern}")
     if secret.startswith("sha256:"):
         digest = secret[len("sha256:"):].lower()

@@ -23,7 +23,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     from fourrc.server.auth import TENANT_RE, key_line, new_key
 
-    if not TENANT_RE.match(args.tenant):
+    if not TENANT_RE.fullmatch(args.tenant):
         print(f"fourrc keys: tenant name must match {TENANT_RE.pattern}", file=sys.stderr)
         return 2
     if args.action == "new":

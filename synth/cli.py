@@ -21,6 +21,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     from fourrc.synth import generate_scene
 
+    if args.seed < 0:
+        raise ValueError(f"--seed must be >= 0; got {args.seed}")
+    if not args.fps > 0:
+        raise ValueError(f"--fps must be > 0; got {args.fps:g}")
     t0 = time.perf_counter()
     scene = generate_scene(
         args.seed,

@@ -165,12 +165,19 @@ class TrainConfig:
     def load(cls, path: str | Path) -> "TrainConfig":
         import yaml
 
-        d = yaml.safe_load(Path(path).read_text()) or {}
+        try:
+            d = yaml.safe_load(Path(path).read_text()) or {}
+        except yaml.YAMLError as exc:
+            raise ValueError(f"{path}: not valid YAML: {exc}") from None
         if not isinstance(d, dict):
             raise ValueError(f"{path}: a training config is a mapping")
         return cls.from_dict(d)
 
     def validate(self) -> None:
+        from fourrc.model.presets import PRESETS
+
+        if self.preset not in PRESETS:
+            raise ValueError(f"preset must be one of {sorted(PRESETS)}; got {self.preset!r}")
         d = self.data
         if not 2 <= d.frames[0] <= d.frames[1]:
             raise ValueError("data.frames must be [min, max] with 2 <= min <= max (one query + >= 1 target)")
@@ -209,6 +216,9 @@ def _build(cls, d: Any, where: str):
                 kwargs[name] = float(value)
             except ValueError:
                 raise ValueError(f"{where}.{name}: expected a number, got {value!r}") from None
+        elif isinstance(default, int) and not isinstance(default, bool) and not (
+                isinstance(value, int) and not isinstance(value, bool)):
+            raise ValueError(f"{where}.{name}: expected an integer, got {value!r}")
         else:
             kwargs[name] = value
     return cls(**kwargs)

@@ -376,7 +376,9 @@ def train(cfg: TrainConfig, resume: bool = False, stream=None, time_limit: float
     ckpt = run / CHECKPOINT
     if ckpt.exists() and not resume:
         raise FileExistsError(f"{ckpt} exists: pass --resume to continue the run, or choose another name")
-    if resume and (run / "config.yaml").exists():
+    if resume and not (run / "config.yaml").exists():  # a mistyped name must not start a fresh run
+        raise FileNotFoundError(f"--resume: {run} holds no run to continue (no config.yaml); check the run's name")
+    if resume:
         saved = TrainConfig.load(run / "config.yaml")
         given = cfg.to_dict()
         differ = {k for k, v in saved.to_dict().items() if given[k] != v} - HARDWARE_KEYS

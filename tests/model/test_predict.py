@@ -94,3 +94,11 @@ def test_predict_refuses_motion_without_a_motion_head_and_bad_inputs(image_files
     assert rc == 2 and "no motion head" in capsys.readouterr().err and not out.exists()
     assert main(["predict", str(tmp_path / "missing.png"), "--out", str(out)]) == 2
     assert main(["predict", *image_files, "--checkpoint", str(ck), "--out", str(out), "--motion-source", "7"]) == 2
+
+
+def test_predict_names_the_file_it_writes_and_refuses_a_tiny_resolution(image_files, tmp_path, untrained_default, capsys):
+    with pytest.warns(RuntimeWarning, match="UNTRAINED"):
+        assert main(["predict", *image_files, "--resolution", str(RES), "--out", str(tmp_path / "r")]) == 0
+    assert (tmp_path / "r.npz").exists() and f"{tmp_path / 'r.npz'}:" in capsys.readouterr().out
+    assert main(["predict", *image_files, "--resolution", "10", "--out", str(tmp_path / "s.npz")]) == 2
+    assert "below 28" in capsys.readouterr().err and not (tmp_path / "s.npz").exists()

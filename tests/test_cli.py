@@ -1,0 +1,63 @@
+"""The `fourrc` command's handling of user mistakes: a clear one-line error and exit status 2,
+never a traceback (found in review: each of these printed one)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from fourrc.cli import main
+
+SMOKE = Path(__file__).resolve().parents[1] / "configs" / "smoke.yaml"
+
+
+def _bad_config(tmp_path, text):
+    path = tmp_path / "bad.yaml"
+    path.write_text(SMOKE.read_text() + text)
+    return path
+
+
+@pytest.mark.parametrize("argv, says", [
+    (["eval", "--seeds", "0-100000000000"], "evaluation seeds must be in [0, 1000000)"),  # refused before the range is built
+    (["eval", "--seeds", "-1"], "evaluation seeds must be in"),
+    (["eval", "--seeds", "0", "--checkpoint", "/nonexistent"], "a checkpoint is a directory"),
+    (["train", "--config", "/nonexistent.yaml"], "No such file"),
+    (["synth", "--seed", "1", "--frames", "0", "--out", "OUT"], "frames"),
+    (["keys", "new", "acme\n"], None),
+    (["eval", "--seeds", "0", "--methods", ""], "no methods"),
+    (["eval", "--seeds", "0", "--threads", "-1"], "--threads must be >= 1"),
+    (["eval", "--seeds", "0", "--json", "/nonexistent/dir/x.json"], "its folder does not exist"),  # a tenant name with a newline: refused (it broke the keys line)
+])
+def test_user_mistakes_are_one_line_errors_with_status_2(argv, says, tmp_path, capsys):
+    argv = [str(tmp_path / "out") if a == "OUT" else a for a in argv]
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert "Traceback" not in err and err.strip(), err
+    if says:
+        assert says in err, err
+
+
+@pytest.mark.parametrize("extra, says", [
+    ("preset: huge\n", "preset must be one of"),
+    ("bogus_key: 1\n", "unknown keys ['bogus_key']"),
+    ("log_every: two\n", "expected an integer"),
+    ("data: [unclosed\n", "not valid YAML"),
+])
+def test_bad_training_configs_are_named(extra, says, tmp_path, capsys):
+    assert main(["train", "--config", str(_bad_config(tmp_path, extra)), "--run-dir", str(tmp_path)]) == 2
+    err = capsys.readouterr().err
+    assert says in err and "Traceback" not in err, err
+
+
+def test_resume_of_a_run_that_does_not_exist_is_refused(tmp_path, capsys):
+    code = main(["train", "--config", str(SMOKE), "--run-dir", str(tmp_path), "--name", "nosuch", "--resume"])
+    assert code == 2 and "holds no run to continue" in capsys.readouterr().err
+    assert not (tmp_path / "nosuch" / "checkpoint.pt").exists()  # nothing was trained
+
+
+def test_no_subcommand_prints_help_and_fails(capsys):
+    assert main([]) == 2 and "COMMAND" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as info:
+        main(["--help"])
+    assert info.value.code == 0
