@@ -173,6 +173,11 @@ def run(args: argparse.Namespace) -> int:
         print(f"fourrc predict: --resolution {args.resolution} is below {2 * PATCH} (two patches; the server's minimum)",
               file=sys.stderr)
         return 2
+    device = args.device or ("cuda" if torch.cuda.is_available() else "cpu")
+    try:
+        torch.device(device)
+    except RuntimeError as exc:  # a user's mistake, not ours: fourrc's CLI prints it as one line
+        raise ValueError(f"--device {device!r}: {exc}") from None
     out = Path(args.out)
     if out.suffix != ".npz":  # np.savez would add it: name the file it writes
         out = out.with_name(out.name + ".npz")
@@ -181,7 +186,6 @@ def run(args: argparse.Namespace) -> int:
     except ValueError as exc:
         print(f"fourrc predict: {exc}", file=sys.stderr)
         return 2
-    device = args.device or ("cuda" if torch.cuda.is_available() else "cpu")
     model, info = load_checkpoint(args.checkpoint, device=device) if args.checkpoint else load_default_model(device=device)
     resolution = args.resolution or info.config.default_resolution or 504
     S = len(frames)

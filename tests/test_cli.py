@@ -26,6 +26,7 @@ def _bad_config(tmp_path, text):
     (["synth", "--seed", "1", "--frames", "0", "--out", "OUT"], "frames"),
     (["keys", "new", "acme\n"], None),
     (["eval", "--seeds", "0", "--methods", ""], "no methods"),
+    (["predict", "README.md", "--device", "bogus", "--out", "OUT"], "--device 'bogus'"),
     (["eval", "--seeds", "0", "--threads", "-1"], "--threads must be >= 1"),
     (["eval", "--seeds", "0", "--json", "/nonexistent/dir/x.json"], "its folder does not exist"),  # a tenant name with a newline: refused (it broke the keys line)
 ])
