@@ -242,10 +242,5 @@ class FourRC(nn.Module):
             src = latent.select([i] * S)
             out.update(self.decode_motion(src, latent, out["depth_conf"][i : i + 1].expand(S, -1, -1)))
         if extrinsics is None:
-            first = out["extrinsics"][0].clone()
-            out["extrinsics"] = world_frame.rebase_extrinsics(out["extrinsics"], first)
-            out["points"] = world_frame.rebase_points(out["points"], first)
-            out["rays"] = world_frame.rebase_rays(out["rays"], first)
-            if "motion" in out:
-                out["motion"] = world_frame.rebase_vectors(out["motion"], first)
+            out = world_frame.rebase_outputs(out, out["extrinsics"][0].clone())
         return out

@@ -17,7 +17,7 @@ is frame 0's world-to-camera extrinsic (3, 4) in the frame being left, X_0 = R_0
 
 from __future__ import annotations
 
-__all__ = ["rebase_extrinsics", "rebase_points", "rebase_vectors", "rebase_rays"]
+__all__ = ["rebase_extrinsics", "rebase_points", "rebase_vectors", "rebase_rays", "rebase_outputs"]
 
 
 def _rt(first, like):
@@ -61,3 +61,14 @@ def rebase_extrinsics(extrinsics, first):
     out[..., :3, :3] = R
     out[..., :3, 3] = t
     return out
+
+
+# How each frame-dependent output of the heads moves; everything else (depth, intrinsics,
+# confidences) is unchanged by a rigid change of world.
+_REBASE = {"extrinsics": rebase_extrinsics, "points": rebase_points, "rays": rebase_rays, "motion": rebase_vectors}
+
+
+def rebase_outputs(out: dict, first) -> dict:
+    """A head output dict (geometry and/or motion: ``extrinsics``, ``points``, ``rays``,
+    ``motion``, whichever it has) with those re-expressed in frame 0's camera; the rest as is."""
+    return {k: _REBASE[k](v, first) if k in _REBASE else v for k, v in out.items()}

@@ -18,7 +18,7 @@ import msgpack
 import numpy as np
 
 from fourrc.model.latent import FrameLatent, LatentFormatError
-from fourrc.model.world_frame import rebase_extrinsics, rebase_points, rebase_rays, rebase_vectors
+from fourrc.model.world_frame import rebase_extrinsics, rebase_outputs
 from fourrc.server.encode.jobs import ACTIVE, JobStore
 from fourrc.server.errors import NotReady, Unavailable, Unprocessable, unknown_video, video_gone
 from fourrc.server.ingest.identity import public_id
@@ -151,12 +151,7 @@ class QueryService:
             "camera_token": np.stack([f.camera_token for f in frames]).astype(np.float32),
         }
         out, first = await asyncio.gather(self._call(self.heads.geometry, feeds), self.first_camera(meta))
-        out = dict(out)
-        out["extrinsics"] = rebase_extrinsics(out["extrinsics"], first)
-        out["points"] = rebase_points(out["points"], first)
-        if "rays" in out:
-            out["rays"] = rebase_rays(out["rays"], first)
-        return out
+        return rebase_outputs(out, first)
 
     async def motion(self, meta: VideoMeta, sources: list[FrameLatent], targets: list[FrameLatent]) -> dict[str, np.ndarray]:
         """ΔP of each (source, target) pair, in frame 0's camera."""
@@ -169,7 +164,7 @@ class QueryService:
             "target_time_token": np.stack([f.time_token for f in targets]).astype(np.float32),
         }
         out, first = await asyncio.gather(self._call(self.heads.motion, feeds), self.first_camera(meta))
-        return {**out, "motion": rebase_vectors(out["motion"], first)}
+        return rebase_outputs(out, first)
 
     # -- queries -----------------------------------------------------------------------------
     async def query_pairs(self, meta: VideoMeta, pairs: list[tuple[int, int]], fields: tuple[str, ...]) -> list[dict]:

@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 import torch
 
-from fourrc.model.world_frame import rebase_extrinsics, rebase_points, rebase_rays, rebase_vectors
+from fourrc.model.world_frame import rebase_extrinsics, rebase_outputs, rebase_points, rebase_rays, rebase_vectors
 
 
 def _random_w2c(rng, n):
@@ -49,3 +49,16 @@ def test_numpy_and_torch_agree_and_keep_their_dtype():
     for a, b in zip(got_np, got_t):
         np.testing.assert_allclose(b.numpy(), a, atol=1e-6)
     assert not np.shares_memory(got_np[0], E)  # inputs are left alone
+
+
+def test_rebase_outputs_moves_the_frame_dependent_outputs_only():
+    rng = np.random.default_rng(2)
+    E = _random_w2c(rng, 2)
+    out = {"extrinsics": E, "points": rng.normal(size=(2, 3, 4, 3)), "rays": rng.normal(size=(2, 2, 2, 6)),
+           "motion": rng.normal(size=(2, 3, 4, 3)), "depth": rng.uniform(1, 2, size=(2, 3, 4))}
+    got = rebase_outputs(out, E[0])
+    np.testing.assert_allclose(got["extrinsics"], rebase_extrinsics(E, E[0]))
+    np.testing.assert_allclose(got["points"], rebase_points(out["points"], E[0]))
+    np.testing.assert_allclose(got["rays"], rebase_rays(out["rays"], E[0]))
+    np.testing.assert_allclose(got["motion"], rebase_vectors(out["motion"], E[0]))
+    assert got["depth"] is out["depth"] and set(got) == set(out)
