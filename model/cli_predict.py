@@ -39,7 +39,13 @@ from pathlib import Path
 
 import numpy as np
 
+from .presets import PRESETS
 from .preprocess import PATCH
+
+# The largest --resolution: 4x the position-embedding grid (518 px = 37 patches for every preset),
+# which is interpolated beyond it.  Above that the model is far from anything it saw, and a
+# mistyped value (--resolution 100000) would otherwise run the machine out of memory.
+MAX_RESOLUTION = 4 * max(p.img_size for p in PRESETS.values())
 
 VIDEO_EXTENSIONS = {".mp4", ".mov", ".avi", ".mkv", ".webm", ".m4v", ".mpg", ".mpeg", ".wmv", ".flv", ".3gp"}
 
@@ -172,6 +178,10 @@ def run(args: argparse.Namespace) -> int:
     if args.resolution is not None and args.resolution < 2 * PATCH:
         print(f"fourrc predict: --resolution {args.resolution} is below {2 * PATCH} (two patches; the server's minimum)",
               file=sys.stderr)
+        return 2
+    if args.resolution is not None and args.resolution > MAX_RESOLUTION:
+        print(f"fourrc predict: --resolution {args.resolution} is above {MAX_RESOLUTION} (4x the position-embedding "
+              "grid every preset is built with; memory grows with its square)", file=sys.stderr)
         return 2
     device = args.device or ("cuda" if torch.cuda.is_available() else "cpu")
     try:

@@ -21,6 +21,12 @@ def run(args: argparse.Namespace) -> int:
     from fourrc.server.cli_settings import settings_from_args
 
     settings = settings_from_args(args)
+    # The app checks its key ring again at startup; checking it here first makes a bad key a
+    # one-line CLI error (a KeyConfigError is a ValueError) instead of a traceback from uvicorn's
+    # lifespan, and starts nothing.
+    from fourrc.server.auth import KeyRing
+
+    KeyRing.from_settings(settings.api_keys, settings.api_keys_file)
     app = create_app(settings)
     # timeout_graceful_shutdown: in-flight requests get this long after SIGTERM; the embedded
     # worker then finishes or hands back its job (Services.stop).

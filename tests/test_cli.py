@@ -28,6 +28,8 @@ def _bad_config(tmp_path, text):
     (["eval", "--seeds", "0", "--methods", ""], "no methods"),
     (["predict", "README.md", "--device", "bogus", "--out", "OUT"], "--device 'bogus'"),
     (["eval", "--seeds", "0", "--threads", "-1"], "--threads must be >= 1"),
+    (["predict", "README.md", "--resolution", "100000", "--out", "OUT"], "is above 2072"),  # ran out of memory
+    (["serve", "--api-keys", "acme:short"], "at least 16 characters"),  # was inside uvicorn's lifespan traceback
     (["eval", "--seeds", "0", "--json", "/nonexistent/dir/x.json"], "its folder does not exist"),  # a tenant name with a newline: refused (it broke the keys line)
 ])
 def test_user_mistakes_are_one_line_errors_with_status_2(argv, says, tmp_path, capsys):
