@@ -598,6 +598,8 @@ class _Waiter:
             self.video._update(doc)
             if self.on_progress is not None:
                 self.on_progress(self.video)
+        # "expired" (a listed video whose latents are gone) is not terminal here: the next poll of
+        # GET /videos/{id} answers 410 and raises GoneError with the server's message.
         if self.video.status == "failed":
             raise VideoFailedError(f"video {self.video.id} failed to encode: {self.video.error or 'unknown error'}",
                                    video=self.video)

@@ -58,7 +58,8 @@ class ModelInfo:
 class VideoStatus:
     """The status document of a video (``GET /videos/{id}``).
 
-    ``status`` is ``queued``, ``encoding``, ``ready`` or ``failed``; ``stage`` is finer
+    ``status`` is ``queued``, ``encoding``, ``ready``, ``failed`` or ``expired`` (was ready; its
+    cached latents are gone, upload it again; only listings show it); ``stage`` is finer
     (``decoding``, ``encoding``, ``storing``, ...); ``progress`` is in [0, 1].  ``image_size`` is
     the processed frame size (H, W): the pixel coordinates of every output.
     """
@@ -116,9 +117,13 @@ class VideoStatus:
         return self.status == "failed"
 
     @property
+    def is_expired(self) -> bool:
+        return self.status == "expired"
+
+    @property
     def is_terminal(self) -> bool:
-        """True once the encode is over (ready or failed)."""
-        return self.status in ("ready", "failed")
+        """True once the encode is over (ready, failed or expired)."""
+        return self.status in ("ready", "failed", "expired")
 
 
 @dataclass

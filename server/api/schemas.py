@@ -31,7 +31,9 @@ class ModelInfo(BaseModel):
 
 class VideoStatus(BaseModel):
     id: str
-    status: Literal["queued", "encoding", "ready", "failed"]
+    status: Literal["queued", "encoding", "ready", "failed", "expired"] = Field(
+        description="expired: was ready, and its cached latents outlived expires_at (queries answer 410; "
+        "upload it again)")
     stage: str = Field(description="queued, decoding, encoding, storing, done or failed")
     progress: float = Field(ge=0, le=1)
     error: str | None = Field(None, description="why the encode failed (or why the last attempt did)")

@@ -217,3 +217,17 @@ def test_injected_http_client_is_not_closed():
             client.with_options(max_retries=0).get_video("v1")
         assert not http.is_closed
         http.close()
+
+
+def test_waiting_on_a_listed_expired_video_raises_gone():
+    """A listing shows a video whose latents expired as ``expired``; waiting on it asks the server,
+    whose 410 becomes GoneError (it used to be listed as ready)."""
+    expired = {**VIDEO_DOC, "status": "expired", "expires_at": 1.5}
+    listing = Answer(200, {"videos": [expired], "total": 1, "limit": 100, "offset": 0})
+    gone = Answer(410, {"error": "gone", "message": "video v1 is no longer cached: upload it again"})
+    with ScriptedServer([listing, gone]) as srv:
+        with Client(srv.url, max_retries=0) as client:
+            (video,) = client.list_videos()
+            assert video.is_expired and video.is_terminal and not video.is_ready
+            with pytest.raises(GoneError):
+                video.wait(timeout=5)

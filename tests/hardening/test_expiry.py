@@ -1,7 +1,7 @@
 """The cache lifetime (FOURRC_VIDEO_TTL_S) against a real API replica, worker and Redis: it
 applies to encoded videos only.  An accepted upload waits in the queue as long as it takes, and an
 encoded video whose latents expired answers 410 (upload again, same id) for
-FOURRC_RECORD_KEEP_S more, not 404."""
+FOURRC_RECORD_KEEP_S more, not 404, and is listed as expired."""
 
 from __future__ import annotations
 
@@ -35,8 +35,11 @@ def test_queued_uploads_outlive_the_cache_ttl_and_expired_videos_answer_410(tmp_
             time.sleep(max(0.0, ready["expires_at"] - time.time()) + 1.0)
             assert_error(http.get(f"/videos/{vid}"), 410, "gone")
             assert_error(http.get("/query", params={"video_id": vid, "source": 0}), 410, "gone")
+            listed = {v["id"]: v["status"] for v in http.get("/videos").json()["videos"]}
+            assert listed[vid] == "expired", listed  # the listing no longer calls it ready
             again = upload(http, clip)  # the same file and settings: the same id, encoded again
             assert again.status_code == 202 and again.json()["id"] == vid, again.text
             assert wait_status(http, vid)["status"] == "ready"
+            assert {v["id"]: v["status"] for v in http.get("/videos").json()["videos"]}[vid] == "ready"
     finally:
         d.stop()

@@ -65,8 +65,13 @@ SSE_EVENT = {
 
 def status_of(record: JobRecord, services) -> VideoStatus:
     info = services.model_info  # None while this replica is still loading the model
+    # "expired" is derived, never stored: the record outlives its latents by FOURRC_RECORD_KEEP_S
+    # so that its id answers 410, and a listing should not call such a video ready.
+    status = record.status
+    if status == "ready" and record.expires_at is not None and record.expires_at <= time.time():
+        status = "expired"
     return VideoStatus(
-        id=public_id(record.video_id), status=record.status, stage=record.stage, progress=record.progress,
+        id=public_id(record.video_id), status=status, stage=record.stage, progress=record.progress,
         error=record.error, error_code=record.error_code, attempts=record.attempts, frame_count=record.frame_count,
         timestamps=record.timestamps, image_size=record.image_size, patch_grid=record.patch_grid,
         source_size=record.source_size, sampling=record.sampling, resolution=record.resolution,
@@ -226,9 +231,10 @@ async def list_videos(
 async def get_video(video_id: str = VideoId, services=Depends(get_services), tenant: str = Depends(get_tenant)):
     key = video_key(video_id, tenant)
     record = await _record(services, key, tenant)
-    if record.status == "ready" and await _guard(services.store.get_meta(key)) is None:
+    status = status_of(record, services)
+    if status.status == "expired" or (record.status == "ready" and await _guard(services.store.get_meta(key)) is None):
         raise video_gone(key)
-    return status_of(record, services)
+    return status
 
 
 @router.delete("/videos/{video_id}", status_code=204, summary="Delete a video and its cached latents",
