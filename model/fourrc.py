@@ -202,7 +202,7 @@ class FourRC(nn.Module):
         if still.numel():
             if source_depth_conf is None:
                 tok = source.patch_tokens[still]
-                source_conf = _chunked(lambda sl: self.geometry_head.dpt(tok[sl].to(dev).float()), still.numel(), chunk_size)["depth_conf"]
+                source_conf = _chunked(lambda sl: self.geometry_head.dense(tok[sl].to(dev)), still.numel(), chunk_size)["depth_conf"]
             else:
                 source_conf = source_depth_conf[still].to(dev)
             conf[still.to(dev)] = source_conf.float()

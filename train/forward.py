@@ -5,9 +5,10 @@ training composes the same submodules the same way (``model/fourrc.py``):
 
 - ``model.encoder(images (1, S, 3, H, W), timestamps (1, S), None, ref_view_strategy)`` ->
   patch tokens (S, 4, h, w, 2C), camera tokens, time tokens, reference view (as ``encode``);
-- ``model.geometry_head.dpt(patch_tokens)`` -> depth, depth_conf, ray, ray_conf and
-  ``model.geometry_head.camera(camera_tokens)`` -> the 9-d pose encoding (``GeometryHead.forward``
-  minus the non-differentiable-by-design decoding to matrices, which the losses do not need);
+- ``model.geometry_head.dense(patch_tokens)`` -> depth, depth_conf, ray, ray_conf and
+  ``model.geometry_head.pose_encoding(camera_tokens)`` -> the 9-d pose encoding, both in fp32
+  under any autocast, as served (``GeometryHead.forward`` minus the non-differentiable-by-design
+  decoding to matrices, which the losses do not need);
 - ``model.motion_head(source_tokens, target_tokens, target_time_tokens)`` on the pairs
   (query q, target k) for every k != q (``decode_motion``; for τ = t_q the motion is zero by
   definition and the head does not run).
@@ -48,7 +49,7 @@ def forward_train_batch(
     B, S = images.shape[:2]
     enc = model.encoder(images, timestamps.to(images.device), None, ref_view_strategy=ref_view_strategy)
     pt = enc.patch_tokens  # (B, S, 4, h, w, 2C)
-    pose_enc = model.geometry_head.camera(enc.camera_token.reshape(B * S, -1)).reshape(B, S, -1)
+    pose_enc = model.geometry_head.pose_encoding(enc.camera_token.reshape(B * S, -1)).reshape(B, S, -1)
     outs = [
         {
             "pose_enc": pose_enc[b],
@@ -60,7 +61,7 @@ def forward_train_batch(
         for b in range(B)
     ]
     if dense:
-        geo = model.geometry_head.dpt(pt.reshape(B * S, *pt.shape[2:]))
+        geo = model.geometry_head.dense(pt.reshape(B * S, *pt.shape[2:]))
         for b, out in enumerate(outs):
             out.update(
                 depth=geo["depth"][b * S : (b + 1) * S], depth_conf=geo["depth_conf"][b * S : (b + 1) * S],

@@ -47,17 +47,28 @@ class GeometryHead(nn.Module):
         """From a ``fourrc.model.presets.Preset`` (``embed_dim``, ``head_features``, ``head_out_channels``)."""
         return cls(2 * preset.embed_dim, preset.head_features, tuple(preset.head_out_channels))
 
+    # The heads always run in fp32, also inside a caller's autocast (bf16 training on a GPU): the
+    # depth, rays and pose are regressed to a precision bf16 does not hold (a camera step of 0.01
+    # in the pose encoding is a few bf16 ulps).  Serving and training both go through these two.
+    def dense(self, patch_tokens: torch.Tensor) -> dict[str, torch.Tensor]:
+        """The DualDPT on ``patch_tokens`` (N, 4, h, w, 2C), in fp32: depth, depth_conf, ray, ray_conf."""
+        with torch.autocast(device_type=patch_tokens.device.type, enabled=False):
+            return self.dpt(patch_tokens.float())
+
+    def pose_encoding(self, camera_token: torch.Tensor) -> torch.Tensor:
+        """The camera decoder on ``camera_token`` (N, 2C), in fp32: the (N, 9) pose encoding."""
+        with torch.autocast(device_type=camera_token.device.type, enabled=False):
+            return self.camera(camera_token.float())
+
     def forward(self, patch_tokens: torch.Tensor, camera_token: torch.Tensor, use_ray_pose: bool = False) -> dict[str, torch.Tensor]:
         with torch.autocast(device_type=patch_tokens.device.type, enabled=False):
-            patch_tokens = patch_tokens.float()
-            camera_token = camera_token.float()
             h, w = patch_tokens.shape[2], patch_tokens.shape[3]
             image_hw = (h * self.patch_size, w * self.patch_size)
-            out = self.dpt(patch_tokens)
+            out = self.dense(patch_tokens)
             if use_ray_pose:
                 extrinsics, intrinsics = geometry.rays_to_extri_intri(out["ray"], out["ray_conf"], image_hw)
             else:
-                pose_enc = self.camera(camera_token)
+                pose_enc = self.pose_encoding(camera_token)
                 extrinsics, intrinsics = geometry.pose_encoding_to_extri_intri(pose_enc, image_hw)
             points = geometry.unproject_depth(out["depth"], intrinsics, extrinsics)
             return {

@@ -77,3 +77,22 @@ def test_a_batched_pass_equals_the_clips_passed_one_by_one():
         for k in ("depth", "depth_conf", "rays", "ray_conf", "pose_enc", "motion", "motion_conf"):
             torch.testing.assert_close(got[k], want[k], atol=1e-5, rtol=1e-4)
     assert not torch.allclose(batched[0]["motion"], batched[1]["motion"])
+
+
+def test_heads_train_in_fp32_under_bf16_autocast_as_they_are_served():
+    """With ``amp`` (bf16 autocast) the encoder and motion head run in bf16, but the DPT and the
+    camera decoder must compute in fp32 as served: they ran in bf16 (pose_enc off by ~1e-3, the
+    size of a camera step) because training called them outside GeometryHead.forward's guard."""
+    m = _model()
+    S, H, W = 3, 28, 42
+    images = torch.randn(S, 3, H, W, generator=torch.Generator().manual_seed(2))
+    ts = torch.arange(S, dtype=torch.float64) / 12
+    with torch.no_grad(), torch.autocast("cpu", dtype=torch.bfloat16):
+        out = forward_train(m, images, ts, 1)
+        enc = m.encoder(images[None], ts[None], None)
+    assert out["depth"].dtype == out["rays"].dtype == out["pose_enc"].dtype == torch.float32
+    with torch.no_grad():  # the served heads on the same (bf16-encoded) tokens, outside autocast
+        served = m.geometry_head(enc.patch_tokens[0], enc.camera_token[0])
+        pose = m.geometry_head.camera(enc.camera_token[0].float())
+    assert torch.allclose(out["depth"], served["depth"], rtol=1e-5, atol=1e-6)
+    assert torch.allclose(out["pose_enc"], pose, atol=1e-6)
