@@ -16,12 +16,12 @@ import threading
 import time
 
 import redis.asyncio as aioredis
-from redis.exceptions import ConnectionError as RedisConnectionError
-from redis.exceptions import TimeoutError as RedisTimeoutError
+from redis.exceptions import RedisError
 
 from fourrc.server.errors import RateLimited, Unavailable
 from fourrc.server.ingest.identity import tenant_tag
 from fourrc.server.store.base import StoreUnavailable
+from fourrc.server.store.redis_errors import unavailable
 
 
 class TokenBucket(abc.ABC):
@@ -91,8 +91,8 @@ class RedisTokenBucket(TokenBucket):
     async def take(self, name: str, cost: int = 1) -> float:
         try:
             wait = await self._take(keys=[f"{self._prefix}:rate:{name}"], args=[self.rate, self.burst, cost])
-        except (RedisConnectionError, RedisTimeoutError) as exc:
-            raise StoreUnavailable(f"state Redis unreachable: {exc}") from exc
+        except RedisError as exc:
+            raise (unavailable(exc, "state Redis") or exc) from exc
         return float(wait)
 
     async def close(self) -> None:

@@ -66,9 +66,12 @@ class SharedStateCollector:
         snap = self.services.shared_snapshot
         if snap is None:
             return
-        runs = CounterMetricFamily("fourrc_encoder_runs", "encoder forward passes in the whole deployment")
-        runs.add_metric([], snap.get("encoder_runs", 0))
-        yield runs
+        # Absent, not 0, when Redis could not be read: a counter that drops to 0 is a reset to
+        # Prometheus, and rate()/increase() would count the whole total again when it returns.
+        if "encoder_runs" in snap:
+            runs = CounterMetricFamily("fourrc_encoder_runs", "encoder forward passes in the whole deployment")
+            runs.add_metric([], snap["encoder_runs"])
+            yield runs
         for name, help_ in (("queue_depth", "encode jobs queued or running"),
                             ("store_videos", "videos in the latent store"),
                             ("store_bytes", "bytes used by the latent store")):

@@ -16,11 +16,11 @@ from dataclasses import asdict, dataclass, field
 from typing import Any, Literal
 
 import redis.asyncio as aioredis
-from redis.exceptions import ConnectionError as RedisConnectionError
-from redis.exceptions import TimeoutError as RedisTimeoutError
+from redis.exceptions import RedisError, WatchError
 
 from fourrc.server.ingest.identity import tenant_tag
 from fourrc.server.store.base import StoreUnavailable
+from fourrc.server.store.redis_errors import unavailable
 
 Status = Literal["queued", "encoding", "ready", "failed"]
 ACTIVE: frozenset[str] = frozenset({"queued", "encoding"})
@@ -94,8 +94,14 @@ class JobStore(abc.ABC):
         """The tenant's records, newest first (a page of them), and how many it has in all."""
 
     @abc.abstractmethod
-    async def update(self, video_id: str, generation: str, ttl_s: int | None = None, **fields: Any) -> JobRecord | None:
-        """Update fields of the record if it still has ``generation``; the new record, or None."""
+    async def update(self, video_id: str, generation: str, ttl_s: int | None = None, *, only_active: bool = False,
+                     **fields: Any) -> JobRecord | None:
+        """Update fields of the record if it still has ``generation`` (and, with ``only_active``,
+        is still queued or encoding); the new record, or None.  Concurrent updates of one record
+        are merged, none lost.  ``only_active`` is for reports of a running attempt (progress, a
+        failure) that must not overwrite a record another attempt of the same job already
+        finished.  With ``ttl_s`` the record gets that lifetime, and the tenant's index lives at
+        least as long (so that the listing shows the record as long as it lives)."""
 
     @abc.abstractmethod
     async def delete(self, video_id: str) -> bool: ...
@@ -168,10 +174,11 @@ class MemoryJobStore(JobStore):
             records = sorted(self._tenant_records(tenant), key=lambda r: (r.created_at, r.video_id), reverse=True)
             return records[offset : offset + limit], len(records)
 
-    async def update(self, video_id: str, generation: str, ttl_s: int | None = None, **fields: Any) -> JobRecord | None:
+    async def update(self, video_id: str, generation: str, ttl_s: int | None = None, *, only_active: bool = False,
+                     **fields: Any) -> JobRecord | None:
         with self._lock:
             current = self._live(video_id)
-            if current is None or current.generation != generation:
+            if current is None or current.generation != generation or (only_active and current.status not in ACTIVE):
                 return None
             for k, v in fields.items():
                 setattr(current, k, v)
@@ -244,14 +251,11 @@ end
 return 1
 """
 
-# KEYS: job hash, tenant's active set.  ARGV: generation, record, ttl ('' = keep), status, member.
-_SET_IF_GENERATION = """
-if redis.call('HGET', KEYS[1], 'gen') ~= ARGV[1] then return 0 end
-redis.call('HSET', KEYS[1], 'rec', ARGV[2], 'st', ARGV[4])
-if ARGV[3] ~= '' then redis.call('EXPIRE', KEYS[1], ARGV[3]) end
-if ARGV[4] ~= 'queued' and ARGV[4] ~= 'encoding' then redis.call('SREM', KEYS[2], ARGV[5]) end
-return 1
-"""
+# An update is a merge of some fields into the JSON record: optimistic, under WATCH (a script
+# would have to re-encode the record with Lua's cjson, which rounds floats and cannot tell [] from
+# {}).  Retried when another writer changed the record in between; contention is a handful of
+# writers (a worker's progress reports, a replayed delivery), so a few tries always suffice.
+UPDATE_TRIES = 20
 
 # KEYS: tenant's active set.  ARGV: job key prefix.  Prunes, then counts.
 _ACTIVE_COUNT = """
@@ -268,12 +272,15 @@ def _unavailable(exc: Exception) -> StoreUnavailable:
     return StoreUnavailable(f"state Redis unreachable: {exc}")
 
 
+def _state_error(exc: RedisError) -> Exception:
+    return unavailable(exc, "state Redis") or exc
+
+
 class RedisJobStore(JobStore):
     def __init__(self, client: aioredis.Redis, prefix: str = "fourrc"):
         self._r = client
         self._prefix = prefix
         self._create = client.register_script(_CREATE)
-        self._set_if_generation = client.register_script(_SET_IF_GENERATION)
         self._active_count = client.register_script(_ACTIVE_COUNT)
 
     @classmethod
@@ -292,8 +299,8 @@ class RedisJobStore(JobStore):
     async def _call(self, coro):
         try:
             return await coro
-        except (RedisConnectionError, RedisTimeoutError) as exc:
-            raise _unavailable(exc) from exc
+        except RedisError as exc:
+            raise _state_error(exc) from exc
 
     async def get(self, video_id: str) -> JobRecord | None:
         raw = await self._call(self._r.hget(self.key(video_id), "rec"))
@@ -339,19 +346,41 @@ class RedisJobStore(JobStore):
             await self._call(self._r.zrem(index, *gone))
         return records, total - len(gone)
 
-    async def update(self, video_id: str, generation: str, ttl_s: int | None = None, **fields: Any) -> JobRecord | None:
-        # Only the owner of a generation updates its record (the worker running it), so a
-        # client-side merge followed by a compare-and-set on the generation cannot lose writes.
-        current = await self.get(video_id)
-        if current is None or current.generation != generation:
-            return None
-        for k, v in fields.items():
-            setattr(current, k, v)
-        current.updated_at = time.time()
-        args = [generation, current.to_json(), "" if ttl_s is None else ttl_s, current.status, video_id]
-        keys = [self.key(video_id), self._active_key(current.tenant)]
-        ok = await self._call(self._set_if_generation(keys=keys, args=args))
-        return current if ok else None
+    async def update(self, video_id: str, generation: str, ttl_s: int | None = None, *, only_active: bool = False,
+                     **fields: Any) -> JobRecord | None:
+        key = self.key(video_id)
+        for _ in range(UPDATE_TRIES):
+            try:
+                async with self._r.pipeline(transaction=True) as pipe:
+                    await pipe.watch(key)
+                    raw = await pipe.hget(key, "rec")
+                    current = None if raw is None else JobRecord.from_json(raw)
+                    if (current is None or current.generation != generation
+                            or (only_active and current.status not in ACTIVE)):
+                        return None
+                    for k, v in fields.items():
+                        setattr(current, k, v)
+                    current.updated_at = time.time()
+                    pipe.multi()
+                    pipe.hset(key, mapping={"rec": current.to_json(), "st": current.status})
+                    if ttl_s is not None:
+                        # The tenant's index must list the record as long as it lives: put it back
+                        # (a job queued longer than the index's lifetime) and make the index live
+                        # at least as long (NX: a key that ZADD just made; GT: an older one).
+                        index = self._index_key(current.tenant)
+                        pipe.expire(key, ttl_s)
+                        pipe.zadd(index, {video_id: current.created_at}, nx=True)
+                        pipe.expire(index, ttl_s, nx=True)
+                        pipe.expire(index, ttl_s, gt=True)
+                    if current.status not in ACTIVE:
+                        pipe.srem(self._active_key(current.tenant), video_id)
+                    await pipe.execute()
+                    return current
+            except WatchError:
+                continue  # another writer changed the record: merge into the new one
+            except RedisError as exc:
+                raise _state_error(exc) from exc
+        raise StoreUnavailable(f"state Redis: job {video_id} changed {UPDATE_TRIES} times during one update")
 
     async def delete(self, video_id: str) -> bool:
         record = await self.get(video_id)

@@ -13,11 +13,10 @@ import asyncio
 from dataclasses import dataclass
 
 import redis.asyncio as aioredis
-from redis.exceptions import ConnectionError as RedisConnectionError
-from redis.exceptions import ResponseError
-from redis.exceptions import TimeoutError as RedisTimeoutError
+from redis.exceptions import RedisError, ResponseError
 
 from fourrc.server.store.base import StoreUnavailable
+from fourrc.server.store.redis_errors import unavailable
 
 
 @dataclass
@@ -81,10 +80,6 @@ class MemoryJobQueue(JobQueue):
         return self._queue.qsize() + self._in_flight
 
 
-def _unavailable(exc: Exception) -> StoreUnavailable:
-    return StoreUnavailable(f"job Redis unreachable: {exc}")
-
-
 class RedisJobQueue(JobQueue):
     GROUP = "encoders"
 
@@ -111,9 +106,17 @@ class RedisJobQueue(JobQueue):
     async def _call(self, coro):
         try:
             return await coro
-        except (RedisConnectionError, RedisTimeoutError) as exc:
+        except RedisError as exc:
+            if str(exc).startswith("NOGROUP"):
+                # Redis restarted empty (redis-py's own retries can hide the lost connection):
+                # the next call recreates the group, and the caller retries as after an outage.
+                self._group_ready = False
+                raise StoreUnavailable(f"job queue was reset (Redis restarted empty?): {exc}") from exc
+            error = unavailable(exc, "job Redis")
+            if error is None:
+                raise
             self._group_ready = False  # Redis may have restarted empty
-            raise _unavailable(exc) from exc
+            raise error from exc
 
     @staticmethod
     def _delivery(message_id: bytes, fields: dict) -> Delivery:

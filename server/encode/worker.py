@@ -130,7 +130,7 @@ class EncodeWorker:
             if record and record.generation == delivery.generation and record.status in ACTIVE:
                 # not counted as a failed attempt: the job was interrupted by our shutdown
                 await self.jobs.update(delivery.video_id, delivery.generation, status="queued",
-                                       stage="queued", attempts=max(record.attempts - 1, 0))
+                                       stage="queued", attempts=max(record.attempts - 1, 0), only_active=True)
             await self.queue.requeue(delivery)
         except Exception as exc:  # noqa: BLE001
             log.error("could not hand job back: %s (it will be reclaimed after the idle timeout)", exc)
@@ -149,7 +149,7 @@ class EncodeWorker:
                              record.error_code or "attempts_exhausted")
             return
         record = await self.jobs.update(vid, record.generation, status="encoding", stage="decoding",
-                                        progress=0.0, attempts=attempt)
+                                        progress=0.0, attempts=attempt, only_active=True)
         if record is None:
             await self.queue.ack(delivery)
             return
@@ -169,7 +169,7 @@ class EncodeWorker:
                 await self._fail(delivery, record, f"{message} (after {attempt} attempts)", code)
             else:
                 await self.jobs.update(vid, record.generation, status="queued", stage="queued", error=message,
-                                       error_code=code)
+                                       error_code=code, only_active=True)
                 await self.queue.requeue(delivery)
         finally:
             heartbeat.cancel()
@@ -183,7 +183,9 @@ class EncodeWorker:
                 log.warning("heartbeat failed: %s", exc)
 
     async def _progress(self, record: JobRecord, stage: str, progress: float) -> None:
-        await self.jobs.update(record.video_id, record.generation, stage=stage, progress=round(progress, 4))
+        # only_active: a report of this attempt must not reopen a record another attempt finished
+        await self.jobs.update(record.video_id, record.generation, stage=stage, progress=round(progress, 4),
+                               only_active=True)
 
     async def _encode(self, delivery: Delivery, record: JobRecord, attempt: int) -> None:
         vid, started = record.video_id, time.monotonic()
@@ -193,11 +195,13 @@ class EncodeWorker:
                                         self.max_duration_s, self.max_pixels)
         await self.jobs.update(vid, record.generation, stage="encoding", progress=0.3,
                                frame_count=int(len(video.frames)), timestamps=video.timestamps.tolist(),
-                               source_size=list(video.source_size))
+                               source_size=list(video.source_size), only_active=True)
         loop = asyncio.get_running_loop()
+        reports: list = []
 
         def on_progress(fraction: float) -> None:  # called from the encoder thread
-            asyncio.run_coroutine_threadsafe(self._progress(record, "encoding", 0.3 + 0.6 * fraction), loop)
+            reports.append(asyncio.run_coroutine_threadsafe(
+                self._progress(record, "encoding", 0.3 + 0.6 * fraction), loop))
 
         await self.jobs.incr_counter(ENCODER_RUNS)
         if self.metrics is not None:
@@ -205,6 +209,8 @@ class EncodeWorker:
         encoded = await asyncio.to_thread(
             self.encoder.encode, video.frames, video.timestamps, self.latent_dtype, on_progress
         )
+        # Every progress report lands before the next stage's: none can arrive after "ready".
+        await asyncio.gather(*(asyncio.wrap_future(f) for f in reports), return_exceptions=True)
         current = await self.jobs.get(vid)
         if current is None or current.generation != record.generation:
             await self.queue.ack(delivery)  # deleted or replaced while encoding
@@ -247,8 +253,11 @@ class EncodeWorker:
         Path(record.upload_path).unlink(missing_ok=True)
 
     async def _fail(self, delivery: Delivery, record: JobRecord, message: str, code: str) -> None:
+        # only_active: a stale attempt (a delivery reclaimed while its first worker still ran)
+        # must not fail, and delete the latents of, a video the other attempt made ready.
         done = await self.jobs.update(record.video_id, record.generation, ttl_s=self.video_ttl_s + self.record_keep_s,
-                                      status="failed", stage="failed", error=message, error_code=code)
+                                      status="failed", stage="failed", error=message, error_code=code,
+                                      only_active=True)
         if done is not None:
             # latents half-written by this job's attempts (a failed video has no committed ones:
             # a ready video is never re-encoded while its latents are cached)

@@ -54,6 +54,10 @@ class VideoMeta:
     sampling: dict[str, Any] = field(default_factory=dict)
     tenant: str = ""  # owner ("" when the server runs open)
     extras: list[str] = field(default_factory=list)  # names of per-video extra blobs, e.g. "cams"
+    # How the store that holds the video laid its frames out, as that store wrote it (private to
+    # the store; the Redis store: part size and parts per frame), so that a reader configured
+    # differently (a rolling settings change) still reads every byte.
+    store_layout: dict[str, Any] = field(default_factory=dict, compare=False)
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)

@@ -7,12 +7,14 @@ Layout of key ``{prefix}:lat:{video_id}`` (see docs/serving-notes in shared/spec
   ``part_bytes`` (default 4 MiB - 512 B, just under a jemalloc size class, so a value does not
   spill 25 % into the next class) is split into consecutive parts;
 - ``x:{name}``: small per-video extras (e.g. all camera tokens);
-- ``meta``: msgpack of :class:`VideoMeta` plus the part layout, written last by a Lua script that
-  checks that every expected field of this generation is present (``HLEN``) and sets the TTL.
+- ``meta``: msgpack of :class:`VideoMeta` plus the part layout (the writer's part size and each
+  frame's part count: a reader uses those, not its own setting), written last by a Lua script
+  that checks that every expected field of this generation is present and sets the TTL.
 
 One key per video means Redis evicts (allkeys-lru) or expires a video whole, so a reader sees
-all frames or none; a reader also re-checks ``gen`` on every frame read, so frames of a
-re-encode are never mixed with a meta of an earlier one.
+all frames or none.  Every write checks ``gen`` in the same script that writes, and a reader
+re-checks it on every frame read, so frames of a re-encode are never mixed with those or the
+meta of an earlier one.
 """
 
 from __future__ import annotations
@@ -21,9 +23,7 @@ from collections.abc import Mapping, Sequence
 
 import msgpack
 import redis.asyncio as aioredis
-from redis.exceptions import ConnectionError as RedisConnectionError
-from redis.exceptions import OutOfMemoryError, RedisError, ResponseError
-from redis.exceptions import TimeoutError as RedisTimeoutError
+from redis.exceptions import OutOfMemoryError, RedisError
 
 from fourrc.server.store.base import (
     IncompleteVideo,
@@ -34,6 +34,7 @@ from fourrc.server.store.base import (
     VideoGone,
     VideoMeta,
 )
+from fourrc.server.store.redis_errors import unavailable
 
 # A half-written video expires on its own if its writer dies.
 PENDING_TTL_S = 3600
@@ -51,11 +52,26 @@ end
 return 0
 """
 
+# Fields are written only while ``gen`` is the writer's: a writer that lost the video to a newer
+# encode between two batches gets -1 and writes nothing.  ARGV: generation, field, value, ...
+_WRITE_IF_GENERATION = """
+if redis.call('HGET', KEYS[1], 'gen') ~= ARGV[1] then return -1 end
+for i = 2, #ARGV, 2 do redis.call('HSET', KEYS[1], ARGV[i], ARGV[i + 1]) end
+return 1
+"""
+
+# ARGV: generation, meta, ttl, then every field the video must have.  Exactly those fields (and
+# 'gen') must be present; a repeated commit of the same generation (a retry after a lost reply)
+# succeeds again.
 _COMMIT = """
 if redis.call('HGET', KEYS[1], 'gen') ~= ARGV[1] then return -1 end
-if redis.call('HLEN', KEYS[1]) ~= tonumber(ARGV[2]) then return -2 end
-redis.call('HSET', KEYS[1], 'meta', ARGV[3])
-redis.call('EXPIRE', KEYS[1], ARGV[4])
+for i = 4, #ARGV do
+  if redis.call('HEXISTS', KEYS[1], ARGV[i]) == 0 then return -2 end
+end
+local extra = redis.call('HEXISTS', KEYS[1], 'meta')
+if redis.call('HLEN', KEYS[1]) - extra ~= #ARGV - 2 then return -2 end
+redis.call('HSET', KEYS[1], 'meta', ARGV[2])
+redis.call('EXPIRE', KEYS[1], ARGV[3])
 return 1
 """
 
@@ -69,14 +85,14 @@ def split_parts(blob: bytes | memoryview, part_bytes: int) -> list[memoryview]:
     return [view[i : i + part_bytes] for i in range(0, max(len(view), 1), part_bytes)]
 
 
-def _unavailable(exc: Exception) -> StoreUnavailable:
-    return StoreUnavailable(f"latent Redis unreachable: {exc}")
+def _read_error(exc: RedisError) -> Exception:
+    return unavailable(exc, "latent Redis") or exc
 
 
-def _write_error(exc: ResponseError) -> Exception:
+def _write_error(exc: RedisError) -> Exception:
     if isinstance(exc, OutOfMemoryError) or str(exc).startswith("OOM") or "'maxmemory'" in str(exc):
         return StoreFull(f"latent Redis is full: {exc}")
-    return exc
+    return _read_error(exc)
 
 
 class RedisLatentStore(LatentStore):
@@ -85,7 +101,10 @@ class RedisLatentStore(LatentStore):
         self._prefix = prefix
         self.part_bytes = part_bytes
         self._write_prefix = client.register_script(_WRITE_PREFIX)
+        self._write_if_generation = client.register_script(_WRITE_IF_GENERATION)
         self._commit = client.register_script(_COMMIT)
+        # parts per frame written by this process, per (video, generation), until its commit
+        self._written: dict[tuple[str, str], dict[int, int]] = {}
 
     @classmethod
     def from_url(cls, url: str, **kwargs) -> "RedisLatentStore":
@@ -100,59 +119,73 @@ class RedisLatentStore(LatentStore):
     async def _ensure_generation(self, key: str, generation: str) -> None:
         await self._write_prefix(keys=[key], args=[generation, PENDING_TTL_S])
 
+    async def _write_fields(self, key: str, video_id: str, generation: str, fields: list) -> None:
+        """HSET ``fields`` (name, value, name, value, ...) unless another generation took the key."""
+        if await self._write_if_generation(keys=[key], args=[generation, *fields]) != 1:
+            raise IncompleteVideo(f"video {video_id}: another encode took over while this one was writing")
+
     async def write_frames(self, video_id: str, frames: Mapping[int, bytes], *, generation: str) -> None:
         key = self.key(video_id)
+        written = self._written.setdefault((video_id, generation), {})
         try:
             await self._ensure_generation(key, generation)
-            pipe, buffered = self._r.pipeline(transaction=False), 0
+            fields, buffered = [], 0
             for index, blob in frames.items():
-                for p, part in enumerate(split_parts(blob, self.part_bytes)):
-                    pipe.hset(key, f"f{index}.{p}", part)
+                parts = split_parts(blob, self.part_bytes)
+                for p, part in enumerate(parts):
+                    fields += [f"f{index}.{p}", part]
                     buffered += len(part)
+                written[index] = len(parts)
                 if buffered >= PIPELINE_BYTES:
-                    await pipe.execute()
-                    pipe, buffered = self._r.pipeline(transaction=False), 0
-            await pipe.execute()
-        except (RedisConnectionError, RedisTimeoutError) as exc:
-            raise _unavailable(exc) from exc
-        except ResponseError as exc:
+                    await self._write_fields(key, video_id, generation, fields)
+                    fields, buffered = [], 0
+            if fields:
+                await self._write_fields(key, video_id, generation, fields)
+        except RedisError as exc:
             raise _write_error(exc) from exc
 
     async def write_extra(self, video_id: str, name: str, data: bytes, *, generation: str) -> None:
         key = self.key(video_id)
         try:
             await self._ensure_generation(key, generation)
-            await self._r.hset(key, f"x:{name}", data)
-        except (RedisConnectionError, RedisTimeoutError) as exc:
-            raise _unavailable(exc) from exc
-        except ResponseError as exc:
+            await self._write_fields(key, video_id, generation, [f"x:{name}", data])
+        except RedisError as exc:
             raise _write_error(exc) from exc
 
     async def commit(self, meta: VideoMeta, ttl_s: int) -> None:
-        parts = part_count(meta.frame_nbytes, self.part_bytes)
-        expected = 1 + meta.n_frames * parts + len(meta.extras)
-        payload = msgpack.packb({"meta": meta.to_dict(), "parts": parts, "part_bytes": self.part_bytes})
+        written = self._written.get((meta.video_id, meta.generation), {})
+        # A frame this process did not write (none, in the worker) has the count its size gives.
+        frame_parts = [written.get(i, part_count(meta.frame_nbytes, self.part_bytes)) for i in range(meta.n_frames)]
+        fields = [f"f{i}.{p}" for i, n in enumerate(frame_parts) for p in range(n)]
+        fields += [f"x:{name}" for name in meta.extras]
+        payload = msgpack.packb({"meta": meta.to_dict() | {"store_layout": {}}, "parts": max(frame_parts, default=1),
+                                 "part_bytes": self.part_bytes, "frame_parts": frame_parts})
         try:
-            result = await self._commit(keys=[self.key(meta.video_id)], args=[meta.generation, expected, payload, ttl_s])
-        except (RedisConnectionError, RedisTimeoutError) as exc:
-            raise _unavailable(exc) from exc
-        except ResponseError as exc:
+            result = await self._commit(keys=[self.key(meta.video_id)], args=[meta.generation, payload, ttl_s, *fields])
+        except RedisError as exc:
             raise _write_error(exc) from exc
         if result != 1:
             reason = "another encode took over" if result == -1 else "frames are missing (evicted while written?)"
             raise IncompleteVideo(f"video {meta.video_id}: commit refused, {reason}")
+        self._written.pop((meta.video_id, meta.generation), None)
 
     # -- reads -------------------------------------------------------------------------------
     async def _get_layout(self, video_id: str) -> dict | None:
         try:
             raw = await self._r.hget(self.key(video_id), "meta")
-        except (RedisConnectionError, RedisTimeoutError) as exc:
-            raise _unavailable(exc) from exc
+        except RedisError as exc:
+            raise _read_error(exc) from exc
         return None if raw is None else msgpack.unpackb(raw)
 
     async def get_meta(self, video_id: str) -> VideoMeta | None:
         layout = await self._get_layout_or_drop(video_id)
-        return None if layout is None else VideoMeta.from_dict(layout["meta"])
+        if layout is None:
+            return None
+        meta = VideoMeta.from_dict(layout["meta"])
+        # Videos committed before frame_parts was stored have one part count for every frame.
+        frame_parts = layout.get("frame_parts") or [int(layout["parts"])] * meta.n_frames
+        meta.store_layout = {"part_bytes": int(layout["part_bytes"]), "frame_parts": [int(n) for n in frame_parts]}
+        return meta
 
     async def _get_layout_or_drop(self, video_id: str) -> dict | None:
         """The layout, or None; a ``meta`` that does not parse is a miss, and the video is dropped."""
@@ -162,7 +195,7 @@ class RedisLatentStore(LatentStore):
                 VideoMeta.from_dict(layout["meta"])
                 int(layout["parts"])
             return layout
-        except StoreUnavailable:
+        except (StoreUnavailable, RedisError):
             raise
         except Exception:  # noqa: BLE001 - corrupt meta: never answer from it
             await self.delete(video_id)
@@ -171,29 +204,36 @@ class RedisLatentStore(LatentStore):
     async def _hmget_checked(self, meta: VideoMeta, fields: list[str]) -> list[bytes]:
         try:
             values = await self._r.hmget(self.key(meta.video_id), ["gen", *fields])
-        except (RedisConnectionError, RedisTimeoutError) as exc:
-            raise _unavailable(exc) from exc
+        except RedisError as exc:
+            raise _read_error(exc) from exc
         gen, *values = values
         if gen is None or gen.decode() != meta.generation or any(v is None for v in values):
             raise VideoGone(meta.video_id)
         return values
 
     async def read_frames(self, meta: VideoMeta, indices: Sequence[int]) -> list[bytes | bytearray]:
-        parts = part_count(meta.frame_nbytes, self.part_bytes)
-        fields = [f"f{i}.{p}" for i in indices for p in range(parts)]
+        layout = meta.store_layout
+        if "frame_parts" in layout:  # as written, whatever this reader's part size is
+            counts = [layout["frame_parts"][i] for i in indices]
+        else:  # a meta made elsewhere (tests): this store's own layout
+            counts = [part_count(meta.frame_nbytes, self.part_bytes)] * len(indices)
+        fields = [f"f{i}.{p}" for i, n in zip(indices, counts) for p in range(n)]
         values = await self._hmget_checked(meta, fields)
-        if parts == 1:
+        if all(n == 1 for n in counts):
             return values
-        out = []
-        for k in range(len(indices)):
-            buf = bytearray(meta.frame_nbytes)  # one allocation, no b"".join copy chain
-            offset = 0
-            for v in values[k * parts : (k + 1) * parts]:
-                buf[offset : offset + len(v)] = v
-                offset += len(v)
-            if offset != meta.frame_nbytes:
-                raise VideoGone(meta.video_id)
-            out.append(buf)
+        out, k = [], 0
+        for n in counts:
+            if n == 1:
+                out.append(values[k])
+            else:
+                # one allocation, no b"".join copy chain
+                buf = bytearray(sum(len(v) for v in values[k : k + n]))
+                offset = 0
+                for v in values[k : k + n]:
+                    buf[offset : offset + len(v)] = v
+                    offset += len(v)
+                out.append(buf)
+            k += n
         return out
 
     async def read_extra(self, meta: VideoMeta, name: str) -> bytes:
@@ -201,10 +241,11 @@ class RedisLatentStore(LatentStore):
         return value
 
     async def delete(self, video_id: str) -> bool:
+        self._written = {k: v for k, v in self._written.items() if k[0] != video_id}
         try:
             return bool(await self._r.unlink(self.key(video_id)))
-        except (RedisConnectionError, RedisTimeoutError) as exc:
-            raise _unavailable(exc) from exc
+        except RedisError as exc:
+            raise _read_error(exc) from exc
 
     async def stats(self) -> StoreStats:
         try:
@@ -212,8 +253,8 @@ class RedisLatentStore(LatentStore):
             videos = 0
             async for _ in self._r.scan_iter(match=f"{self._prefix}:lat:*", count=1000):
                 videos += 1
-        except (RedisConnectionError, RedisTimeoutError) as exc:
-            raise _unavailable(exc) from exc
+        except RedisError as exc:
+            raise _read_error(exc) from exc
         capacity = int(info.get("maxmemory", 0)) or None
         return StoreStats(videos=videos, bytes=int(info.get("used_memory", 0)), capacity_bytes=capacity)
 
@@ -221,7 +262,7 @@ class RedisLatentStore(LatentStore):
         try:
             await self._r.ping()
         except (RedisError, OSError) as exc:
-            raise _unavailable(exc) from exc
+            raise StoreUnavailable(f"latent Redis unreachable: {exc}") from exc
 
     async def close(self) -> None:
         await self._r.aclose()

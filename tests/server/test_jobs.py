@@ -121,7 +121,8 @@ async def test_redis_record_is_persistent_while_queued_then_lives_its_ttl_once_d
         # re-uploading a ready video (its latents gone) queues it again: persistent again
         assert await jobs.create(JobRecord(video_id="v", generation="g2"), replace_generation="g1", index_ttl_s=5)
         assert await jobs._r.ttl(jobs.key("v")) == -1
-        assert 0 < await jobs._r.ttl(jobs._index_key("")) <= 5
+        # the index lives as long as the longest-lived record it lists (here the ready one's 100 s)
+        assert 90 < await jobs._r.ttl(jobs._index_key("")) <= 100
     finally:
         await jobs.close()
 
@@ -192,3 +193,65 @@ async def test_orphan_uploads_are_removed(jobs, tmp_path):
         f.write_bytes(b"x")
     assert await remove_orphan_uploads(jobs, tmp_path, older_than_s=0) == 3
     assert sorted(p.name for p in tmp_path.iterdir()) == ["t.live-g1.video", "upload-x.video"]
+
+
+async def test_concurrent_updates_of_one_record_are_merged_not_lost(jobs):
+    """A worker's progress reports, its stage updates and a replayed delivery's writes can overlap;
+    each update's fields survive (the Redis store merged client-side and the last write won)."""
+    await jobs.create(JobRecord(video_id="v", generation="g"), replace_generation=None, index_ttl_s=60)
+    await asyncio.gather(
+        jobs.update("v", "g", stage="encoding"), jobs.update("v", "g", progress=0.5),
+        jobs.update("v", "g", frame_count=7), jobs.update("v", "g", error="first attempt lost"),
+        jobs.update("v", "g", source_size=[30, 40]),
+    )
+    got = await jobs.get("v")
+    assert (got.stage, got.progress, got.frame_count, got.error, got.source_size) == (
+        "encoding", 0.5, 7, "first attempt lost", [30, 40])
+
+
+async def test_reports_of_a_running_attempt_do_not_reopen_a_finished_record(jobs):
+    await jobs.create(JobRecord(video_id="v", generation="g"), replace_generation=None, index_ttl_s=60)
+    assert await jobs.update("v", "g", stage="decoding", only_active=True) is not None
+    await jobs.update("v", "g", status="ready", stage="done", progress=1.0, ttl_s=60)
+    # a late progress report, or a stale attempt that fails, must leave it ready
+    assert await jobs.update("v", "g", stage="encoding", progress=0.9, only_active=True) is None
+    assert await jobs.update("v", "g", status="failed", stage="failed", only_active=True) is None
+    got = await jobs.get("v")
+    assert (got.status, got.stage, got.progress) == ("ready", "done", 1.0)
+
+
+async def test_a_done_record_is_listed_as_long_as_it_lives(jobs):
+    """The tenant's index outlived its upload by index_ttl_s only: a job queued longer than that
+    dropped out of GET /videos (still there by id).  Finishing it lists it again, for its TTL."""
+    await jobs.create(JobRecord(video_id="v", generation="g", tenant="acme"), replace_generation=None, index_ttl_s=1)
+    await asyncio.sleep(1.3)  # the index has expired while the job waited in the queue
+    await jobs.update("v", "g", status="ready", ttl_s=60)
+    records, total = await jobs.list_videos("acme", 10)
+    assert [r.video_id for r in records] == ["v"] and total == 1
+    if isinstance(jobs, RedisJobStore):
+        import redis as redis_sync
+
+        r = redis_sync.Redis(connection_pool=None, **{k: jobs._r.connection_pool.connection_kwargs[k]
+                                                      for k in ("host", "port", "db")})
+        assert 50 < r.ttl(jobs._index_key("acme")) <= 60
+        r.close()
+
+
+async def test_redis_queue_recovers_from_an_empty_restart_it_did_not_notice(redis_url, key_prefix):
+    """Redis restarted empty between two calls, and redis-py's retry hid the lost connection: the
+    consumer group is gone (NOGROUP).  That is a transient failure, and the next call recreates it."""
+    import redis as redis_sync
+
+    from fourrc.server.store import StoreUnavailable
+
+    queue = RedisJobQueue.from_url(redis_url, prefix=key_prefix)
+    await queue.submit("v1", "g1")
+    assert (await queue.receive("w", block_ms=100)).video_id == "v1"
+    r = redis_sync.Redis.from_url(redis_url)
+    r.delete(queue.stream)  # as an empty restart leaves it
+    r.xadd(queue.stream, {"video_id": "v2", "generation": "g2"})  # an upload's script, after it
+    r.close()
+    with pytest.raises(StoreUnavailable, match="reset"):
+        await queue.receive("w", block_ms=100)
+    assert (await queue.receive("w", block_ms=100)).video_id == "v2"
+    await queue.close()

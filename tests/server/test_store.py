@@ -192,3 +192,91 @@ def test_hot_cache_is_bounded_and_generation_keyed():
     assert cache.get("v", "g2", 0) is None  # another encode never hits
     cache.drop_video("v")
     assert cache.nbytes == 0 and cache.get("v", "g1", 2) is None
+
+
+async def test_redis_reader_with_another_part_size_reads_what_was_written(redis_url, key_prefix):
+    """The part layout is the writer's, stored with the video: a replica configured with another
+    FOURRC_REDIS_PART_BYTES (a rolling change) reads every byte (it read one part, or none)."""
+    writer = RedisLatentStore.from_url(redis_url, prefix=key_prefix, part_bytes=1000)
+    frames = frames_of(3, 2560, seed=1)
+    await writer.write_frames("v", frames, generation="g")
+    await writer.commit(make_meta("v", 3, 2560, "g"), ttl_s=60)
+    for part_bytes in (100, 1000, 1 << 20):
+        reader = RedisLatentStore.from_url(redis_url, prefix=key_prefix, part_bytes=part_bytes)
+        meta = await reader.get_meta("v")
+        assert [bytes(b) for b in await reader.read_frames(meta, [2, 0, 1])] == [frames[2], frames[0], frames[1]]
+        await reader.close()
+    await writer.close()
+
+
+async def test_redis_writer_that_lost_the_video_mid_write_writes_nothing(redis_url, key_prefix, monkeypatch):
+    """Between two of a writer's batches another encode takes the video over: the stale writer's
+    next batch is refused in the same script that would write it, so no stale frame lands."""
+    import fourrc.server.store.redis as redis_store
+
+    monkeypatch.setattr(redis_store, "PIPELINE_BYTES", 1)  # one batch per frame
+    store = RedisLatentStore.from_url(redis_url, prefix=key_prefix)
+    r = redis_sync.Redis.from_url(redis_url)
+    key = store.key("v")
+
+    class TakenOverAfterFirstFrame(dict):
+        def items(self):
+            for n, (i, blob) in enumerate(super().items()):
+                if n == 1:  # the first batch is written: now a newer encode takes over
+                    r.unlink(key)
+                    r.hset(key, "gen", "newer")
+                yield i, blob
+
+    with pytest.raises(IncompleteVideo, match="another encode took over"):
+        await store.write_frames("v", TakenOverAfterFirstFrame({0: b"a" * 64, 1: b"b" * 64, 2: b"c" * 64}),
+                                 generation="stale")
+    assert sorted(f.decode() for f in r.hkeys(key)) == ["gen"] and r.hget(key, "gen") == b"newer"
+    r.close()
+    await store.close()
+
+
+async def test_commit_checks_every_field_and_a_repeated_commit_succeeds(store):
+    vid = uuid.uuid4().hex
+    frames = frames_of(3, 2560, seed=1)
+    meta = make_meta(vid, 3, 2560, "g")
+    await store.write_frames(vid, {1: frames[1], 2: frames[2]}, generation="g")
+    if isinstance(store, RedisLatentStore):  # as many fields as expected, but not frame 0's
+        # (a count of fields alone, as before, accepted this)
+        redis_sync.Redis.from_url(redis_url_of(store)).hset(store.key(vid), mapping={f"s{i}": b"x" for i in range(3)})
+    with pytest.raises(IncompleteVideo):
+        await store.commit(meta, ttl_s=60)
+    assert await store.get_meta(vid) is None
+    other = uuid.uuid4().hex
+    await store.write_frames(other, frames, generation="g")
+    meta = make_meta(other, 3, 2560, "g")
+    await store.commit(meta, ttl_s=60)
+    await store.commit(meta, ttl_s=60)  # a retry after a lost reply
+    got = await store.get_meta(other)
+    assert [bytes(b) for b in await store.read_frames(got, [0, 1, 2])] == [frames[0], frames[1], frames[2]]
+
+
+def redis_url_of(store: RedisLatentStore) -> str:
+    kw = store._r.connection_pool.connection_kwargs
+    return f"redis://{kw['host']}:{kw['port']}/{kw.get('db', 0)}"
+
+
+async def test_a_read_only_redis_is_unavailable_not_an_error(redis_server_factory):
+    """A replica after a failover answers READONLY to writes: that is a 503 (StoreUnavailable),
+    for the latent store, the job store and the rate limiter alike, not a 500."""
+    from fourrc.server.encode.jobs import JobRecord, RedisJobStore
+    from fourrc.server.limits import RedisTokenBucket
+    from fourrc.server.store import StoreUnavailable
+
+    primary = redis_server_factory()
+    replica = redis_server_factory("--replicaof", "127.0.0.1", str(primary.port))
+    latents = RedisLatentStore.from_url(replica.url)
+    jobs = RedisJobStore.from_url(replica.url)
+    bucket = RedisTokenBucket.from_url(replica.url, rate=10, burst=10)
+    with pytest.raises(StoreUnavailable, match="read only replica"):
+        await latents.write_frames("v", {0: b"x"}, generation="g")
+    with pytest.raises(StoreUnavailable, match="read only replica"):
+        await jobs.create(JobRecord(video_id="v", generation="g"), replace_generation=None, index_ttl_s=60)
+    with pytest.raises(StoreUnavailable, match="read only replica"):
+        await bucket.take("tenant")
+    for client in (latents, jobs, bucket):
+        await client.close()
