@@ -7,6 +7,7 @@ are errors (a typo must not silently fall back to a default).
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import asdict, dataclass, field, fields, is_dataclass
 from pathlib import Path
@@ -118,10 +119,11 @@ class TrainConfig:
 
     ``batch_size``: clips per optimiser step, of one shape (``data.sample_batch``; clip 0 is the
     batch-1 clip; the loss is their mean, the lr is not rescaled; 1 = the paper's per-GPU batch).
+    ``amp``: bf16 autocast of the encoder and motion head (for CUDA; the DPT, the camera decoder
+    and the losses stay fp32); it changes the numerics, so a resume keeps it, as ``batch_size``.
     Hardware, which changes how fast a step runs, not which clips it sees: ``device``: ``auto``
-    (CUDA when available), ``cpu``, ``cuda[:N]``; ``amp``: bf16 autocast of the forward pass (for
-    CUDA; the losses stay fp32); ``workers``: processes that render the next steps' clips while
-    this one trains (0: in the training process)."""
+    (CUDA when available), ``cpu``, ``cuda[:N]``; ``workers``: processes that render the next
+    steps' clips while this one trains (0: in the training process)."""
 
     name: str = "tiny"
     preset: str = "tiny"
@@ -197,6 +199,39 @@ class TrainConfig:
             raise ValueError("workers must be >= 0")
         if self.device != "auto" and not re.fullmatch(r"cpu|cuda(:\d+)?", self.device):
             raise ValueError(f"device must be auto, cpu or cuda[:N]; got {self.device!r}")
+        a, loss, o = self.augment, self.loss, self.optim
+        for name, value in (("data.static_objects_p", d.static_objects_p), ("data.static_camera_p", d.static_camera_p),
+                            ("augment.blur_p", a.blur_p), ("augment.jitter_p", a.jitter_p),
+                            ("augment.grayscale_p", a.grayscale_p), ("loss.sparse_motion_p", loss.sparse_motion_p),
+                            ("optim.min_lr_ratio", o.min_lr_ratio)):
+            if not 0 <= value <= 1:
+                raise ValueError(f"{name} must be in [0, 1]; got {value}")
+        if not 0 < loss.sparse_fraction[0] <= loss.sparse_fraction[1] <= 1:
+            raise ValueError("loss.sparse_fraction must be [min, max] with 0 < min <= max <= 1")
+        if not 0 < a.blur_sigma[0] <= a.blur_sigma[1]:  # sigma 0 makes a NaN kernel
+            raise ValueError("augment.blur_sigma must be [min, max] with 0 < min <= max")
+        for name, (lo, hi) in (("data.object_speed", d.object_speed), ("data.camera_speed", d.camera_speed)):
+            if not 0 <= lo <= hi:
+                raise ValueError(f"{name} must be [min, max] with 0 <= min <= max")
+        for name in ("alpha", "depth", "depth_grad", "ray", "cam", "motion", "motion_grad"):
+            if not getattr(loss, name) >= 0:
+                raise ValueError(f"loss.{name} must be >= 0")
+        if not all(w >= 0 for w in loss.cam_parts):
+            raise ValueError("loss.cam_parts must be >= 0")
+        for name in ("brightness", "contrast", "saturation"):
+            if not getattr(a, name) >= 0:
+                raise ValueError(f"augment.{name} must be >= 0")
+        if not 0 <= a.hue <= 0.5:
+            raise ValueError("augment.hue must be in [0, 0.5] (a fraction of the hue circle)")
+        if not o.lr > 0 or not o.grad_clip > 0:  # clip_grad_norm_ to 0 zeroes every gradient
+            raise ValueError("optim.lr and optim.grad_clip must be > 0")
+        if not o.weight_decay >= 0 or not all(0 <= b < 1 for b in o.betas) or o.warmup_steps < 0:
+            raise ValueError("optim.weight_decay must be >= 0, optim.betas in [0, 1), optim.warmup_steps >= 0")
+        for name in ("threads", "log_every", "checkpoint_every", "default_resolution"):
+            if getattr(self, name) < 1:
+                raise ValueError(f"{name} must be >= 1")
+        if d.min_short_side < 1 or not d.base_fps > 0:
+            raise ValueError("data.min_short_side must be >= 1 and data.base_fps > 0")
 
 
 def _build(cls, d: Any, where: str):
@@ -211,14 +246,39 @@ def _build(cls, d: Any, where: str):
         default = known[name].default_factory() if callable(known[name].default_factory) else known[name].default
         if is_dataclass(default):
             kwargs[name] = _build(type(default), value, f"{where}.{name}")
-        elif isinstance(default, float) and isinstance(value, (str, int)) and not isinstance(value, bool):
-            try:  # YAML 1.1 reads "3e-4" (no dot) as a string
-                kwargs[name] = float(value)
-            except ValueError:
-                raise ValueError(f"{where}.{name}: expected a number, got {value!r}") from None
-        elif isinstance(default, int) and not isinstance(default, bool) and not (
-                isinstance(value, int) and not isinstance(value, bool)):
-            raise ValueError(f"{where}.{name}: expected an integer, got {value!r}")
-        else:
+        elif isinstance(default, list):  # [min, max] ranges and fixed-length weights
+            if not isinstance(value, list) or len(value) != len(default):
+                raise ValueError(f"{where}.{name}: expected a list of {len(default)} numbers, got {value!r}")
+            kwargs[name] = [_scalar(v, default[0], f"{where}.{name}") for v in value]
+        elif default is None:  # optional paths
+            if value is not None and not isinstance(value, str):
+                raise ValueError(f"{where}.{name}: expected a string, got {value!r}")
             kwargs[name] = value
+        else:
+            kwargs[name] = _scalar(value, default, f"{where}.{name}")
     return cls(**kwargs)
+
+
+def _scalar(value: Any, default: Any, where: str) -> Any:
+    """``value`` as the type of ``default``: bools only from YAML booleans (the string "false"
+    is truthy), integers only from integers, floats from numbers or numeric strings."""
+    if isinstance(default, bool):
+        if not isinstance(value, bool):
+            raise ValueError(f"{where}: expected true or false, got {value!r}")
+        return value
+    if isinstance(default, float):
+        if isinstance(value, (str, int, float)) and not isinstance(value, bool):
+            try:  # YAML 1.1 reads "3e-4" (no dot) as a string
+                out = float(value)
+            except ValueError:
+                out = math.nan
+            if math.isfinite(out):
+                return out
+        raise ValueError(f"{where}: expected a number, got {value!r}")
+    if isinstance(default, int):
+        if not isinstance(value, int) or isinstance(value, bool):
+            raise ValueError(f"{where}: expected an integer, got {value!r}")
+        return value
+    if isinstance(default, str) and not isinstance(value, str):
+        raise ValueError(f"{where}: expected a string, got {value!r}")
+    return value

@@ -298,9 +298,11 @@ class Progress:
         terms = " ".join(f"{k} {mean[k]:.4f}" for k in TERMS if math.isfinite(mean[k]))  # skipped heads: omitted
         live = max((r.get("cam_live", float("nan")) for r in w), default=float("nan"))
         live_s = f"cam_live {live:.2f}" + (" (CAMERA DECODER DEAD: lower optim.camera_lr_scale, set camera_reinit)" if live == 0 else "")
+        skipped = sum(bool(r.get("skipped")) for r in w)  # their NaN loss is left out of the means
+        skipped_s = f" | SKIPPED {skipped} of {len(w)} steps (non-finite loss or gradient)" if skipped else ""
         line = (
             f"step {step}/{self.total} | loss {mean['loss']:.4f} | {terms} | {live_s} | lr {rec['lr']:.2e} | "
-            f"{cps:.3f} clips/s | eta {eta_s}"
+            f"{cps:.3f} clips/s | eta {eta_s}{skipped_s}"
         )
         self.stream.write(("\r" + line) if self.tty else (line + "\n"))
         self.stream.flush()

@@ -126,7 +126,9 @@ def motion_loss(
 def total_loss(
     out: dict, tgt, cfg: LossConfig, query: int, sparse_fraction: float | None
 ) -> tuple[torch.Tensor, dict[str, float]]:
-    """The weighted sum of all terms and a dict of the (unweighted) terms as floats.
+    """The weighted sum of all terms and a dict of the terms as floats, before the ``cfg`` weights
+    (``cam`` is after ``cfg.cam_parts``, which weigh inside the camera term: logs of runs with
+    other ``cam_parts`` are not comparable on it).
 
     ``out``: ``forward_train``'s outputs; ``tgt``: :class:`fourrc.train.targets.Targets`;
     ``sparse_fraction``: None = supervise all motion GT, else the kept top fraction.  Outputs

@@ -212,6 +212,10 @@ def test_config_reads_exponent_floats_without_a_dot(tmp_path):
     p.write_text("name: x\noptim:\n  lr: fast\n")
     with pytest.raises(ValueError, match="optim.lr"):
         TrainConfig.load(p)
+    # also inside lists (they stayed strings, and the first step failed on them)
+    p.write_text("name: x\naugment:\n  blur_sigma: [1e-1, 1.5]\nloss:\n  sparse_fraction: [2e-1, 3e-1]\n")
+    cfg = TrainConfig.load(p)
+    assert cfg.augment.blur_sigma == [0.1, 1.5] and cfg.loss.sparse_fraction == [0.2, 0.3]
 
 
 def test_camera_reinit_revives_a_dead_camera_decoder_and_touches_nothing_else(tmp_path):
