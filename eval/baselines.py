@@ -45,9 +45,10 @@ def zero_motion(pred):
 
 
 def static_intrinsics(height: int, width: int, fov_deg: float = STATIC_FOV_DEG) -> np.ndarray:
-    """(3, 3) pinhole with ``fov_deg`` across the longer side, principal point at the centre."""
+    """(3, 3) pinhole with ``fov_deg`` across the longer side, principal point (W/2, H/2) as the
+    model's and the synthetic scenes' (DA3's convention, ``synth.geometry.intrinsics_from_fov``)."""
     f = 0.5 * max(height, width) / math.tan(0.5 * math.radians(fov_deg))
-    return np.array([[f, 0.0, (width - 1) / 2.0], [0.0, f, (height - 1) / 2.0], [0.0, 0.0, 1.0]])
+    return np.array([[f, 0.0, width / 2.0], [0.0, f, height / 2.0], [0.0, 0.0, 1.0]])
 
 
 def static_scene(frames: int, height: int, width: int, query_dense: int):

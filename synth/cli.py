@@ -23,8 +23,14 @@ def run(args: argparse.Namespace) -> int:
 
     if args.seed < 0:
         raise ValueError(f"--seed must be >= 0; got {args.seed}")
-    if not args.fps > 0:
-        raise ValueError(f"--fps must be > 0; got {args.fps:g}")
+    from fourrc.synth.scene import MP4_FPS, MP4_MAX_SIDE
+
+    if not MP4_FPS[0] <= args.fps <= MP4_FPS[1]:  # inf hung OpenCV's writer
+        raise ValueError(f"--fps must be in [{MP4_FPS[0]}, {MP4_FPS[1]:g}] (the mp4's range); got {args.fps:g}")
+    for name in ("height", "width"):
+        value = getattr(args, name)
+        if value < 2 or value % 2 or value > MP4_MAX_SIDE:  # the mp4 drops an odd last row/column
+            raise ValueError(f"--{name} must be even, in [2, {MP4_MAX_SIDE}] (the mp4 keeps every pixel); got {value}")
     t0 = time.perf_counter()
     scene = generate_scene(
         args.seed,

@@ -11,6 +11,7 @@ of the same seed extends a shorter one frame for frame.
 from __future__ import annotations
 
 import colorsys
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -52,6 +53,20 @@ class Options:
     def __post_init__(self) -> None:
         if self.floor_pattern not in PATTERNS:
             raise ValueError(f"floor_pattern must be one of {PATTERNS}, got {self.floor_pattern!r}")
+        if self.num_objects is not None and (not isinstance(self.num_objects, (int, np.integer))
+                                             or isinstance(self.num_objects, bool)):
+            raise ValueError(f"num_objects must be an integer or None, got {self.num_objects!r}")
+        if not (math.isfinite(self.fps) and self.fps > 0 and math.isfinite(1.0 / self.fps)):
+            raise ValueError(f"fps must be a finite number > 0, got {self.fps!r}")
+        lo, hi = self.fov_range
+        if not 0 < lo <= hi < 180:
+            raise ValueError(f"fov_range must be (min, max) degrees with 0 < min <= max < 180, got {self.fov_range!r}")
+        for name in ("object_speed", "camera_speed"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value >= 0):
+                raise ValueError(f"{name} must be a finite number >= 0, got {value!r}")
+        if not 0 <= self.ambient <= 1:
+            raise ValueError(f"ambient must be in [0, 1], got {self.ambient!r}")
 
     def to_dict(self) -> dict:
         return {

@@ -82,9 +82,13 @@ def look_at(eye: np.ndarray, target: np.ndarray, up: np.ndarray = (0.0, 0.0, 1.0
 
 def intrinsics_from_fov(fov_x_deg: float, height: int, width: int) -> np.ndarray:
     """Pinhole intrinsics (3, 3), square pixels, horizontal field of view ``fov_x_deg``, principal
-    point at the image centre ((W-1)/2, (H-1)/2) in integer-pixel-centre coordinates."""
+    point (W/2, H/2): DA3's convention, in which its pose encoding decodes intrinsics and its depth
+    is unprojected at integer pixel coordinates (``fourrc.model.geometry``).  With the centre
+    ((W-1)/2, (H-1)/2) instead, even a perfect camera and depth prediction would miss the GT point
+    maps by a depth-proportional half-pixel shear (~0.09 m at the eval's 84 x 112).  The GT is
+    exact either way: it is rendered through this K."""
     fx = 0.5 * width / np.tan(0.5 * np.deg2rad(fov_x_deg))
-    return np.array([[fx, 0.0, (width - 1) / 2.0], [0.0, fx, (height - 1) / 2.0], [0.0, 0.0, 1.0]])
+    return np.array([[fx, 0.0, width / 2.0], [0.0, fx, height / 2.0], [0.0, 0.0, 1.0]])
 
 
 def pixel_grid(height: int, width: int) -> np.ndarray:

@@ -29,6 +29,9 @@ from fourrc.synth.raycast import Primitive, cast, render_frame
 VIDEO_NAME = "rgb.mp4"
 ARRAYS_NAME = "scene.npz"
 META_NAME = "meta.json"
+# What OpenCV's mp4v writer accepts (measured: 0.001 fps and sides of 8192 fail to open).
+MP4_FPS = (0.01, 65535.0)
+MP4_MAX_SIDE = 8190
 _ARRAY_FIELDS = ("rgb", "depth", "object_id", "local", "poses", "intrinsics", "extrinsics", "times")
 
 
@@ -265,22 +268,32 @@ class Scene:
 
     # ------------------------------------------------------------------ disk
     def save(self, directory) -> Path:
-        """Write ``rgb.mp4`` (mp4v), ``scene.npz`` (all arrays, compressed) and ``meta.json``."""
+        """Write ``scene.npz`` (all arrays, compressed), ``meta.json`` and ``rgb.mp4`` (mp4v).
+
+        The mp4 must hold every pixel of the GT: its encoder drops the last row or column of an
+        odd-sized frame, and opens only at 0.01..65535 fps and sides up to 8190, so such a scene is
+        refused (ValueError) before anything is written.  The ground truth is written first: an
+        mp4 that fails anyway (OSError) loses no GT."""
         import cv2
 
+        fps = self.fps or 12.0
+        if self.height % 2 or self.width % 2:
+            raise ValueError(f"the mp4 needs even frame sizes; got {self.height}x{self.width}")
+        if not (MP4_FPS[0] <= fps <= MP4_FPS[1] and max(self.height, self.width) <= MP4_MAX_SIDE):
+            raise ValueError(f"the mp4 needs {MP4_FPS[0]} <= fps <= {MP4_FPS[1]} and sides <= {MP4_MAX_SIDE}; "
+                             f"got {fps:g} fps, {self.height}x{self.width}")
         out = Path(directory)
         out.mkdir(parents=True, exist_ok=True)
-        fps = self.fps or 12.0
-        writer = cv2.VideoWriter(str(out / VIDEO_NAME), cv2.VideoWriter_fourcc(*"mp4v"), fps, (self.width, self.height))
-        if not writer.isOpened():
-            raise RuntimeError("OpenCV could not open an mp4v VideoWriter")
-        for frame in self.rgb:
-            writer.write(np.ascontiguousarray(frame[..., ::-1]))
-        writer.release()
         np.savez_compressed(out / ARRAYS_NAME, **{k: getattr(self, k) for k in _ARRAY_FIELDS})
         meta = dict(self.meta, primitives=[p.to_dict() for p in self.primitives],
                     shape={"frames": self.num_frames, "height": self.height, "width": self.width})
         (out / META_NAME).write_text(json.dumps(meta, indent=1))
+        writer = cv2.VideoWriter(str(out / VIDEO_NAME), cv2.VideoWriter_fourcc(*"mp4v"), fps, (self.width, self.height))
+        if not writer.isOpened():
+            raise OSError(f"OpenCV could not open an mp4v writer for {out / VIDEO_NAME} (the GT is written)")
+        for frame in self.rgb:
+            writer.write(np.ascontiguousarray(frame[..., ::-1]))
+        writer.release()
         return out
 
 

@@ -24,6 +24,9 @@ def _bad_config(tmp_path, text):
     (["eval", "--seeds", "0", "--checkpoint", "/nonexistent"], "a checkpoint is a directory"),
     (["train", "--config", "/nonexistent.yaml"], "No such file"),
     (["synth", "--seed", "1", "--frames", "0", "--out", "OUT"], "frames"),
+    (["synth", "--seed", "1", "--frames", "2", "--fps", "inf", "--out", "OUT"], "--fps must be in"),  # hung
+    (["synth", "--seed", "1", "--frames", "2", "--fps", "0.001", "--out", "OUT"], "--fps must be in"),  # traceback
+    (["synth", "--seed", "1", "--frames", "2", "--height", "9", "--out", "OUT"], "--height must be even"),  # cropped mp4
     (["keys", "new", "acme\n"], None),
     (["eval", "--seeds", "0", "--methods", ""], "no methods"),
     (["predict", "README.md", "--device", "bogus", "--out", "OUT"], "--device 'bogus'"),
@@ -46,6 +49,14 @@ def test_user_mistakes_are_one_line_errors_with_status_2(argv, says, tmp_path, c
     ("bogus_key: 1\n", "unknown keys ['bogus_key']"),
     ("log_every: two\n", "expected an integer"),
     ("data: [unclosed\n", "not valid YAML"),
+    # found in review: each was accepted and misread, or failed only after a training step
+    ("amp: 'off'\n", "amp: expected true or false"),  # a non-empty string is truthy
+    ("checkpoint_every: 0\n", "checkpoint_every must be >= 1"),  # ZeroDivisionError after step 1
+    ("loss:\n  sparse_fraction: [0.25]\n", "expected a list of 2 numbers"),  # uniform(0.25) is [0.25, 1)
+    ("loss:\n  cam_parts: [20, 5]\n", "expected a list of 3 numbers"),  # IndexError in step 1
+    ("optim:\n  grad_clip: 0\n", "grad_clip must be > 0"),  # zeroes every gradient
+    ("augment:\n  blur_sigma: [0, 1]\n", "blur_sigma must be"),  # a NaN kernel: every step skipped
+    ("data:\n  frames: 8\n", "expected a list of 2 numbers"),  # TypeError inside validate
 ])
 def test_bad_training_configs_are_named(extra, says, tmp_path, capsys):
     assert main(["train", "--config", str(_bad_config(tmp_path, extra)), "--run-dir", str(tmp_path)]) == 2
