@@ -21,6 +21,9 @@ from pathlib import Path
 
 from .manifest import MANIFEST_NAME
 
+# torch's dynamo exporter emits opset 18 and later (17 fails in ONNX Runtime's graph check).
+MIN_OPSET = 18
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--checkpoint", type=Path, default=None,
@@ -31,7 +34,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                        help="the server's ONNX cache folder (FOURRC_ONNX_CACHE_DIR): export there unless present")
     parser.add_argument("--fp16", action="store_true",
                         help="half-precision heavy layers, fp32 I/O (for CUDA/TensorRT; slower on CPU)")
-    parser.add_argument("--opset", type=int, default=None, help="ONNX opset (default: the pinned one)")
+    parser.add_argument("--opset", type=int, default=None,
+                        help=f"ONNX opset, {MIN_OPSET} or later (default: the pinned one)")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -40,6 +44,12 @@ def run(args: argparse.Namespace) -> int:
     from . import exporter
 
     logging.basicConfig(level=logging.INFO, format="%(message)s")
+    if args.opset is not None:  # before the model loads and a minute of exporting
+        import onnx
+
+        newest = onnx.defs.onnx_opset_version()
+        if not MIN_OPSET <= args.opset <= newest:
+            raise ValueError(f"--opset must be in [{MIN_OPSET}, {newest}] (this onnx's newest); got {args.opset}")
     if args.checkpoint is not None:
         from fourrc.model.checkpoint import load_checkpoint
 
@@ -49,19 +59,27 @@ def run(args: argparse.Namespace) -> int:
 
         model, info = load_default_model()
 
+    opset = exporter.OPSET if args.opset is None else args.opset
+    try:
+        return _export(args, exporter, model, info, opset)
+    except exporter.ExportError as exc:  # e.g. an opset the exporter cannot reach: one line, status 2
+        raise ValueError(str(exc)) from exc
+
+
+def _export(args, exporter, model, info, opset: int) -> int:
     if args.cache is not None:
-        path = exporter.ensure_export(model, info, args.cache, fp16=args.fp16)
+        path = exporter.ensure_export(model, info, args.cache, fp16=args.fp16, opset=opset)
         print(json.dumps({"cache": str(path), "checkpoint": info.hash, "preset": info.preset}, indent=2))
         return 0
     out: Path = args.out
     if out.exists() and (not out.is_dir() or (any(out.iterdir()) and not (out / MANIFEST_NAME).exists())):
-        print(f"fourrc export: {out} exists and is not an export folder; refusing to overwrite it", file=sys.stderr)
-        return 2
+        raise ValueError(f"{out} exists and is not an export folder; refusing to overwrite it")
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.tmp-", dir=out.parent))
     try:
         manifest = exporter.export_heads(model, tmp, checkpoint_hash=info.hash, preset=info.preset,
-                                         fp16=args.fp16, opset=args.opset or exporter.OPSET)
+                                         fp16=args.fp16, opset=opset)
+        exporter.set_published_mode(tmp)
         if out.exists():
             old = Path(tempfile.mkdtemp(prefix=f".{out.name}.old-", dir=out.parent))
             out.rename(old / out.name)

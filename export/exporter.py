@@ -262,6 +262,13 @@ def _name_dynamic_axes(prog, spec: _GraphSpec) -> None:
     prog.rename_axes(mapping)
 
 
+def _opset_of(path: Path) -> int | None:
+    import onnx
+
+    m = onnx.load(str(path), load_external_data=False)
+    return next((int(o.version) for o in m.opset_import if o.domain in ("", "ai.onnx")), None)
+
+
 def _io_specs(path: Path) -> tuple[list[dict], list[dict]]:
     import onnx
 
@@ -301,6 +308,11 @@ def _export_graph(spec: _GraphSpec, out_dir: Path, opset: int) -> dict[str, Any]
         stale.unlink()
     prog.save(path, external_data=False)  # > 2 GB: onnxscript switches to <name>.onnx.data itself
     files = sorted(p.name for p in out_dir.iterdir() if p.name == path.name or p.name.startswith(path.name + "."))
+    # The converter only logs when it cannot reach the opset asked for, and keeps its own.
+    written = _opset_of(path)
+    if written != opset:
+        raise ExportError(f"{spec.name}: asked for ONNX opset {opset}, the exporter wrote opset {written} "
+                          f"(use one it supports, e.g. the default {OPSET})")
     inputs, outputs = _io_specs(path)
     return {
         "file": path.name,
@@ -474,21 +486,38 @@ def cache_key(checkpoint_hash: str, fp16: bool = False) -> str:
     return f"{checkpoint_hash}{'-fp16' if fp16 else ''}"
 
 
-def _valid(path: Path, checkpoint_hash: str, fp16: bool) -> bool:
+def made_by(opset: int = OPSET) -> dict[str, Any]:
+    """What a cached export must have been made by to be reused: this fourrc, at this opset."""
+    import fourrc
+
+    return {"fourrc": fourrc.__version__, "opset": opset}
+
+
+def _valid(path: Path, checkpoint_hash: str, fp16: bool, opset: int = OPSET) -> bool:
     try:
-        check_export(path, checkpoint_hash=checkpoint_hash, fp16=fp16)
+        check_export(path, checkpoint_hash=checkpoint_hash, fp16=fp16, made_by=made_by(opset))
         return True
     except ExportError:
         return False
 
 
-def publish_export(tmp_dir: Path, final: Path, checkpoint_hash: str, fp16: bool) -> Path:
+def set_published_mode(tmp: Path) -> None:
+    """``mkdtemp`` makes its folder 0700: an export renamed into place as is could be read by its
+    owner only (an image run under another UID, a cache shared between users).  Give it the
+    mode a plain ``mkdir`` would have (0777 less the umask)."""
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(tmp, 0o777 & ~umask)
+
+
+def publish_export(tmp_dir: Path, final: Path, checkpoint_hash: str, fp16: bool, opset: int = OPSET) -> Path:
     """Move a finished export ``tmp_dir`` to ``final`` atomically (one ``rename``).
 
     When ``final`` already holds a valid export (another process won the race) ``tmp_dir`` is
     removed and ``final`` is returned; an invalid ``final`` (old format, other checkpoint, broken)
     is moved aside and replaced.  Readers never see a half-written ``final``.
     """
+    set_published_mode(tmp_dir)
     for _ in range(3):
         try:
             os.rename(tmp_dir, final)
@@ -496,7 +525,7 @@ def publish_export(tmp_dir: Path, final: Path, checkpoint_hash: str, fp16: bool)
         except OSError as exc:
             if exc.errno not in (errno.EEXIST, errno.ENOTEMPTY, errno.EISDIR, errno.ENOTDIR):
                 raise
-        if _valid(final, checkpoint_hash, fp16):
+        if _valid(final, checkpoint_hash, fp16, opset):
             shutil.rmtree(tmp_dir, ignore_errors=True)
             return final
         trash = final.with_name(f".{final.name}.old-{os.getpid()}-{os.urandom(4).hex()}")
@@ -525,8 +554,10 @@ def _lock(path: Path):
             fcntl.flock(f, fcntl.LOCK_UN)
 
 
-def ensure_export(model: Any, checkpoint_info: Any, cache_dir: str | os.PathLike, fp16: bool = False) -> Path:
-    """``cache_dir/<checkpoint hash>[-fp16]/``, exported on first use and reused afterwards.
+def ensure_export(model: Any, checkpoint_info: Any, cache_dir: str | os.PathLike, fp16: bool = False,
+                  opset: int = OPSET) -> Path:
+    """``cache_dir/<checkpoint hash>[-fp16]/``, exported on first use and reused afterwards, as
+    long as it was made by this fourrc at this ``opset`` and every file has its sha256.
 
     ``checkpoint_info``: a ``CheckpointInfo`` (``.hash``, ``.preset``).  The export is written into
     a temporary folder beside the final one and renamed into place, so a concurrent process never
@@ -536,16 +567,16 @@ def ensure_export(model: Any, checkpoint_info: Any, cache_dir: str | os.PathLike
     cache_dir.mkdir(parents=True, exist_ok=True)
     key = cache_key(checkpoint_info.hash, fp16)
     final = cache_dir / key
-    if _valid(final, checkpoint_info.hash, fp16):
+    if _valid(final, checkpoint_info.hash, fp16, opset):
         return final
     with _lock(cache_dir / f".{key}.lock"):
-        if _valid(final, checkpoint_info.hash, fp16):  # another process finished while we waited
+        if _valid(final, checkpoint_info.hash, fp16, opset):  # another process finished while we waited
             return final
         tmp = Path(tempfile.mkdtemp(prefix=f".{key}.tmp-", dir=cache_dir))
         try:
             export_heads(model, tmp, checkpoint_hash=checkpoint_info.hash,
-                         preset=getattr(checkpoint_info, "preset", None), fp16=fp16)
-            return publish_export(tmp, final, checkpoint_info.hash, fp16)
+                         preset=getattr(checkpoint_info, "preset", None), fp16=fp16, opset=opset)
+            return publish_export(tmp, final, checkpoint_info.hash, fp16, opset)
         finally:
             if tmp.exists():
                 shutil.rmtree(tmp, ignore_errors=True)

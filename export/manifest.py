@@ -88,21 +88,49 @@ def file_digest(path: str | os.PathLike) -> str:
     return h.hexdigest()
 
 
+# Files this process has hashed, by identity (device, inode, size, mtime): a start-up that checks
+# an export twice (ensure_export, then load_heads) reads every byte once.
+_verified: dict[tuple[int, int, int, int], str] = {}
+
+
+def _digest_once(path: Path) -> str:
+    st = path.stat()
+    ident = (st.st_dev, st.st_ino, st.st_size, st.st_mtime_ns)
+    if ident not in _verified:
+        _verified[ident] = file_digest(path)
+    return _verified[ident]
+
+
 def check_export(
     export_dir: str | os.PathLike,
     checkpoint_hash: str | None = None,
     fp16: bool | None = None,
-    verify_digests: bool = False,
+    verify_digests: bool = True,
+    made_by: dict[str, Any] | None = None,
 ) -> dict[str, Any]:
     """Read and check an export folder; returns its manifest.
 
     Raises :class:`StaleExportError` when the manifest's format version is not this code's, when
-    ``checkpoint_hash`` is given and differs from the manifest's, or when ``fp16`` is given and
-    differs; :class:`IncompleteExportError` when a listed file is missing or has the wrong size
-    (``verify_digests=True`` also compares sha256, which reads every byte).
+    ``checkpoint_hash`` is given and differs from the manifest's, when ``fp16`` is given and
+    differs, or when ``made_by`` (``{"fourrc": version, "opset": n}``) is given and the export was
+    made by another fourrc version or at another opset (the server's cache: a new release may
+    change the graphs); :class:`IncompleteExportError` when the manifest is malformed, or a listed
+    file is missing or has the wrong size or sha256.  The sha256 check reads every byte once per
+    process (two exports of one preset from different checkpoints have the same file sizes);
+    ``verify_digests=False`` skips it.
     """
     export_dir = Path(export_dir)
     m = read_manifest(export_dir)
+    try:
+        return _check(export_dir, m, checkpoint_hash, fp16, verify_digests, made_by)
+    except (AttributeError, KeyError, TypeError, ValueError) as exc:
+        raise IncompleteExportError(f"{export_dir}: malformed manifest ({type(exc).__name__}: {exc}); "
+                                    + reexport_hint(export_dir)) from exc
+
+
+def _check(export_dir: Path, m: dict[str, Any], checkpoint_hash, fp16, verify_digests, made_by) -> dict[str, Any]:
+    if not isinstance(m, dict):
+        raise TypeError("the manifest is not a JSON object")
     version = m.get("format_version")
     if version != FORMAT_VERSION:
         raise StaleExportError(
@@ -118,6 +146,12 @@ def check_export(
         )
     if fp16 is not None and bool((m.get("options") or {}).get("fp16")) != bool(fp16):
         raise StaleExportError(f"{export_dir}: export has fp16={not fp16}, fp16={fp16} was asked for")
+    if made_by is not None:
+        found = {"fourrc": (m.get("versions") or {}).get("fourrc"), "opset": m.get("opset")}
+        if found != made_by:
+            raise StaleExportError(f"{export_dir}: made by fourrc {found['fourrc']} at opset {found['opset']}, "
+                                   f"this is fourrc {made_by['fourrc']} at opset {made_by['opset']}; "
+                                   + reexport_hint(export_dir))
     models = m.get("models")
     if not isinstance(models, dict) or any(name not in models for name in HEAD_NAMES):
         raise IncompleteExportError(f"{export_dir}: manifest lists no models {HEAD_NAMES}; {reexport_hint(export_dir)}")
@@ -140,6 +174,6 @@ def check_export(
                 raise IncompleteExportError(
                     f"{path}: {size} bytes, the manifest says {meta['bytes']}; {reexport_hint(export_dir)}"
                 )
-            if verify_digests and file_digest(path) != meta["sha256"]:
+            if verify_digests and _digest_once(path) != meta["sha256"]:
                 raise IncompleteExportError(f"{path}: sha256 differs from the manifest; {reexport_hint(export_dir)}")
     return m

@@ -3,8 +3,12 @@ and the geometry-only (DA3-style) checkpoint exported with ``fourrc export``."""
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
+import stat
+import tempfile
+from pathlib import Path
 
 import numpy as np
 import onnxruntime
@@ -13,7 +17,7 @@ import torch
 
 from fourrc.export import ensure_export, load_heads, read_manifest
 from fourrc.export.exporter import TOLERANCE_FP32, cache_key, publish_export
-from fourrc.export.manifest import MANIFEST_NAME, check_export
+from fourrc.export.manifest import MANIFEST_NAME, IncompleteExportError, StaleExportError, check_export
 
 pytestmark = pytest.mark.slow
 
@@ -160,3 +164,81 @@ def test_cli_refuses_to_overwrite_a_foreign_folder(tmp_path, da3_checkpoint, cap
     assert main(["export", "--checkpoint", str(path), "--out", str(out)]) == 2
     assert "not an export folder" in capsys.readouterr().err
     assert sorted(p.name for p in out.iterdir()) == ["notes.txt"]
+
+
+# ---------------------------------------------------------------------------- review findings
+
+
+def _copy(export_dir, tmp_path, name="copy"):
+    out = tmp_path / name
+    shutil.copytree(export_dir, out)
+    return out
+
+
+def test_a_file_of_the_right_size_and_other_weights_is_refused(fp32_export, tmp_path, tiny_model):
+    """Two exports of one preset from different checkpoints have files of the same size: only the
+    sha256 tells a mixed-up folder from the real one, and load_heads and the cache check it."""
+    _, info = tiny_model
+    mixed = _copy(fp32_export, tmp_path)
+    blob = bytearray((mixed / "camera.onnx").read_bytes())
+    blob[-1] ^= 0xFF  # same size, other bytes
+    (mixed / "camera.onnx").write_bytes(bytes(blob))
+    with pytest.raises(IncompleteExportError, match="sha256"):
+        load_heads(mixed, checkpoint_hash=info.hash, threads=1, warmup=False)
+    assert check_export(mixed, info.hash, verify_digests=False)  # the size check alone passes
+
+
+def test_the_cache_does_not_reuse_an_export_of_another_fourrc_or_opset(fp32_export, tmp_path, tiny_model):
+    from fourrc.export.exporter import _valid, made_by
+
+    _, info = tiny_model
+    assert _valid(fp32_export, info.hash, False)
+    older = _copy(fp32_export, tmp_path, "older")
+    m = json.loads((older / MANIFEST_NAME).read_text())
+    m["versions"]["fourrc"] = "0.0.1"
+    (older / MANIFEST_NAME).write_text(json.dumps(m))
+    assert not _valid(older, info.hash, False)
+    with pytest.raises(StaleExportError, match="fourrc 0.0.1"):
+        check_export(older, info.hash, made_by=made_by())
+    assert not _valid(fp32_export, info.hash, False, opset=21)
+
+
+@pytest.mark.parametrize("damage", [
+    lambda m: m.update(checkpoint="abc"), lambda m: m["models"]["geometry"].pop("files"),
+    lambda m: m["models"]["camera"]["files"]["camera.onnx"].pop("bytes"), lambda m: m.update(models=[1, 2]),
+])
+def test_a_malformed_manifest_is_an_incomplete_export_not_a_crash(damage, fp32_export, tmp_path, tiny_model):
+    """A malformed manifest raised AttributeError/KeyError/TypeError, which the cache did not
+    catch: server start-up crashed instead of exporting again."""
+    from fourrc.export.exporter import _valid
+
+    _, info = tiny_model
+    broken = _copy(fp32_export, tmp_path)
+    m = json.loads((broken / MANIFEST_NAME).read_text())
+    damage(m)
+    (broken / MANIFEST_NAME).write_text(json.dumps(m))
+    with pytest.raises(IncompleteExportError):
+        check_export(broken, info.hash)
+    assert not _valid(broken, info.hash, False)
+
+
+def test_published_exports_are_readable_by_others(fp32_export, tmp_path, tiny_model):
+    """mkdtemp makes 0700 folders: an export renamed into place as is could not be read by an
+    image run under another UID or a shared cache."""
+    _, info = tiny_model
+    tmp = Path(tempfile.mkdtemp(dir=tmp_path))
+    for f in fp32_export.iterdir():
+        shutil.copy(f, tmp / f.name)
+    final = publish_export(tmp, tmp_path / info.hash, info.hash, fp16=False)
+    umask = os.umask(0)
+    os.umask(umask)
+    assert stat.S_IMODE(final.stat().st_mode) == 0o777 & ~umask
+
+
+@pytest.mark.parametrize("opset", ["17", "99"])
+def test_an_opset_the_exporter_cannot_write_is_refused_at_once(opset, tmp_path, capsys):
+    from fourrc.cli import main
+
+    assert main(["export", "--out", str(tmp_path / "x"), "--opset", opset]) == 2
+    err = capsys.readouterr().err
+    assert "--opset must be in [18," in err and "Traceback" not in err
