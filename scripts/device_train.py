@@ -9,7 +9,9 @@ command and at most 16 MiB per file coming back.  So this script
 1. puts ``fourrc`` on ``sys.path`` without installing it: a folder of links that mirrors
    ``pyproject.toml``'s ``package-dir`` mapping (``fourrc.model`` -> ``model/``, ...);
 2. with ``--fit-steps N``, first times N steps of the config in a throw-away run and sets
-   ``steps`` to what fits in ``--seconds`` (so the learning-rate schedule ends inside the call);
+   ``steps`` to what fits in what is left of ``--seconds`` (the timing run counts against it, so
+   that start-up, timing, training and export stay inside the call's limit, and the
+   learning-rate schedule ends inside the call);
    then trains with ``fourrc.train.loop.train(..., time_limit=seconds)``, which checkpoints and
    exports the step it reached if the time is up first (``--device``, ``--workers`` as in
    ``fourrc train``);
@@ -30,6 +32,7 @@ import os
 import shutil
 import sys
 import tempfile
+import time
 import tomllib
 from pathlib import Path
 
@@ -100,7 +103,8 @@ def fitted_steps(cfg, seconds: float, probe_steps: int) -> tuple[int, float]:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--config", help="training config (YAML)")
-    ap.add_argument("--seconds", type=float, default=420.0, help="training time limit (the call's limit is 600 s)")
+    ap.add_argument("--seconds", type=float, default=420.0,
+                    help="time for timing and training together (the call's limit is 600 s)")
     ap.add_argument("--out", help="where the model comes back ($OUT on the device machine)")
     ap.add_argument("--device", default="cuda")
     ap.add_argument("--workers", type=int, default=max(0, (os.cpu_count() or 1) - 1), help="data-loader processes")
@@ -130,10 +134,14 @@ def main() -> int:
         cfg.init_from = str(ROOT / cfg.init_from)
     gpu = torch.cuda.get_device_name(0) if torch.cuda.is_available() else "none"
     print(f"torch {torch.__version__}, GPU {gpu}; fourrc from {Path(sys.modules['fourrc'].__file__).parent}", flush=True)
+    started = time.monotonic()
     if args.fit_steps:
-        cfg.steps, per_step = fitted_steps(cfg, args.seconds, args.fit_steps)
-        print(f"{per_step:.3f} s per step of {cfg.batch_size} clip(s): {cfg.steps} steps in {args.seconds:g} s", flush=True)
-    train(cfg, time_limit=args.seconds)
+        _, per_step = fitted_steps(cfg, args.seconds, args.fit_steps)
+        left = max(1.0, args.seconds - (time.monotonic() - started))
+        cfg.steps = max(1, int(left / per_step))
+        print(f"{per_step:.3f} s per step of {cfg.batch_size} clip(s): {cfg.steps} steps in the {left:.0f} s "
+              f"left of {args.seconds:g} s", flush=True)
+    train(cfg, time_limit=max(0.0, args.seconds - (time.monotonic() - started)))
 
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)

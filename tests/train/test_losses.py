@@ -147,7 +147,14 @@ def test_ray_targets_give_back_the_cameras(clip):
     rays = ray_targets(ext, clip.intrinsics, (H, W), (H // 14 * 8, W // 14 * 8))
     R, T, _, _ = geometry.recover_camera_from_rays(rays.float(), torch.ones(rays.shape[:-1]))
     c2w = geometry.invert_se3(ext.float())
-    assert torch.allclose(R, c2w[:, :3, :3], atol=1e-4) and torch.allclose(T, c2w[:, :3, 3], atol=1e-3)
+    assert torch.allclose(T, c2w[:, :3, 3], atol=1e-3)
+    # DA3's factorisation of the ray homography is exact for a principal point on the ray map's
+    # centre ((W-1)/2 in pixel-centre coordinates); the synthetic K has DA3's decoded (W/2, H/2),
+    # half a pixel off, which the rotation absorbs: at most atan(0.5 px / f).
+    cos = ((R.transpose(-1, -2) @ c2w[:, :3, :3]).diagonal(dim1=-2, dim2=-1).sum(-1) - 1) / 2
+    angle = torch.arccos(cos.clamp(-1, 1))
+    half_pixel = torch.atan(0.5 * 2 ** 0.5 / clip.intrinsics[:, 0, 0].float())
+    assert (angle <= 1.05 * half_pixel).all(), (angle, half_pixel)
     # centre ray of a centred principal point looks along the optical axis
     d = rays[..., :3] / rays[..., :3].norm(dim=-1, keepdim=True)
     axis = c2w[:, :3, 2].double()
