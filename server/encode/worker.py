@@ -33,7 +33,7 @@ from fourrc.server.encode.jobs import ACTIVE, JobRecord, JobStore
 from fourrc.server.encode.queue import Delivery, JobQueue
 from fourrc.server.errors import APIError
 from fourrc.server.ingest.decode import Sampling, decode
-from fourrc.server.store.base import LatentStore, StoreFull, VideoMeta
+from fourrc.server.store.base import LatentStore, StoreFull, TakenOver, VideoMeta
 
 log = logging.getLogger("fourrc.worker")
 
@@ -158,6 +158,13 @@ class EncodeWorker:
             await self._encode(delivery, record, attempt)
         except asyncio.CancelledError:
             raise
+        except TakenOver as exc:
+            # A newer attempt of this job (its delivery reclaimed from us while we stalled) writes
+            # the video now: leave it, and its delivery, to that attempt.
+            log.warning("stopping: %s", exc, extra={"video_id": vid})
+            current = await self.jobs.get(vid)
+            if current is None or current.generation != record.generation:
+                await self.queue.ack(delivery)  # deleted or replaced meanwhile: nobody needs it
         except APIError as exc:  # the video itself is bad: no retry
             log.info("video rejected: %s", exc.message, extra={"video_id": vid})
             await self._fail(delivery, record, exc.message, exc.code)

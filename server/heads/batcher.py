@@ -2,9 +2,13 @@
 
 Requests that arrive while a call is running (or within ``max_wait_ms`` of an idle head) are
 merged into one ONNX Runtime call when their inputs have the same trailing shapes (same patch
-grid), up to ``max_batch`` items.  At most one call per head runs at a time: on CPU one call
-already uses every core, so concurrency comes from batching, not from parallel calls.  When
-``max_queue`` items are waiting, new requests are refused with :class:`Overloaded` (503).
+grid), up to ``max_batch`` items; a request of more items is run in chunks of ``max_batch`` (the
+memory of one call grows with its batch: ~50 MiB per motion pair at 252 px for ``tiny``).  At
+most one call per head runs at a time: on CPU one call already uses every core, so concurrency
+comes from batching, not from parallel calls.  A request that would take the waiting items past
+``max_queue`` is refused with :class:`Overloaded` (503; an idle head takes any request).  A
+request whose caller goes away (client disconnect, a failed sibling) leaves the queue at once:
+nothing runs for it.
 """
 
 from __future__ import annotations
@@ -61,15 +65,36 @@ class HeadBatcher:
         """Run the head on ``feeds`` (each with the same leading batch size n >= 1)."""
         n = next(iter(feeds.values())).shape[0]
         if self._queued_items + n > self.max_queue and self._queued_items > 0:
-            raise Overloaded(f"{self.name} head queue is full ({self._queued_items} waiting)")
+            raise Overloaded(f"{self.name} head queue is full: {self._queued_items} items waiting, this request "
+                             f"has {n}, the limit is {self.max_queue}")
         key = tuple((k, v.shape[1:], v.dtype.str) for k, v in sorted(feeds.items()))
-        future = asyncio.get_running_loop().create_future()
-        self._queue.append(_Pending(feeds, n, key, future))
+        loop = asyncio.get_running_loop()
+        chunks = [_Pending({k: v[i : i + self.max_batch] for k, v in feeds.items()}, min(self.max_batch, n - i), key,
+                           loop.create_future())
+                  for i in range(0, n, self.max_batch)]
+        self._queue.extend(chunks)
         self._queued_items += n
         self._gauge()
         if self._drainer is None or self._drainer.done():
             self._drainer = asyncio.create_task(self._drain())
-        return await future
+        try:
+            parts = [await p.future for p in chunks]
+        except BaseException:  # cancelled (or a chunk failed): the rest must not run for nobody
+            self._withdraw(chunks)
+            raise
+        if len(parts) == 1:
+            return parts[0]
+        return {k: np.concatenate([part[k] for part in parts]) for k in parts[0]}
+
+    def _withdraw(self, chunks: list[_Pending]) -> None:
+        for p in chunks:
+            p.future.cancel()
+        mine = {id(p) for p in chunks}
+        gone = [p for p in self._queue if id(p) in mine]
+        if gone:
+            self._queue = deque(p for p in self._queue if id(p) not in mine)
+            self._queued_items -= sum(p.n for p in gone)
+            self._gauge()
 
     def _gauge(self) -> None:
         if self.metrics is not None:
@@ -94,36 +119,41 @@ class HeadBatcher:
         while self._queue:
             if idle and self._queued_items < self.max_batch and self.max_wait_s > 0:
                 await asyncio.sleep(self.max_wait_s)  # give companions a moment to arrive
+                if not self._queue:  # all withdrawn meanwhile
+                    break
             batch = self._take_batch()
             n = sum(p.n for p in batch)
             self._queued_items -= n
             self._gauge()
-            feeds = (
-                batch[0].feeds
-                if len(batch) == 1
-                else {k: np.concatenate([p.feeds[k] for p in batch]) for k in batch[0].feeds}
-            )
-            started = time.perf_counter()
+            idle = False
             try:
-                outputs = await asyncio.to_thread(self._run, feeds)
-            except Exception as exc:  # noqa: BLE001 - delivered to every waiting request
+                await self._run_batch(batch, n)
+            except BaseException as exc:  # whatever failed (a merge out of memory, too): nobody waits forever
                 for p in batch:
                     if not p.future.done():
-                        p.future.set_exception(exc)
-                idle = False
-                continue
-            self.calls += 1
-            if self.metrics is not None:
-                self.metrics.head_calls.labels(head=self.name).inc()
-                self.metrics.head_seconds.labels(head=self.name).observe(time.perf_counter() - started)
-                self.metrics.head_batch_size.labels(head=self.name).observe(n)
-            offset = 0
-            for p in batch:
-                part = {k: v[offset : offset + p.n] for k, v in outputs.items()}
-                offset += p.n
-                if not p.future.done():  # the client may have gone away
-                    p.future.set_result(part)
-            idle = False
+                        p.future.set_exception(exc if isinstance(exc, Exception) else Overloaded("head stopped"))
+                if not isinstance(exc, Exception):
+                    raise
+
+    async def _run_batch(self, batch: list[_Pending], n: int) -> None:
+        feeds = (
+            batch[0].feeds
+            if len(batch) == 1
+            else {k: np.concatenate([p.feeds[k] for p in batch]) for k in batch[0].feeds}
+        )
+        started = time.perf_counter()
+        outputs = await asyncio.to_thread(self._run, feeds)
+        self.calls += 1
+        if self.metrics is not None:
+            self.metrics.head_calls.labels(head=self.name).inc()
+            self.metrics.head_seconds.labels(head=self.name).observe(time.perf_counter() - started)
+            self.metrics.head_batch_size.labels(head=self.name).observe(n)
+        offset = 0
+        for p in batch:
+            part = {k: v[offset : offset + p.n] for k, v in outputs.items()}
+            offset += p.n
+            if not p.future.done():  # the client may have gone away
+                p.future.set_result(part)
 
 
 class DirectHead:

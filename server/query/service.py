@@ -150,7 +150,7 @@ class QueryService:
             "patch_tokens": np.stack([f.patch_tokens for f in frames]).astype(np.float32),
             "camera_token": np.stack([f.camera_token for f in frames]).astype(np.float32),
         }
-        out, first = await asyncio.gather(self._call(self.heads.geometry, feeds), self.first_camera(meta))
+        out, first = await gather_or_cancel(self._call(self.heads.geometry, feeds), self.first_camera(meta))
         return rebase_outputs(out, first)
 
     async def motion(self, meta: VideoMeta, sources: list[FrameLatent], targets: list[FrameLatent]) -> dict[str, np.ndarray]:
@@ -163,7 +163,7 @@ class QueryService:
             "target_tokens": np.stack([f.patch_tokens for f in targets]).astype(np.float32),
             "target_time_token": np.stack([f.time_token for f in targets]).astype(np.float32),
         }
-        out, first = await asyncio.gather(self._call(self.heads.motion, feeds), self.first_camera(meta))
+        out, first = await gather_or_cancel(self._call(self.heads.motion, feeds), self.first_camera(meta))
         return rebase_outputs(out, first)
 
     # -- queries -----------------------------------------------------------------------------
@@ -180,7 +180,7 @@ class QueryService:
         geo_task = self.geometry(meta, [frames[s] for s in sources]) if needed_geo else None
         mot_task = (self.motion(meta, [frames[pairs[k][0]] for k in moving], [frames[pairs[k][1]] for k in moving])
                     if want_motion and moving else None)
-        geo, mot = await asyncio.gather(geo_task or _none(), mot_task or _none())
+        geo, mot = await gather_or_cancel(geo_task or _none(), mot_task or _none())
         row_of = {s: r for r, s in enumerate(sources)}
         motion_row = {k: r for r, k in enumerate(moving)}
         results = []
@@ -225,15 +225,14 @@ class QueryService:
         for r, t in enumerate(targets):
             if t == source:
                 tracks[r], conf[r] = base, base_conf
-        # dense motion per target, sampled and dropped chunk by chunk (memory stays bounded)
-        calls = []
-        for c in range(0, len(moving), chunk):
-            rows = moving[c : c + chunk]
-            calls.append((rows, self.motion(meta, [frames[source]] * len(rows), [frames[targets[r]] for r in rows])))
-        outs = await asyncio.gather(*(call for _, call in calls))
-        for (rows, _), out in zip(calls, outs):
+        # Dense motion per target, sampled and dropped chunk by chunk as each chunk's call returns
+        # (memory stays bounded by the chunks in flight, not by all targets' dense maps).
+        async def sample(rows: list[int]) -> None:
+            out = await self.motion(meta, [frames[source]] * len(rows), [frames[targets[r]] for r in rows])
             tracks[rows] = base[None] + bilinear(out["motion"], xy)
             conf[rows] = bilinear(out["motion_conf"], xy)
+
+        await gather_or_cancel(*(sample(moving[c : c + chunk]) for c in range(0, len(moving), chunk)))
         return {"source": source, "targets": targets, "target_times": [meta.timestamps[t] for t in targets],
                 "points": xy.astype(np.float32), "tracks": tracks, "confidence": conf}
 
@@ -269,6 +268,19 @@ class QueryService:
             cached = await self._call(self.heads.camera, {"camera_token": tokens, "image_size": size})
             self.hot.put(meta.video_id, meta.generation, -1, cached, sum(v.nbytes for v in cached.values()))
         return cached
+
+
+async def gather_or_cancel(*aws):
+    """``asyncio.gather``, except that when one fails (or the caller is cancelled) the others are
+    cancelled too: their head calls leave the batchers' queues instead of running for nobody."""
+    tasks = [asyncio.ensure_future(a) for a in aws]
+    try:
+        return await asyncio.gather(*tasks)
+    except BaseException:
+        for t in tasks:
+            t.cancel()
+        await asyncio.gather(*tasks, return_exceptions=True)
+        raise
 
 
 async def _none():

@@ -12,6 +12,7 @@ from fourrc.server.store.base import (
     StoreFull,
     StoreStats,
     StoreUnavailable,
+    TakenOver,
     VideoGone,
     VideoMeta,
 )
@@ -24,6 +25,7 @@ __all__ = [
     "StoreFull",
     "StoreStats",
     "StoreUnavailable",
+    "TakenOver",
     "VideoGone",
     "VideoMeta",
 ]

@@ -20,6 +20,12 @@ class IncompleteVideo(Exception):
     """A commit found frames missing (evicted while being written); nothing was published."""
 
 
+class TakenOver(IncompleteVideo):
+    """Another encode of the video (another generation) took it over while this writer was
+    writing it.  The writer must stop and leave the video to the other one: its later writes
+    would wipe what the other has written."""
+
+
 class StoreUnavailable(Exception):
     """The backend cannot be reached (e.g. Redis down)."""
 
@@ -87,7 +93,12 @@ class LatentStore(abc.ABC):
 
     @abc.abstractmethod
     async def write_frames(self, video_id: str, frames: Mapping[int, bytes], *, generation: str) -> None:
-        """Store serialised frames; ``generation`` identifies this encode (a restart starts a new one)."""
+        """Store serialised frames; ``generation`` identifies this encode (a restart starts a new one).
+
+        The first write of a generation replaces whatever the video held (a half-written earlier
+        encode); a later write of the same generation by this store object continues it, and
+        raises :class:`TakenOver` (writing nothing) when another generation replaced it in
+        between, :class:`IncompleteVideo` when the video was evicted or deleted in between."""
 
     @abc.abstractmethod
     async def write_extra(self, video_id: str, name: str, data: bytes, *, generation: str) -> None:

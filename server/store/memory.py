@@ -8,7 +8,7 @@ from collections import OrderedDict
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
-from fourrc.server.store.base import IncompleteVideo, LatentStore, StoreStats, VideoGone, VideoMeta
+from fourrc.server.store.base import IncompleteVideo, LatentStore, StoreStats, TakenOver, VideoGone, VideoMeta
 
 
 @dataclass
@@ -34,6 +34,7 @@ class MemoryLatentStore(LatentStore):
         self._videos: OrderedDict[str, _Entry] = OrderedDict()
         self._bytes = 0
         self._lock = threading.Lock()  # the worker may call from its own thread
+        self._started: set[tuple[str, str]] = set()  # (video, generation) this store has begun to write
 
     # -- internals (hold the lock) -----------------------------------------------------------
     def _live(self, video_id: str) -> _Entry | None:
@@ -53,10 +54,15 @@ class MemoryLatentStore(LatentStore):
     def _entry_for_write(self, video_id: str, generation: str) -> _Entry:
         entry = self._live(video_id)
         if entry is None or entry.generation != generation:
+            if (video_id, generation) in self._started:  # this writer's video is gone or replaced
+                if entry is None:
+                    raise IncompleteVideo(f"video {video_id} was evicted or deleted while it was written")
+                raise TakenOver(f"video {video_id}: another encode took it over while this one was writing")
             if entry is not None:
                 self._drop(video_id)
             entry = _Entry(generation=generation)
             self._videos[video_id] = entry
+            self._started = {k for k in self._started if k[0] != video_id} | {(video_id, generation)}
         self._videos.move_to_end(video_id)
         return entry
 
@@ -103,6 +109,7 @@ class MemoryLatentStore(LatentStore):
                 raise IncompleteVideo(f"video {meta.video_id} is larger than the store's capacity")
             entry.meta = meta
             entry.expires_at = self._clock() + ttl_s
+            self._started.discard((meta.video_id, meta.generation))
 
     async def get_meta(self, video_id: str) -> VideoMeta | None:
         with self._lock:

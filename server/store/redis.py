@@ -31,6 +31,7 @@ from fourrc.server.store.base import (
     StoreFull,
     StoreStats,
     StoreUnavailable,
+    TakenOver,
     VideoGone,
     VideoMeta,
 )
@@ -52,10 +53,13 @@ end
 return 0
 """
 
-# Fields are written only while ``gen`` is the writer's: a writer that lost the video to a newer
-# encode between two batches gets -1 and writes nothing.  ARGV: generation, field, value, ...
+# Fields are written only while ``gen`` is the writer's: a writer that lost the video to another
+# encode between two batches gets -1, one whose video was evicted or deleted -2; neither writes.
+# ARGV: generation, field, value, ...
 _WRITE_IF_GENERATION = """
-if redis.call('HGET', KEYS[1], 'gen') ~= ARGV[1] then return -1 end
+local g = redis.call('HGET', KEYS[1], 'gen')
+if not g then return -2 end
+if g ~= ARGV[1] then return -1 end
 for i = 2, #ARGV, 2 do redis.call('HSET', KEYS[1], ARGV[i], ARGV[i + 1]) end
 return 1
 """
@@ -120,15 +124,28 @@ class RedisLatentStore(LatentStore):
         await self._write_prefix(keys=[key], args=[generation, PENDING_TTL_S])
 
     async def _write_fields(self, key: str, video_id: str, generation: str, fields: list) -> None:
-        """HSET ``fields`` (name, value, name, value, ...) unless another generation took the key."""
-        if await self._write_if_generation(keys=[key], args=[generation, *fields]) != 1:
-            raise IncompleteVideo(f"video {video_id}: another encode took over while this one was writing")
+        """HSET ``fields`` (name, value, name, value, ...) while the key is this generation's."""
+        result = await self._write_if_generation(keys=[key], args=[generation, *fields])
+        if result != 1:
+            self._written.pop((video_id, generation), None)  # this writer is done with it
+        if result == -1:
+            raise TakenOver(f"video {video_id}: another encode took it over while this one was writing")
+        if result != 1:
+            raise IncompleteVideo(f"video {video_id} was evicted or deleted while it was written")
+
+    async def _begin(self, key: str, video_id: str, generation: str) -> dict[int, int]:
+        """The parts written so far by this store object for (video, generation); the first write
+        of a generation replaces whatever the key held (a half-written earlier encode)."""
+        written = self._written.get((video_id, generation))
+        if written is None:
+            await self._ensure_generation(key, generation)
+            written = self._written[(video_id, generation)] = {}
+        return written
 
     async def write_frames(self, video_id: str, frames: Mapping[int, bytes], *, generation: str) -> None:
         key = self.key(video_id)
-        written = self._written.setdefault((video_id, generation), {})
         try:
-            await self._ensure_generation(key, generation)
+            written = await self._begin(key, video_id, generation)
             fields, buffered = [], 0
             for index, blob in frames.items():
                 parts = split_parts(blob, self.part_bytes)
@@ -147,7 +164,7 @@ class RedisLatentStore(LatentStore):
     async def write_extra(self, video_id: str, name: str, data: bytes, *, generation: str) -> None:
         key = self.key(video_id)
         try:
-            await self._ensure_generation(key, generation)
+            await self._begin(key, video_id, generation)
             await self._write_fields(key, video_id, generation, [f"x:{name}", data])
         except RedisError as exc:
             raise _write_error(exc) from exc
@@ -164,9 +181,10 @@ class RedisLatentStore(LatentStore):
             result = await self._commit(keys=[self.key(meta.video_id)], args=[meta.generation, payload, ttl_s, *fields])
         except RedisError as exc:
             raise _write_error(exc) from exc
+        if result == -1:
+            raise TakenOver(f"video {meta.video_id}: commit refused, another encode took over")
         if result != 1:
-            reason = "another encode took over" if result == -1 else "frames are missing (evicted while written?)"
-            raise IncompleteVideo(f"video {meta.video_id}: commit refused, {reason}")
+            raise IncompleteVideo(f"video {meta.video_id}: commit refused, frames are missing (evicted while written?)")
         self._written.pop((meta.video_id, meta.generation), None)
 
     # -- reads -------------------------------------------------------------------------------
@@ -241,7 +259,6 @@ class RedisLatentStore(LatentStore):
         return value
 
     async def delete(self, video_id: str) -> bool:
-        self._written = {k: v for k, v in self._written.items() if k[0] != video_id}
         try:
             return bool(await self._r.unlink(self.key(video_id)))
         except RedisError as exc:

@@ -91,3 +91,90 @@ async def test_errors_reach_every_request_of_the_batch(session):
     assert all(isinstance(r, Exception) for r in results)
     ok = await batcher({"x": np.ones((1, 1, 1, 1), np.float32)})  # the batcher keeps working
     assert ok["y"].item() == 3.0
+
+
+async def test_a_request_larger_than_max_batch_runs_in_chunks(session):
+    """One call's memory grows with its batch: 20 items at max_batch 8 run as 8 + 8 + 4 and come
+    back as one answer, in order (they ran as one call of 20)."""
+    run = Counting(session)
+    batcher = HeadBatcher("affine", run, max_batch=8, max_wait_ms=0, max_queue=64)
+    x = np.arange(20, dtype=np.float32).reshape(20, 1, 1, 1)
+    out = await batcher({"x": x})
+    assert run.batches == [8, 8, 4]
+    np.testing.assert_array_equal(out["y"], 2 * x + 1)
+
+
+async def test_a_cancelled_request_leaves_the_queue_and_does_not_run(session):
+    """A client that goes away (or a failed sibling call) while its request waits: the request
+    is withdrawn, frees its place in the queue, and ONNX Runtime never runs it."""
+    import threading
+
+    release = threading.Event()
+    run = Counting(session)
+
+    def slow(feeds):
+        release.wait(10)
+        return run(feeds)
+
+    batcher = HeadBatcher("affine", slow, max_batch=1, max_wait_ms=0, max_queue=3)
+    x = np.zeros((1, 1, 1, 1), np.float32)
+    first = asyncio.create_task(batcher({"x": x}))  # running
+    await asyncio.sleep(0.05)
+    gone = asyncio.create_task(batcher({"x": np.zeros((3, 1, 1, 1), np.float32)}))  # fills the queue
+    await asyncio.sleep(0.01)
+    assert batcher.depth == 3
+    gone.cancel()
+    await asyncio.sleep(0.01)
+    assert batcher.depth == 0
+    live = asyncio.create_task(batcher({"x": x}))  # was refused while the cancelled one counted
+    release.set()
+    await asyncio.gather(first, live)
+    assert run.batches == [1, 1]  # the cancelled request's 3 items never ran
+
+
+class BrokenMetrics:
+    """A metrics backend that fails after a call has run (outside the ONNX Runtime call)."""
+
+    class _Family:
+        def labels(self, **_):
+            return self
+
+        def set(self, _):
+            pass
+
+        def inc(self):
+            raise MemoryError("metrics backend broke")
+
+    head_queue_depth = head_calls = _Family()
+
+
+async def test_a_failure_outside_the_head_call_reaches_the_waiters(session):
+    """Anything failing in the batcher after taking a batch (here the metrics; a merge out of
+    memory likewise) used to kill the drainer and leave every waiter of the batch hanging."""
+    batcher = HeadBatcher("affine", Counting(session), max_batch=8, max_wait_ms=10, metrics=BrokenMetrics())
+    x = np.ones((1, 1, 1, 1), np.float32)
+    results = await asyncio.wait_for(asyncio.gather(batcher({"x": x}), batcher({"x": x}), return_exceptions=True), 5)
+    assert all(isinstance(r, MemoryError) for r in results), results
+
+
+async def test_a_failed_call_cancels_its_siblings():
+    """/tracks runs one motion call per chunk of targets: when one is refused (503), the others
+    are cancelled (and so withdrawn from the batcher) instead of running for nobody."""
+    from fourrc.server.query.service import gather_or_cancel
+
+    cancelled = []
+
+    async def waiting():
+        try:
+            await asyncio.sleep(10)
+        except asyncio.CancelledError:
+            cancelled.append(True)
+            raise
+
+    async def refused():
+        await asyncio.sleep(0.01)
+        raise Overloaded("full")
+
+    with pytest.raises(Overloaded):
+        await asyncio.wait_for(gather_or_cancel(waiting(), waiting(), refused()), 5)
+    assert cancelled == [True, True]

@@ -10,7 +10,7 @@ import msgpack
 import pytest
 import redis as redis_sync
 
-from fourrc.server.store import HotFrameCache, IncompleteVideo, VideoGone, VideoMeta
+from fourrc.server.store import HotFrameCache, IncompleteVideo, TakenOver, VideoGone, VideoMeta
 from fourrc.server.store.memory import MemoryLatentStore
 from fourrc.server.store.redis import RedisLatentStore, part_count
 
@@ -162,9 +162,9 @@ async def test_redis_eviction_removes_whole_videos(redis_server_factory):
     metas = []
     for k in range(12):  # 12 videos x 4 MB >> 24 MB
         vid = f"v{k}"
-        await store.write_frames(vid, {i: os.urandom(1 << 20) for i in range(4)}, generation="g")
         meta = make_meta(vid, 4, 1 << 20, "g")
-        try:
+        try:  # evicted while written: the write or the commit says so
+            await store.write_frames(vid, {i: os.urandom(1 << 20) for i in range(4)}, generation="g")
             await store.commit(meta, ttl_s=600)
             metas.append(meta)
         except IncompleteVideo:
@@ -227,7 +227,7 @@ async def test_redis_writer_that_lost_the_video_mid_write_writes_nothing(redis_u
                     r.hset(key, "gen", "newer")
                 yield i, blob
 
-    with pytest.raises(IncompleteVideo, match="another encode took over"):
+    with pytest.raises(TakenOver, match="another encode took it over"):
         await store.write_frames("v", TakenOverAfterFirstFrame({0: b"a" * 64, 1: b"b" * 64, 2: b"c" * 64}),
                                  generation="stale")
     assert sorted(f.decode() for f in r.hkeys(key)) == ["gen"] and r.hget(key, "gen") == b"newer"
@@ -280,3 +280,26 @@ async def test_a_read_only_redis_is_unavailable_not_an_error(redis_server_factor
         await bucket.take("tenant")
     for client in (latents, jobs, bucket):
         await client.close()
+
+
+async def test_a_writer_whose_video_another_generation_took_over_stops(store):
+    """A stalled worker whose job was reclaimed resumes writing: its next write must not wipe
+    the newer attempt's frames (the first write of a generation replaces, later ones continue),
+    on both backends.  A video deleted (or evicted) under a writer fails its writes too."""
+    vid = uuid.uuid4().hex
+    other = type(store).__new__(type(store))  # a second writer on the same backend
+    other.__dict__.update(store.__dict__)
+    other._written, other._started = {}, set()
+    await store.write_frames(vid, {0: b"a" * 64}, generation="old")
+    await other.write_frames(vid, {0: b"b" * 64, 1: b"b" * 64}, generation="new")
+    with pytest.raises(TakenOver):
+        await store.write_frames(vid, {1: b"a" * 64}, generation="old")
+    await other.commit(make_meta(vid, 2, 64, "new"), ttl_s=60)
+    meta = await store.get_meta(vid)
+    assert [bytes(b) for b in await store.read_frames(meta, [0, 1])] == [b"b" * 64, b"b" * 64]
+    gone = uuid.uuid4().hex
+    await store.write_frames(gone, {0: b"a" * 64}, generation="g")
+    await store.delete(gone)
+    with pytest.raises(IncompleteVideo):
+        await store.write_frames(gone, {1: b"a" * 64}, generation="g")
+    assert await store.get_meta(gone) is None
