@@ -482,8 +482,10 @@ def export_heads(
     return manifest
 
 
-def cache_key(checkpoint_hash: str, fp16: bool = False) -> str:
-    return f"{checkpoint_hash}{'-fp16' if fp16 else ''}"
+def cache_key(checkpoint_hash: str, fp16: bool = False, opset: int = OPSET) -> str:
+    """The cache folder's name: the checkpoint hash, ``-fp16``, and ``-opsetN`` for a non-default
+    opset (so that ``fourrc export --cache --opset N`` and the server's default export coexist)."""
+    return f"{checkpoint_hash}{'-fp16' if fp16 else ''}{'' if opset == OPSET else f'-opset{opset}'}"
 
 
 def made_by(opset: int = OPSET) -> dict[str, Any]:
@@ -503,11 +505,10 @@ def _valid(path: Path, checkpoint_hash: str, fp16: bool, opset: int = OPSET) -> 
 
 def set_published_mode(tmp: Path) -> None:
     """``mkdtemp`` makes its folder 0700: an export renamed into place as is could be read by its
-    owner only (an image run under another UID, a cache shared between users).  Give it the
-    mode a plain ``mkdir`` would have (0777 less the umask)."""
-    umask = os.umask(0)
-    os.umask(umask)
-    os.chmod(tmp, 0o777 & ~umask)
+    owner only (an image run under another UID, a cache shared between users).  Make it 0755,
+    as its files are 0644.  (Not from the umask: reading it means setting it, process-wide, and
+    the server exports in a thread.)"""
+    os.chmod(tmp, 0o755)
 
 
 def publish_export(tmp_dir: Path, final: Path, checkpoint_hash: str, fp16: bool, opset: int = OPSET) -> Path:
@@ -565,7 +566,7 @@ def ensure_export(model: Any, checkpoint_info: Any, cache_dir: str | os.PathLike
     """
     cache_dir = Path(cache_dir)
     cache_dir.mkdir(parents=True, exist_ok=True)
-    key = cache_key(checkpoint_info.hash, fp16)
+    key = cache_key(checkpoint_info.hash, fp16, opset)
     final = cache_dir / key
     if _valid(final, checkpoint_info.hash, fp16, opset):
         return final

@@ -88,14 +88,15 @@ def file_digest(path: str | os.PathLike) -> str:
     return h.hexdigest()
 
 
-# Files this process has hashed, by identity (device, inode, size, mtime): a start-up that checks
-# an export twice (ensure_export, then load_heads) reads every byte once.
-_verified: dict[tuple[int, int, int, int], str] = {}
+# Files this process has hashed, by identity (device, inode, size, mtime, ctime): a start-up that
+# checks an export twice (ensure_export, then load_heads) reads every byte once.  The ctime
+# changes on every write and cannot be set back (cp -p and rsync -t preserve the mtime only).
+_verified: dict[tuple[int, int, int, int, int], str] = {}
 
 
 def _digest_once(path: Path) -> str:
     st = path.stat()
-    ident = (st.st_dev, st.st_ino, st.st_size, st.st_mtime_ns)
+    ident = (st.st_dev, st.st_ino, st.st_size, st.st_mtime_ns, st.st_ctime_ns)
     if ident not in _verified:
         _verified[ident] = file_digest(path)
     return _verified[ident]

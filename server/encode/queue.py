@@ -16,7 +16,7 @@ import redis.asyncio as aioredis
 from redis.exceptions import RedisError, ResponseError
 
 from fourrc.server.store.base import StoreUnavailable
-from fourrc.server.store.redis_errors import unavailable
+from fourrc.server.store.redis_errors import reply_code, unavailable
 
 
 @dataclass
@@ -107,7 +107,7 @@ class RedisJobQueue(JobQueue):
         try:
             return await coro
         except RedisError as exc:
-            if str(exc).startswith("NOGROUP"):
+            if reply_code(exc) == "NOGROUP":
                 # Redis restarted empty (redis-py's own retries can hide the lost connection):
                 # the next call recreates the group, and the caller retries as after an outage.
                 self._group_ready = False

@@ -159,17 +159,17 @@ class EncodeWorker:
         except asyncio.CancelledError:
             raise
         except TakenOver as exc:
-            # A newer attempt of this job (its delivery reclaimed from us while we stalled) writes
-            # the video now: leave it, and its delivery, to that attempt.
+            # A newer attempt of this job (its delivery reclaimed from us while we stalled) owns
+            # it now: leave the video and the delivery to that attempt.
             log.warning("stopping: %s", exc, extra={"video_id": vid})
-            current = await self.jobs.get(vid)
-            if current is None or current.generation != record.generation:
-                await self.queue.ack(delivery)  # deleted or replaced meanwhile: nobody needs it
+            await self._owner_check(delivery, record, attempt)
         except APIError as exc:  # the video itself is bad: no retry
             log.info("video rejected: %s", exc.message, extra={"video_id": vid})
             await self._fail(delivery, record, exc.message, exc.code)
         except Exception as exc:  # noqa: BLE001 - transient or unknown: retry within the budget
             log.exception("encode attempt %d failed", attempt, extra={"video_id": vid})
+            if await self._owner_check(delivery, record, attempt) != "mine":
+                return  # another attempt owns the job (or it is gone): nothing of ours to retry
             message = f"{type(exc).__name__}: {exc}"
             code = "store_full" if isinstance(exc, StoreFull) else "attempts_exhausted"
             if attempt >= self.max_attempts:
@@ -180,6 +180,18 @@ class EncodeWorker:
                 await self.queue.requeue(delivery)
         finally:
             heartbeat.cancel()
+            await self.store.abandon(vid, latent_generation(record, attempt))  # a no-op after a commit
+
+    async def _owner_check(self, delivery: Delivery, record: JobRecord, attempt: int) -> str:
+        """"mine" while attempt ``attempt`` still owns the job; "gone" when the job was deleted or
+        replaced by a new upload (its delivery is then acknowledged here); "other" when another
+        attempt took it over (reclaimed from this worker while it stalled) or finished it: the
+        job and its delivery belong to that attempt."""
+        current = await self.jobs.get(record.video_id)
+        if current is None or current.generation != record.generation:
+            await self.queue.ack(delivery)
+            return "gone"
+        return "mine" if current.status in ACTIVE and current.attempts == attempt else "other"
 
     async def _heartbeat(self, delivery: Delivery) -> None:
         while True:
@@ -213,17 +225,21 @@ class EncodeWorker:
         await self.jobs.incr_counter(ENCODER_RUNS)
         if self.metrics is not None:
             self.metrics.encoder_runs.inc()
-        encoded = await asyncio.to_thread(
-            self.encoder.encode, video.frames, video.timestamps, self.latent_dtype, on_progress
-        )
-        # Every progress report lands before the next stage's: none can arrive after "ready".
-        await asyncio.gather(*(asyncio.wrap_future(f) for f in reports), return_exceptions=True)
-        current = await self.jobs.get(vid)
-        if current is None or current.generation != record.generation:
-            await self.queue.ack(delivery)  # deleted or replaced while encoding
+        try:
+            encoded = await asyncio.to_thread(
+                self.encoder.encode, video.frames, video.timestamps, self.latent_dtype, on_progress
+            )
+        finally:
+            # Every progress report lands before what follows (the next stage, "ready", or the
+            # requeue of a failed attempt): none can arrive after it and overwrite it.
+            await asyncio.gather(*(asyncio.wrap_future(f) for f in reports), return_exceptions=True)
+        owner = await self._owner_check(delivery, record, attempt)
+        if owner == "gone":  # deleted or replaced while encoding
             return
+        if owner == "other":  # writing now would replace (wipe) that attempt's video
+            raise TakenOver(f"video {vid}: attempt {attempt} no longer owns the job")
         await self._progress(record, "storing", 0.9)
-        generation = f"{record.generation}.{attempt}"
+        generation = latent_generation(record, attempt)
         batch: dict[int, bytes] = {}
         for index, blob in enumerate(encoded.frames):
             batch[index] = blob
@@ -273,6 +289,12 @@ class EncodeWorker:
             self.metrics.encodes.labels(status="failed").inc()
         await self.queue.ack(delivery)
         Path(record.upload_path).unlink(missing_ok=True)
+
+
+def latent_generation(record: JobRecord, attempt: int) -> str:
+    """The latent store generation of attempt ``attempt`` of a job: ``"{job generation}.{attempt}"``
+    (``store.base.supersedes`` orders the attempts of one job by it)."""
+    return f"{record.generation}.{attempt}"
 
 
 async def _sleep_or_stop(stop: asyncio.Event, seconds: float) -> None:

@@ -225,10 +225,15 @@ class QueryService:
         for r, t in enumerate(targets):
             if t == source:
                 tracks[r], conf[r] = base, base_conf
-        # Dense motion per target, sampled and dropped chunk by chunk as each chunk's call returns
-        # (memory stays bounded by the chunks in flight, not by all targets' dense maps).
+        # Dense motion per target, sampled and dropped chunk by chunk as each chunk's call returns:
+        # memory stays bounded by the chunks in flight (at most TRACK_CHUNKS_IN_FLIGHT, enough to
+        # keep the batcher busy), not by all targets' dense maps, and a long video's chunks do not
+        # fill the head's queue (which refused them with 503 beyond max_queue targets).
+        in_flight = asyncio.Semaphore(TRACK_CHUNKS_IN_FLIGHT)
+
         async def sample(rows: list[int]) -> None:
-            out = await self.motion(meta, [frames[source]] * len(rows), [frames[targets[r]] for r in rows])
+            async with in_flight:
+                out = await self.motion(meta, [frames[source]] * len(rows), [frames[targets[r]] for r in rows])
             tracks[rows] = base[None] + bilinear(out["motion"], xy)
             conf[rows] = bilinear(out["motion_conf"], xy)
 
@@ -268,6 +273,10 @@ class QueryService:
             cached = await self._call(self.heads.camera, {"camera_token": tokens, "image_size": size})
             self.hot.put(meta.video_id, meta.generation, -1, cached, sum(v.nbytes for v in cached.values()))
         return cached
+
+
+# /tracks: motion-head calls of one request in flight at once (chunks of 8 targets each).
+TRACK_CHUNKS_IN_FLIGHT = 2
 
 
 async def gather_or_cancel(*aws):

@@ -20,6 +20,16 @@ class IncompleteVideo(Exception):
     """A commit found frames missing (evicted while being written); nothing was published."""
 
 
+def supersedes(current: str, new: str) -> bool:
+    """Whether generation ``current`` is a later attempt of the same job than ``new``.  The worker
+    writes attempt a of job generation g as ``"{g}.{a}"``; a stalled attempt whose job another
+    worker took over must not replace the newer attempt's video, even on its first write."""
+    cur_job, _, cur_attempt = current.rpartition(".")
+    new_job, _, new_attempt = new.rpartition(".")
+    return (bool(cur_job) and cur_job == new_job and cur_attempt.isdigit() and new_attempt.isdigit()
+            and int(cur_attempt) > int(new_attempt))
+
+
 class TakenOver(IncompleteVideo):
     """Another encode of the video (another generation) took it over while this writer was
     writing it.  The writer must stop and leave the video to the other one: its later writes
@@ -96,9 +106,16 @@ class LatentStore(abc.ABC):
         """Store serialised frames; ``generation`` identifies this encode (a restart starts a new one).
 
         The first write of a generation replaces whatever the video held (a half-written earlier
-        encode); a later write of the same generation by this store object continues it, and
-        raises :class:`TakenOver` (writing nothing) when another generation replaced it in
-        between, :class:`IncompleteVideo` when the video was evicted or deleted in between."""
+        encode, or the video of another job), unless that is a later attempt of the same job
+        (:func:`supersedes`).  A later write of the same generation by this store object
+        continues it.  Both raise :class:`TakenOver` (writing nothing) when the video belongs to
+        another attempt (a later one, or any other once this write has begun), and a continuing
+        write raises :class:`IncompleteVideo` when the video was evicted or deleted meanwhile."""
+
+    async def abandon(self, video_id: str, generation: str) -> None:
+        """The writer of ``generation`` gives up (its encode failed or stopped): forget what this
+        store object keeps about that write (no effect on the stored data)."""
+        return None
 
     @abc.abstractmethod
     async def write_extra(self, video_id: str, name: str, data: bytes, *, generation: str) -> None:

@@ -8,7 +8,15 @@ from collections import OrderedDict
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
-from fourrc.server.store.base import IncompleteVideo, LatentStore, StoreStats, TakenOver, VideoGone, VideoMeta
+from fourrc.server.store.base import (
+    IncompleteVideo,
+    LatentStore,
+    StoreStats,
+    TakenOver,
+    VideoGone,
+    VideoMeta,
+    supersedes,
+)
 
 
 @dataclass
@@ -58,11 +66,13 @@ class MemoryLatentStore(LatentStore):
                 if entry is None:
                     raise IncompleteVideo(f"video {video_id} was evicted or deleted while it was written")
                 raise TakenOver(f"video {video_id}: another encode took it over while this one was writing")
+            if entry is not None and supersedes(entry.generation, generation):
+                raise TakenOver(f"video {video_id}: a later attempt ({entry.generation}) of this job holds it")
             if entry is not None:
                 self._drop(video_id)
             entry = _Entry(generation=generation)
             self._videos[video_id] = entry
-            self._started = {k for k in self._started if k[0] != video_id} | {(video_id, generation)}
+            self._started.add((video_id, generation))
         self._videos.move_to_end(video_id)
         return entry
 
@@ -93,8 +103,14 @@ class MemoryLatentStore(LatentStore):
             entry.extras[name] = bytes(data)
             self._add_bytes(entry, len(data) - (len(old) if old is not None else 0), keep=video_id)
 
+    async def abandon(self, video_id: str, generation: str) -> None:
+        with self._lock:
+            self._started.discard((video_id, generation))
+
     async def commit(self, meta: VideoMeta, ttl_s: int) -> None:
         with self._lock:
+            # this write is over, whatever the outcome (a failed commit is retried as a new attempt)
+            self._started.discard((meta.video_id, meta.generation))
             entry = self._live(meta.video_id)
             if entry is None or entry.generation != meta.generation:
                 raise IncompleteVideo(f"video {meta.video_id}: no frames of this encode are present")
@@ -109,7 +125,6 @@ class MemoryLatentStore(LatentStore):
                 raise IncompleteVideo(f"video {meta.video_id} is larger than the store's capacity")
             entry.meta = meta
             entry.expires_at = self._clock() + ttl_s
-            self._started.discard((meta.video_id, meta.generation))
 
     async def get_meta(self, video_id: str) -> VideoMeta | None:
         with self._lock:

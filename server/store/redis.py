@@ -42,15 +42,20 @@ PENDING_TTL_S = 3600
 # Bound the bytes buffered by one pipeline (redis-py buffers a pipeline in memory).
 PIPELINE_BYTES = 32 * 1024 * 1024
 
+# The first write of a generation: replace what the key holds (-1, writing nothing, when that is a
+# later attempt "{job}.{n}" of the same job: base.supersedes).  ARGV: generation, pending ttl.
 _WRITE_PREFIX = """
 local g = redis.call('HGET', KEYS[1], 'gen')
-if g ~= ARGV[1] then
-  redis.call('UNLINK', KEYS[1])
-  redis.call('HSET', KEYS[1], 'gen', ARGV[1])
-  redis.call('EXPIRE', KEYS[1], ARGV[2])
-  return 1
+if g == ARGV[1] then return 0 end
+if g then
+  local gj, ga = string.match(g, '^(.+)%.(%d+)$')
+  local nj, na = string.match(ARGV[1], '^(.+)%.(%d+)$')
+  if gj and nj and gj == nj and tonumber(ga) > tonumber(na) then return -1 end
 end
-return 0
+redis.call('UNLINK', KEYS[1])
+redis.call('HSET', KEYS[1], 'gen', ARGV[1])
+redis.call('EXPIRE', KEYS[1], ARGV[2])
+return 1
 """
 
 # Fields are written only while ``gen`` is the writer's: a writer that lost the video to another
@@ -68,7 +73,9 @@ return 1
 # 'gen') must be present; a repeated commit of the same generation (a retry after a lost reply)
 # succeeds again.
 _COMMIT = """
-if redis.call('HGET', KEYS[1], 'gen') ~= ARGV[1] then return -1 end
+local g = redis.call('HGET', KEYS[1], 'gen')
+if not g then return -2 end
+if g ~= ARGV[1] then return -1 end
 for i = 4, #ARGV do
   if redis.call('HEXISTS', KEYS[1], ARGV[i]) == 0 then return -2 end
 end
@@ -120,8 +127,9 @@ class RedisLatentStore(LatentStore):
         return f"{self._prefix}:lat:{video_id}"
 
     # -- writes ------------------------------------------------------------------------------
-    async def _ensure_generation(self, key: str, generation: str) -> None:
-        await self._write_prefix(keys=[key], args=[generation, PENDING_TTL_S])
+    async def _ensure_generation(self, key: str, video_id: str, generation: str) -> None:
+        if await self._write_prefix(keys=[key], args=[generation, PENDING_TTL_S]) == -1:
+            raise TakenOver(f"video {video_id}: a later attempt of this job holds it")
 
     async def _write_fields(self, key: str, video_id: str, generation: str, fields: list) -> None:
         """HSET ``fields`` (name, value, name, value, ...) while the key is this generation's."""
@@ -138,9 +146,12 @@ class RedisLatentStore(LatentStore):
         of a generation replaces whatever the key held (a half-written earlier encode)."""
         written = self._written.get((video_id, generation))
         if written is None:
-            await self._ensure_generation(key, generation)
+            await self._ensure_generation(key, video_id, generation)
             written = self._written[(video_id, generation)] = {}
         return written
+
+    async def abandon(self, video_id: str, generation: str) -> None:
+        self._written.pop((video_id, generation), None)
 
     async def write_frames(self, video_id: str, frames: Mapping[int, bytes], *, generation: str) -> None:
         key = self.key(video_id)
@@ -170,7 +181,8 @@ class RedisLatentStore(LatentStore):
             raise _write_error(exc) from exc
 
     async def commit(self, meta: VideoMeta, ttl_s: int) -> None:
-        written = self._written.get((meta.video_id, meta.generation), {})
+        # this write is over, whatever the outcome (a failed commit is retried as a new attempt)
+        written = self._written.pop((meta.video_id, meta.generation), {})
         # A frame this process did not write (none, in the worker) has the count its size gives.
         frame_parts = [written.get(i, part_count(meta.frame_nbytes, self.part_bytes)) for i in range(meta.n_frames)]
         fields = [f"f{i}.{p}" for i, n in enumerate(frame_parts) for p in range(n)]
@@ -185,7 +197,6 @@ class RedisLatentStore(LatentStore):
             raise TakenOver(f"video {meta.video_id}: commit refused, another encode took over")
         if result != 1:
             raise IncompleteVideo(f"video {meta.video_id}: commit refused, frames are missing (evicted while written?)")
-        self._written.pop((meta.video_id, meta.generation), None)
 
     # -- reads -------------------------------------------------------------------------------
     async def _get_layout(self, video_id: str) -> dict | None:

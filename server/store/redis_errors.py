@@ -22,10 +22,20 @@ _UNAVAILABLE_TYPES = (RedisConnectionError, RedisTimeoutError, ReadOnlyError, Ma
 _UNAVAILABLE_REPLIES = ("MISCONF", "READONLY", "LOADING", "MASTERDOWN", "TRYAGAIN", "NOREPLICAS", "CLUSTERDOWN")
 
 
+def reply_code(exc: BaseException) -> str:
+    """The first word of a Redis error reply, also of one that failed inside a pipeline or
+    transaction (redis-py rewrites those to "Command # 1 (...) of pipeline caused error: MISCONF ...")."""
+    text = str(exc)
+    marker = "caused error: "
+    if marker in text:
+        text = text.split(marker, 1)[1]
+    return text.split(" ", 1)[0]
+
+
 def is_unavailable(exc: BaseException) -> bool:
     if isinstance(exc, _UNAVAILABLE_TYPES):
         return True
-    return isinstance(exc, ResponseError) and str(exc).startswith(_UNAVAILABLE_REPLIES)
+    return isinstance(exc, ResponseError) and reply_code(exc) in _UNAVAILABLE_REPLIES
 
 
 def unavailable(exc: RedisError, what: str) -> StoreUnavailable | None:

@@ -230,9 +230,7 @@ def test_published_exports_are_readable_by_others(fp32_export, tmp_path, tiny_mo
     for f in fp32_export.iterdir():
         shutil.copy(f, tmp / f.name)
     final = publish_export(tmp, tmp_path / info.hash, info.hash, fp16=False)
-    umask = os.umask(0)
-    os.umask(umask)
-    assert stat.S_IMODE(final.stat().st_mode) == 0o777 & ~umask
+    assert stat.S_IMODE(final.stat().st_mode) == 0o755
 
 
 @pytest.mark.parametrize("opset", ["17", "99"])

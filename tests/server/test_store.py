@@ -282,24 +282,72 @@ async def test_a_read_only_redis_is_unavailable_not_an_error(redis_server_factor
         await client.close()
 
 
-async def test_a_writer_whose_video_another_generation_took_over_stops(store):
-    """A stalled worker whose job was reclaimed resumes writing: its next write must not wipe
-    the newer attempt's frames (the first write of a generation replaces, later ones continue),
-    on both backends.  A video deleted (or evicted) under a writer fails its writes too."""
+async def test_a_writer_whose_video_another_attempt_took_over_stops(store):
+    """A stalled worker whose job was reclaimed resumes writing: it must not wipe the newer
+    attempt's frames, on either backend and whichever wrote first (attempt n of job g writes
+    generation "g.n").  A video deleted (or evicted) under a writer fails its writes instead."""
     vid = uuid.uuid4().hex
-    other = type(store).__new__(type(store))  # a second writer on the same backend
-    other.__dict__.update(store.__dict__)
-    other._written, other._started = {}, set()
-    await store.write_frames(vid, {0: b"a" * 64}, generation="old")
-    await other.write_frames(vid, {0: b"b" * 64, 1: b"b" * 64}, generation="new")
-    with pytest.raises(TakenOver):
-        await store.write_frames(vid, {1: b"a" * 64}, generation="old")
-    await other.commit(make_meta(vid, 2, 64, "new"), ttl_s=60)
+    await store.write_frames(vid, {0: b"a" * 64}, generation="job.1")  # attempt 1 starts
+    await store.write_frames(vid, {0: b"b" * 64, 1: b"b" * 64}, generation="job.2")  # attempt 2 takes over
+    with pytest.raises(TakenOver):  # attempt 1 resumes
+        await store.write_frames(vid, {1: b"a" * 64}, generation="job.1")
+    await store.abandon(vid, "job.1")
+    with pytest.raises(TakenOver):  # even as a first write: a later attempt holds the video
+        await store.write_frames(vid, {1: b"a" * 64}, generation="job.1")
+    await store.commit(make_meta(vid, 2, 64, "job.2"), ttl_s=60)
+    with pytest.raises(TakenOver):  # nor does it replace the committed video
+        await store.write_extra(vid, "cams", b"a", generation="job.1")
     meta = await store.get_meta(vid)
+    assert meta.generation == "job.2"
     assert [bytes(b) for b in await store.read_frames(meta, [0, 1])] == [b"b" * 64, b"b" * 64]
+    # another job's generation (a new upload after the record was lost) does replace it
+    await store.write_frames(vid, {0: b"c" * 64}, generation="other.1")
+    assert await store.get_meta(vid) is None
     gone = uuid.uuid4().hex
-    await store.write_frames(gone, {0: b"a" * 64}, generation="g")
+    await store.write_frames(gone, {0: b"a" * 64}, generation="g.1")
     await store.delete(gone)
-    with pytest.raises(IncompleteVideo):
-        await store.write_frames(gone, {1: b"a" * 64}, generation="g")
+    with pytest.raises(IncompleteVideo) as info:
+        await store.write_frames(gone, {1: b"a" * 64}, generation="g.1")
+    assert type(info.value) is IncompleteVideo  # not TakenOver: the worker retries it
     assert await store.get_meta(gone) is None
+
+
+async def test_a_commit_of_a_deleted_video_is_incomplete_not_taken_over(store):
+    """A video evicted or deleted before its commit: IncompleteVideo (the worker retries the job),
+    not TakenOver (the worker would leave the job to an attempt that does not exist)."""
+    vid = uuid.uuid4().hex
+    await store.write_frames(vid, {0: b"a" * 64}, generation="g.1")
+    await store.delete(vid)
+    with pytest.raises(IncompleteVideo) as info:
+        await store.commit(make_meta(vid, 1, 64, "g.1"), ttl_s=60)
+    assert type(info.value) is IncompleteVideo
+
+
+async def test_a_redis_that_refuses_writes_after_a_failed_save_is_unavailable(redis_server_factory, tmp_path):
+    """MISCONF (an RDB save failed; Redis refuses writes until one succeeds) is a 503 on every
+    path, also inside a MULTI, where redis-py rewrites the reply to "Command # 1 (...) of pipeline
+    caused error: MISCONF ..." (it escaped as a ResponseError: a 500 for DELETE /videos/{id})."""
+    import shutil
+
+    from fourrc.server.encode.jobs import JobRecord, RedisJobStore
+    from fourrc.server.store import StoreUnavailable
+
+    data = tmp_path / "rdb"
+    data.mkdir()
+    server = redis_server_factory("--save", "3600 1", "--dir", str(data))
+    r = redis_sync.Redis.from_url(server.url)
+    jobs = RedisJobStore.from_url(server.url)
+    await jobs.create(JobRecord(video_id="v", generation="g"), replace_generation=None, index_ttl_s=60)
+    shutil.rmtree(data)  # the next save cannot write its file
+    r.bgsave()
+    for _ in range(100):
+        if r.info("persistence")["rdb_last_bgsave_status"] == "err":
+            break
+        time.sleep(0.05)
+    with pytest.raises(StoreUnavailable, match="MISCONF"):
+        await jobs.update("v", "g", stage="encoding")  # WATCH / MULTI
+    with pytest.raises(StoreUnavailable, match="MISCONF"):
+        await jobs.delete("v")  # a transaction pipeline
+    await jobs.close()
+    r.config_set("save", "")  # else the shutdown's own save fails and Redis refuses to exit
+    r.close()
