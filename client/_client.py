@@ -149,7 +149,7 @@ class Video(VideoStatus):
         Example::
 
             cams = video.cameras()
-            print(cams.centers)          # (S, 3) camera centres, world = reference camera
+            print(cams.centers)          # (S, 3) camera centres, world = frame 0's camera
         """
         return self._client._run(self._client._cameras_call(self.id))
 

@@ -51,24 +51,16 @@ def run(args: argparse.Namespace) -> int:
     methods = tuple(m.strip() for m in args.methods.split(",") if m.strip())
     unknown = set(methods) - set(METHODS)
     if unknown or not methods:
-        print(f"fourrc eval: unknown or no methods {sorted(unknown)}; choose from {', '.join(METHODS)}", file=sys.stderr)
-        return 2
+        raise ValueError(f"unknown or no methods {sorted(unknown)}; choose from {', '.join(METHODS)}")
     if args.threads is not None and args.threads < 1:
-        print("fourrc eval: --threads must be >= 1", file=sys.stderr)
-        return 2
+        raise ValueError("--threads must be >= 1")
     if args.json_path and args.json_path != "-" and not Path(args.json_path).resolve().parent.is_dir():
-        print(f"fourrc eval: --json {args.json_path}: its folder does not exist", file=sys.stderr)  # not after the run
-        return 2
+        raise ValueError(f"--json {args.json_path}: its folder does not exist")  # refused before the run
     if args.threads:
         torch.set_num_threads(args.threads)
-    try:
-        seeds = parse_seeds(args.seeds)
-    except ValueError as exc:
-        print(f"fourrc eval: {exc}", file=sys.stderr)
-        return 2
+    seeds = parse_seeds(args.seeds)  # a ValueError: fourrc's CLI prints it as one line
     if args.frames < 2:
-        print("fourrc eval: --frames must be >= 2", file=sys.stderr)
-        return 2
+        raise ValueError("--frames must be >= 2")
     model, info = load_checkpoint(args.checkpoint) if args.checkpoint else load_default_model()
     resolution = args.resolution or info.config.default_resolution or 112
     settings = EvalSettings(seeds=seeds, frames=args.frames, resolution=resolution, tracks=args.tracks,

@@ -176,13 +176,10 @@ def run(args: argparse.Namespace) -> int:
     from .fourrc import MotionUnavailableError
 
     if args.resolution is not None and args.resolution < 2 * PATCH:
-        print(f"fourrc predict: --resolution {args.resolution} is below {2 * PATCH} (two patches; the server's minimum)",
-              file=sys.stderr)
-        return 2
+        raise ValueError(f"--resolution {args.resolution} is below {2 * PATCH} (two patches; the server's minimum)")
     if args.resolution is not None and args.resolution > MAX_RESOLUTION:
-        print(f"fourrc predict: --resolution {args.resolution} is above {MAX_RESOLUTION} (4x the position-embedding "
-              "grid every preset is built with; memory grows with its square)", file=sys.stderr)
-        return 2
+        raise ValueError(f"--resolution {args.resolution} is above {MAX_RESOLUTION} (4x the position-embedding "
+                         "grid every preset is built with; memory grows with its square)")
     device = args.device or ("cuda" if torch.cuda.is_available() else "cpu")
     try:
         torch.device(device)
@@ -191,22 +188,16 @@ def run(args: argparse.Namespace) -> int:
     out = Path(args.out)
     if out.suffix != ".npz":  # np.savez would add it: name the file it writes
         out = out.with_name(out.name + ".npz")
-    try:
-        frames, ts, idx = load_inputs(args)
-    except ValueError as exc:
-        print(f"fourrc predict: {exc}", file=sys.stderr)
-        return 2
+    frames, ts, idx = load_inputs(args)  # a ValueError (no such file, ...): a one-line CLI error
     model, info = load_checkpoint(args.checkpoint, device=device) if args.checkpoint else load_default_model(device=device)
     resolution = args.resolution or info.config.default_resolution or 504
     S = len(frames)
     if args.motion_source is not None and not 0 <= args.motion_source < S:
-        print(f"fourrc predict: --motion-source {args.motion_source} is not a frame index (0..{S - 1})", file=sys.stderr)
-        return 2
+        raise ValueError(f"--motion-source {args.motion_source} is not a frame index (0..{S - 1})")
     try:
         result = predict(model, frames, ts, idx, resolution, args.motion_source, args.use_ray_pose, args.ref_view_strategy)
     except MotionUnavailableError as exc:
-        print(f"fourrc predict: {exc}", file=sys.stderr)
-        return 2
+        raise ValueError(str(exc)) from exc
     out.parent.mkdir(parents=True, exist_ok=True)
     np.savez(out, **result)
     H, W = result["depth"].shape[1:]

@@ -19,7 +19,8 @@ ENV_VAR = "FOURRC_CHECKPOINT"
 SHIPPED = Path(__file__).resolve().parents[1] / "weights" / "fourrc-tiny"
 RANDOM_SEED = 0
 UNTRAINED_WARNING = (
-    "fourrc: no trained checkpoint found (set FOURRC_CHECKPOINT or ship weights/fourrc-tiny); "
+    f"fourrc: no trained checkpoint found (not at {SHIPPED}: a wheel install carries none; set "
+    "FOURRC_CHECKPOINT to a checkpoint folder, e.g. a checkout's weights/fourrc-tiny); "
     "using a 'tiny' model with seeded RANDOM weights. It is UNTRAINED: its depth, cameras and "
     "motion are meaningless."
 )

@@ -24,8 +24,7 @@ def run(args: argparse.Namespace) -> int:
     from fourrc.server.auth import TENANT_RE, key_line, new_key
 
     if not TENANT_RE.fullmatch(args.tenant):
-        print(f"fourrc keys: tenant name must match {TENANT_RE.pattern}", file=sys.stderr)
-        return 2
+        raise ValueError(f"tenant name must match {TENANT_RE.pattern}")
     if args.action == "new":
         key = new_key()
         print(key)
@@ -33,7 +32,6 @@ def run(args: argparse.Namespace) -> int:
         return 0
     key = sys.stdin.readline().strip()
     if len(key) < 16:
-        print("fourrc keys: a key has at least 16 characters", file=sys.stderr)
-        return 2
+        raise ValueError("a key has at least 16 characters")
     print(key_line(args.tenant, key))
     return 0

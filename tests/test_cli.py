@@ -29,6 +29,9 @@ def _bad_config(tmp_path, text):
     (["synth", "--seed", "1", "--frames", "2", "--height", "9", "--out", "OUT"], "--height must be even"),  # cropped mp4
     (["keys", "new", "acme\n"], None),
     (["eval", "--seeds", "0", "--methods", ""], "no methods"),
+    (["eval", "--seeds", "0", "--frames", "1"], "--frames must be >= 2"),
+    (["predict", "/nonexistent.mp4", "--out", "OUT"], "/nonexistent.mp4"),
+    (["predict", "README.md", "--resolution", "10", "--out", "OUT"], "is below 28"),
     (["predict", "README.md", "--device", "bogus", "--out", "OUT"], "--device 'bogus'"),
     (["eval", "--seeds", "0", "--threads", "-1"], "--threads must be >= 1"),
     (["predict", "README.md", "--resolution", "100000", "--out", "OUT"], "is above 2072"),  # ran out of memory
@@ -42,6 +45,7 @@ def test_user_mistakes_are_one_line_errors_with_status_2(argv, says, tmp_path, c
     assert "Traceback" not in err and err.strip(), err
     if says:
         assert says in err, err
+    assert err.startswith(f"fourrc {argv[0]}: error: "), err  # every subcommand's mistakes look alike
 
 
 @pytest.mark.parametrize("extra, says", [
