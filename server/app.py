@@ -28,7 +28,8 @@ Arrays are JSON nested lists, or with `Accept: application/msgpack` maps
 `{"error": code, "message": text}`.  With API keys configured every endpoint but /healthz and
 /readyz needs `Authorization: Bearer KEY`; videos belong to the key's tenant and are invisible to
 every other tenant.  `GET /limits` lists the limits this server enforces.  Coordinates: OpenCV camera convention, extrinsics
-world-to-camera, world = the reference view's camera, pixels of the processed frame.
+world-to-camera, world = frame 0's camera (frame 0's extrinsic is [I | 0]), pixels of the
+processed frame (principal point (W/2, H/2), pixel centres at integers).
 """
 
 

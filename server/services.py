@@ -179,6 +179,8 @@ class Services:
                 self._tasks.append(asyncio.create_task(self.worker.run(self._stop), name="fourrc-worker"))
             else:
                 del model  # the API answers with ONNX Runtime only
+                log.info("this replica does not encode: uploads wait in the Redis job stream for a "
+                         "`fourrc worker` (or start the replica with --embedded-worker)")
             self.init_state = "ready"
             log.info("ready: model %s (%s), heads from %s", info.preset, info.hash[:12], export_dir)
             try:

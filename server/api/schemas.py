@@ -76,6 +76,7 @@ class Limits(BaseModel):
     max_frames: int = Field(description="most frames a video is encoded with, after sampling (422 too_many_frames)")
     default_max_frames: int
     max_resolution: int = Field(description="largest processed resolution (422 resolution_too_large)")
+    min_frame_side: int = Field(description="smallest side of a processed frame, px (3 patches; 422 resolution_too_small)")
     default_resolution: int
     max_encodes_per_tenant: int = Field(description="videos queued or encoding at once per tenant (429 too_many_encodes; 0 = none)")
     query_rate_per_s: float = Field(description="queries per second per tenant (429 rate_limited; 0 = none)")
@@ -145,7 +146,7 @@ class TracksResult(BaseModel):
 
 class CamerasResult(BaseModel):
     video_id: str
-    extrinsics: Array = Field(description="(S, 3, 4) world-to-camera, world = reference camera")
+    extrinsics: Array = Field(description="(S, 3, 4) world-to-camera, world = frame 0's camera ([I | 0] for frame 0)")
     intrinsics: Array = Field(description="(S, 3, 3) pixel intrinsics of the processed frames")
     timestamps: Array = Field(description="(S,) seconds")
     reference_view: int = Field(description="the frame DA3's reference-view selection made the encoder's reference "

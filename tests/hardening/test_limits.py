@@ -49,6 +49,7 @@ def test_limits_are_published(limited):
     assert doc["max_encodes_per_tenant"] == 2 and doc["query_rate_per_s"] == 0.05 and doc["query_burst"] == 6
     assert doc["max_track_points"] == 10 and doc["max_batch_pairs"] == 4 and doc["max_frames"] == 8
     assert doc["max_request_bytes"] == 20000 and doc["auth_required"] is True
+    assert doc["min_frame_side"] == 42  # 3 patches: smaller frames are 422 resolution_too_small
 
 
 def test_bad_uploads_get_their_documented_errors(limited, tmp_path, short_video):
