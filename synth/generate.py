@@ -6,6 +6,14 @@ that does not depend on the options, so the static variants of a seed (``static_
 ``static_camera``), a different clip length, resolution or object count keep the same layout,
 textures and starting poses.  Motion is a closed-form function of time (seconds), so a longer clip
 of the same seed extends a shorter one frame for frame.
+
+There is no physics: objects move on independent Lissajous paths and may pass through one
+another (measured: a pair's bounding spheres overlap at some time in 35 of 60 seeds with 3
+objects, 58 of 60 with 6).  The ground truth stays exact and self-consistent (the first surface
+along each ray is rendered, and the points of a buried surface are marked occluded); unlike
+Kubric MOVi, such contacts are not resolved.  Keeping the objects apart at these amplitudes
+would need a sparser layout, i.e. a different scene distribution from the one the shipped model
+was trained and evaluated on.
 """
 
 from __future__ import annotations
