@@ -35,7 +35,8 @@ class JobRecord:
     progress: float = 0.0
     error: str | None = None
     error_code: str | None = None  # machine-readable reason of a failed encode
-    attempts: int = 0
+    attempts: int = 0  # attempts charged against the worker's max_attempts (a hand-back is not one)
+    runs: int = 0  # times a worker claimed the job, never rewound: run n writes latents "{generation}.{n}"
     created_at: float = field(default_factory=time.time)
     updated_at: float = field(default_factory=time.time)
     expires_at: float | None = None
@@ -62,6 +63,13 @@ class JobRecord:
         d = json.loads(raw)
         known = cls.__dataclass_fields__.keys()
         return cls(**{k: v for k, v in d.items() if k in known})
+
+
+def _applies(current: JobRecord | None, generation: str, only_active: bool, expect: dict[str, Any] | None) -> bool:
+    """Whether ``JobStore.update``'s conditions hold for the record as it is now."""
+    if current is None or current.generation != generation or (only_active and current.status not in ACTIVE):
+        return False
+    return all(getattr(current, k) == v for k, v in (expect or {}).items())
 
 
 class TooManyActive(Exception):
@@ -95,9 +103,11 @@ class JobStore(abc.ABC):
 
     @abc.abstractmethod
     async def update(self, video_id: str, generation: str, ttl_s: int | None = None, *, only_active: bool = False,
-                     **fields: Any) -> JobRecord | None:
+                     expect: dict[str, Any] | None = None, **fields: Any) -> JobRecord | None:
         """Update fields of the record if it still has ``generation`` (and, with ``only_active``,
-        is still queued or encoding); the new record, or None.  Concurrent updates of one record
+        is still queued or encoding; with ``expect``, has those field values: a worker claims a
+        job with ``expect={"runs": n}``, so two workers never claim the same run); the new
+        record, or None.  Concurrent updates of one record
         are merged, none lost.  ``only_active`` is for reports of a running attempt (progress, a
         failure) that must not overwrite a record another attempt of the same job already
         finished.  With ``ttl_s`` the record gets that lifetime, and the tenant's index lives at
@@ -175,10 +185,10 @@ class MemoryJobStore(JobStore):
             return records[offset : offset + limit], len(records)
 
     async def update(self, video_id: str, generation: str, ttl_s: int | None = None, *, only_active: bool = False,
-                     **fields: Any) -> JobRecord | None:
+                     expect: dict[str, Any] | None = None, **fields: Any) -> JobRecord | None:
         with self._lock:
             current = self._live(video_id)
-            if current is None or current.generation != generation or (only_active and current.status not in ACTIVE):
+            if not _applies(current, generation, only_active, expect):
                 return None
             for k, v in fields.items():
                 setattr(current, k, v)
@@ -347,7 +357,7 @@ class RedisJobStore(JobStore):
         return records, total - len(gone)
 
     async def update(self, video_id: str, generation: str, ttl_s: int | None = None, *, only_active: bool = False,
-                     **fields: Any) -> JobRecord | None:
+                     expect: dict[str, Any] | None = None, **fields: Any) -> JobRecord | None:
         key = self.key(video_id)
         for _ in range(UPDATE_TRIES):
             try:
@@ -355,8 +365,7 @@ class RedisJobStore(JobStore):
                     await pipe.watch(key)
                     raw = await pipe.hget(key, "rec")
                     current = None if raw is None else JobRecord.from_json(raw)
-                    if (current is None or current.generation != generation
-                            or (only_active and current.status not in ACTIVE)):
+                    if not _applies(current, generation, only_active, expect):
                         return None
                     for k, v in fields.items():
                         setattr(current, k, v)

@@ -20,6 +20,7 @@ Latents half-written by a job that ends failed are deleted, so nothing of it sta
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import logging
 import os
 import time
@@ -33,7 +34,7 @@ from fourrc.server.encode.jobs import ACTIVE, JobRecord, JobStore
 from fourrc.server.encode.queue import Delivery, JobQueue
 from fourrc.server.errors import APIError
 from fourrc.server.ingest.decode import Sampling, decode
-from fourrc.server.store.base import LatentStore, StoreFull, TakenOver, VideoMeta
+from fourrc.server.store.base import AlreadyCommitted, IncompleteVideo, LatentStore, StoreFull, TakenOver, VideoMeta
 
 log = logging.getLogger("fourrc.worker")
 
@@ -94,6 +95,7 @@ class EncodeWorker:
         self.name = name or f"worker-{os.getpid()}-{uuid.uuid4().hex[:6]}"
         self.metrics = metrics
         self.current: Delivery | None = None
+        self.current_run = 0  # the run (JobRecord.runs) this worker claimed for ``current``
         self.handed_back = False  # a job was given back at shutdown (its encode thread may still run)
 
     # -- the loop ----------------------------------------------------------------------------
@@ -127,11 +129,18 @@ class EncodeWorker:
     async def _hand_back(self, delivery: Delivery) -> None:
         try:
             record = await self.jobs.get(delivery.video_id)
-            if record and record.generation == delivery.generation and record.status in ACTIVE:
-                # not counted as a failed attempt: the job was interrupted by our shutdown
-                await self.jobs.update(delivery.video_id, delivery.generation, status="queued",
-                                       stage="queued", attempts=max(record.attempts - 1, 0), only_active=True)
-            await self.queue.requeue(delivery)
+            if record is None or record.generation != delivery.generation:
+                await self.queue.ack(delivery)  # deleted or replaced: nothing to hand back
+                return
+            if record.status not in ACTIVE or record.runs != self.current_run:
+                return  # finished, or another run took the job over: the delivery is that run's
+            # Not counted as a failed attempt: the job was interrupted by our shutdown.  Its runs
+            # count stays, so the next run writes a generation of its own.
+            handed = await self.jobs.update(delivery.video_id, delivery.generation, status="queued", stage="queued",
+                                            attempts=max(record.attempts - 1, 0), only_active=True,
+                                            expect={"runs": self.current_run})
+            if handed is not None:
+                await self.queue.requeue(delivery)
         except Exception as exc:  # noqa: BLE001
             log.error("could not hand job back: %s (it will be reclaimed after the idle timeout)", exc)
 
@@ -148,50 +157,83 @@ class EncodeWorker:
                              record.error or f"encoding was interrupted {record.attempts} times (worker lost)",
                              record.error_code or "attempts_exhausted")
             return
-        record = await self.jobs.update(vid, record.generation, status="encoding", stage="decoding",
-                                        progress=0.0, attempts=attempt, only_active=True)
-        if record is None:
-            await self.queue.ack(delivery)
+        # Claim run n+1 by compare-and-set on runs: of two workers holding the same delivery (one
+        # stalled, one that reclaimed it), only one gets each run, and so each latent generation.
+        run = record.runs + 1
+        claimed = await self.jobs.update(vid, record.generation, status="encoding", stage="decoding", progress=0.0,
+                                         attempts=attempt, runs=run, only_active=True, expect={"runs": record.runs})
+        if claimed is None:
+            await self._owner_check(delivery, record, run)  # acknowledges a job that is gone
             return
+        record, self.current_run = claimed, run
         heartbeat = asyncio.create_task(self._heartbeat(delivery))
         try:
-            await self._encode(delivery, record, attempt)
+            try:
+                await self._encode(delivery, record, run)
+            except AlreadyCommitted:
+                # The video is published already (another run of this job finished it, or an
+                # earlier job of this same video id did, whose record was lost): answer with it.
+                if await self._owner_check(delivery, record, run) == "mine":
+                    await self._adopt(delivery, record, run)  # IncompleteVideo if it went away: retried
         except asyncio.CancelledError:
             raise
         except TakenOver as exc:
-            # A newer attempt of this job (its delivery reclaimed from us while we stalled) owns
-            # it now: leave the video and the delivery to that attempt.
+            # A newer run of this job (its delivery reclaimed from us while we stalled) owns it
+            # now: leave the video and the delivery to that run.
             log.warning("stopping: %s", exc, extra={"video_id": vid})
-            await self._owner_check(delivery, record, attempt)
+            if await self._owner_check(delivery, record, run) == "mine":  # no other run: retry
+                await self._retry(delivery, record, run, exc)
         except APIError as exc:  # the video itself is bad: no retry
             log.info("video rejected: %s", exc.message, extra={"video_id": vid})
-            await self._fail(delivery, record, exc.message, exc.code)
+            await self._fail(delivery, record, exc.message, exc.code, run)
         except Exception as exc:  # noqa: BLE001 - transient or unknown: retry within the budget
-            log.exception("encode attempt %d failed", attempt, extra={"video_id": vid})
-            if await self._owner_check(delivery, record, attempt) != "mine":
-                return  # another attempt owns the job (or it is gone): nothing of ours to retry
-            message = f"{type(exc).__name__}: {exc}"
-            code = "store_full" if isinstance(exc, StoreFull) else "attempts_exhausted"
-            if attempt >= self.max_attempts:
-                await self._fail(delivery, record, f"{message} (after {attempt} attempts)", code)
-            else:
-                await self.jobs.update(vid, record.generation, status="queued", stage="queued", error=message,
-                                       error_code=code, only_active=True)
-                await self.queue.requeue(delivery)
+            log.exception("encode attempt %d (run %d) failed", record.attempts, run, extra={"video_id": vid})
+            if await self._owner_check(delivery, record, run) == "mine":  # else: not ours to retry
+                await self._retry(delivery, record, run, exc)
         finally:
             heartbeat.cancel()
-            await self.store.abandon(vid, latent_generation(record, attempt))  # a no-op after a commit
+            await self.store.abandon(vid, latent_generation(record, run))  # a no-op after a commit
 
-    async def _owner_check(self, delivery: Delivery, record: JobRecord, attempt: int) -> str:
-        """"mine" while attempt ``attempt`` still owns the job; "gone" when the job was deleted or
+    async def _retry(self, delivery: Delivery, record: JobRecord, run: int, exc: Exception) -> None:
+        """Queue the job again after a transient failure of run ``run``, or fail it when its
+        attempts are used up."""
+        message = f"{type(exc).__name__}: {exc}"
+        code = "store_full" if isinstance(exc, StoreFull) else "attempts_exhausted"
+        if record.attempts >= self.max_attempts:
+            await self._fail(delivery, record, f"{message} (after {record.attempts} attempts)", code, run)
+            return
+        requeued = await self.jobs.update(record.video_id, record.generation, status="queued", stage="queued",
+                                          error=message, error_code=code, only_active=True, expect={"runs": run})
+        if requeued is not None:
+            await self.queue.requeue(delivery)
+
+    async def _owner_check(self, delivery: Delivery, record: JobRecord, run: int) -> str:
+        """"mine" while run ``run`` still owns the job; "gone" when the job was deleted or
         replaced by a new upload (its delivery is then acknowledged here); "other" when another
-        attempt took it over (reclaimed from this worker while it stalled) or finished it: the
-        job and its delivery belong to that attempt."""
+        run took it over (reclaimed from this worker while it stalled) or finished it: the job
+        and its delivery belong to that run."""
         current = await self.jobs.get(record.video_id)
         if current is None or current.generation != record.generation:
             await self.queue.ack(delivery)
             return "gone"
-        return "mine" if current.status in ACTIVE and current.attempts == attempt else "other"
+        return "mine" if current.status in ACTIVE and current.runs == run else "other"
+
+    async def _adopt(self, delivery: Delivery, record: JobRecord, run: int) -> None:
+        """Finish the job with the video already published under its id."""
+        meta = await self.store.get_meta(record.video_id)
+        if meta is None:  # removed since (deleted, expired, evicted): encode again
+            raise IncompleteVideo(f"video {record.video_id}: the published video went away")
+        done = await self.jobs.update(
+            record.video_id, record.generation, ttl_s=self.video_ttl_s + self.record_keep_s, status="ready",
+            stage="done", progress=1.0, error=None, error_code=None, image_size=list(meta.image_size),
+            patch_grid=list(meta.patch_grid), frame_count=meta.n_frames, timestamps=list(meta.timestamps),
+            source_size=list(meta.source_size), expires_at=meta.created_at + self.video_ttl_s,
+            only_active=True, expect={"runs": run})
+        if done is not None:
+            log.info("published already (%s): adopted", meta.generation, extra={"video_id": record.video_id})
+            await self.queue.ack(delivery)
+            with contextlib.suppress(OSError):
+                Path(record.upload_path).unlink(missing_ok=True)
 
     async def _heartbeat(self, delivery: Delivery) -> None:
         while True:
@@ -206,7 +248,7 @@ class EncodeWorker:
         await self.jobs.update(record.video_id, record.generation, stage=stage, progress=round(progress, 4),
                                only_active=True)
 
-    async def _encode(self, delivery: Delivery, record: JobRecord, attempt: int) -> None:
+    async def _encode(self, delivery: Delivery, record: JobRecord, run: int) -> None:
         vid, started = record.video_id, time.monotonic()
         sampling = Sampling(**record.sampling)
         transform = self.encoder.frame_transform(record.resolution)
@@ -233,13 +275,13 @@ class EncodeWorker:
             # Every progress report lands before what follows (the next stage, "ready", or the
             # requeue of a failed attempt): none can arrive after it and overwrite it.
             await asyncio.gather(*(asyncio.wrap_future(f) for f in reports), return_exceptions=True)
-        owner = await self._owner_check(delivery, record, attempt)
+        owner = await self._owner_check(delivery, record, run)
         if owner == "gone":  # deleted or replaced while encoding
             return
-        if owner == "other":  # writing now would replace (wipe) that attempt's video
-            raise TakenOver(f"video {vid}: attempt {attempt} no longer owns the job")
+        if owner == "other":  # writing now would replace (wipe) that run's video
+            raise TakenOver(f"video {vid}: run {run} no longer owns the job")
         await self._progress(record, "storing", 0.9)
-        generation = latent_generation(record, attempt)
+        generation = latent_generation(record, run)
         batch: dict[int, bytes] = {}
         for index, blob in enumerate(encoded.frames):
             batch[index] = blob
@@ -266,35 +308,40 @@ class EncodeWorker:
             error=None, error_code=None, image_size=list(encoded.image_size), patch_grid=list(encoded.patch_grid),
             expires_at=time.time() + self.video_ttl_s, encode_seconds=round(seconds, 3),
         )
-        if done is None:  # deleted during the commit: do not leave latents behind
-            await self.store.delete(vid)
+        if done is None:  # deleted during the commit: do not leave our latents behind (only ours)
+            await self.store.discard(vid, generation)
         if self.metrics is not None:
             self.metrics.encodes.labels(status="ready").inc()
             self.metrics.encode_seconds.observe(seconds)
         log.info("encoded %d frames in %.2fs", len(encoded.frames), seconds, extra={"video_id": vid})
         await self.queue.ack(delivery)
-        Path(record.upload_path).unlink(missing_ok=True)
+        with contextlib.suppress(OSError):  # the delivery is settled: nothing below may fail the job
+            Path(record.upload_path).unlink(missing_ok=True)
 
-    async def _fail(self, delivery: Delivery, record: JobRecord, message: str, code: str) -> None:
-        # only_active: a stale attempt (a delivery reclaimed while its first worker still ran)
-        # must not fail, and delete the latents of, a video the other attempt made ready.
+    async def _fail(self, delivery: Delivery, record: JobRecord, message: str, code: str,
+                    run: int | None = None) -> None:
+        # only_active (and, from a run, its runs count): a stale run (a delivery reclaimed while
+        # its first worker still ran) must not fail, nor clean up after, a job another run owns.
         done = await self.jobs.update(record.video_id, record.generation, ttl_s=self.video_ttl_s + self.record_keep_s,
                                       status="failed", stage="failed", error=message, error_code=code,
-                                      only_active=True)
-        if done is not None:
-            # latents half-written by this job's attempts (a failed video has no committed ones:
-            # a ready video is never re-encoded while its latents are cached)
-            await self.store.delete(record.video_id)
+                                      only_active=True, expect=None if run is None else {"runs": run})
+        if done is None:  # gone (acknowledged here), or another run's job (and delivery)
+            await self._owner_check(delivery, record, record.runs if run is None else run)
+            return
+        # latents half-written by this job's runs, and only by them (a newer job of the same
+        # video id may have written since)
+        await self.store.discard(record.video_id, record.generation)
         if self.metrics is not None:
             self.metrics.encodes.labels(status="failed").inc()
         await self.queue.ack(delivery)
-        Path(record.upload_path).unlink(missing_ok=True)
+        with contextlib.suppress(OSError):
+            Path(record.upload_path).unlink(missing_ok=True)
 
 
-def latent_generation(record: JobRecord, attempt: int) -> str:
-    """The latent store generation of attempt ``attempt`` of a job: ``"{job generation}.{attempt}"``
-    (``store.base.supersedes`` orders the attempts of one job by it)."""
-    return f"{record.generation}.{attempt}"
+def latent_generation(record: JobRecord, run: int) -> str:
+    """The latent store generation of run ``run`` of a job: ``"{job generation}.{run}"``
+    (``store.base.supersedes`` orders the runs of one job by it)."""
+    return f"{record.generation}.{run}"
 
 
 async def _sleep_or_stop(stop: asyncio.Event, seconds: float) -> None:

@@ -7,6 +7,7 @@ clean miss (:class:`VideoGone`), never a partial answer.
 """
 
 from fourrc.server.store.base import (
+    AlreadyCommitted,
     IncompleteVideo,
     LatentStore,
     StoreFull,
@@ -19,6 +20,7 @@ from fourrc.server.store.base import (
 from fourrc.server.store.hot_cache import HotFrameCache
 
 __all__ = [
+    "AlreadyCommitted",
     "HotFrameCache",
     "IncompleteVideo",
     "LatentStore",

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import abc
+import re
 from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass, field
 from typing import Any
@@ -20,20 +21,34 @@ class IncompleteVideo(Exception):
     """A commit found frames missing (evicted while being written); nothing was published."""
 
 
+_RUN = re.compile(r"(.+)\.([0-9]+)")
+
+
 def supersedes(current: str, new: str) -> bool:
-    """Whether generation ``current`` is a later attempt of the same job than ``new``.  The worker
-    writes attempt a of job generation g as ``"{g}.{a}"``; a stalled attempt whose job another
-    worker took over must not replace the newer attempt's video, even on its first write."""
-    cur_job, _, cur_attempt = current.rpartition(".")
-    new_job, _, new_attempt = new.rpartition(".")
-    return (bool(cur_job) and cur_job == new_job and cur_attempt.isdigit() and new_attempt.isdigit()
-            and int(cur_attempt) > int(new_attempt))
+    """Whether generation ``current`` is a later run of the same job than ``new``.  The worker
+    writes run n of job generation g as ``"{g}.{n}"``; a stalled run whose job another worker
+    took over must not replace the newer run's video, even on its first write.  (The Redis
+    store's Lua script applies the same rule.)"""
+    cur, new_ = _RUN.fullmatch(current), _RUN.fullmatch(new)
+    return bool(cur and new_ and cur[1] == new_[1] and int(cur[2]) > int(new_[2]))
+
+
+def same_job(generation: str, job_generation: str) -> bool:
+    """Whether latent ``generation`` belongs to job ``job_generation`` (is it, or one of its runs)."""
+    return generation == job_generation or generation.startswith(job_generation + ".")
 
 
 class TakenOver(IncompleteVideo):
     """Another encode of the video (another generation) took it over while this writer was
     writing it.  The writer must stop and leave the video to the other one: its later writes
     would wipe what the other has written."""
+
+
+class AlreadyCommitted(TakenOver):
+    """The video is already published (by another run of this job, or by another job of the same
+    video id: the id is the hash of the file, sampling and model, so its latents answer this
+    job too).  A write never replaces a published video (a DELETE, expiry or eviction removes it
+    first); the writer adopts it instead."""
 
 
 class StoreUnavailable(Exception):
@@ -105,12 +120,17 @@ class LatentStore(abc.ABC):
     async def write_frames(self, video_id: str, frames: Mapping[int, bytes], *, generation: str) -> None:
         """Store serialised frames; ``generation`` identifies this encode (a restart starts a new one).
 
-        The first write of a generation replaces whatever the video held (a half-written earlier
-        encode, or the video of another job), unless that is a later attempt of the same job
-        (:func:`supersedes`).  A later write of the same generation by this store object
+        The first write of a generation replaces a half-written video of another generation,
+        unless that is a later run of the same job (:func:`supersedes`); it never replaces a
+        published one (:class:`AlreadyCommitted`).  A later write of the same generation by this store object
         continues it.  Both raise :class:`TakenOver` (writing nothing) when the video belongs to
         another attempt (a later one, or any other once this write has begun), and a continuing
         write raises :class:`IncompleteVideo` when the video was evicted or deleted meanwhile."""
+
+    async def discard(self, video_id: str, job_generation: str) -> bool:
+        """Delete the video only if its latents belong to job ``job_generation`` (any of its runs):
+        a worker's cleanup must not remove what a newer job of the same video id wrote."""
+        raise NotImplementedError
 
     async def abandon(self, video_id: str, generation: str) -> None:
         """The writer of ``generation`` gives up (its encode failed or stopped): forget what this

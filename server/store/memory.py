@@ -9,12 +9,14 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
 from fourrc.server.store.base import (
+    AlreadyCommitted,
     IncompleteVideo,
     LatentStore,
     StoreStats,
     TakenOver,
     VideoGone,
     VideoMeta,
+    same_job,
     supersedes,
 )
 
@@ -66,8 +68,10 @@ class MemoryLatentStore(LatentStore):
                 if entry is None:
                     raise IncompleteVideo(f"video {video_id} was evicted or deleted while it was written")
                 raise TakenOver(f"video {video_id}: another encode took it over while this one was writing")
+            if entry is not None and entry.meta is not None:
+                raise AlreadyCommitted(f"video {video_id} is already published ({entry.generation})")
             if entry is not None and supersedes(entry.generation, generation):
-                raise TakenOver(f"video {video_id}: a later attempt ({entry.generation}) of this job holds it")
+                raise TakenOver(f"video {video_id}: a later run ({entry.generation}) of this job holds it")
             if entry is not None:
                 self._drop(video_id)
             entry = _Entry(generation=generation)
@@ -102,6 +106,13 @@ class MemoryLatentStore(LatentStore):
             old = entry.extras.get(name)
             entry.extras[name] = bytes(data)
             self._add_bytes(entry, len(data) - (len(old) if old is not None else 0), keep=video_id)
+
+    async def discard(self, video_id: str, job_generation: str) -> bool:
+        with self._lock:
+            entry = self._live(video_id)
+            if entry is None or not same_job(entry.generation, job_generation):
+                return False
+            return self._drop(video_id)
 
     async def abandon(self, video_id: str, generation: str) -> None:
         with self._lock:

@@ -26,6 +26,7 @@ import redis.asyncio as aioredis
 from redis.exceptions import OutOfMemoryError, RedisError
 
 from fourrc.server.store.base import (
+    AlreadyCommitted,
     IncompleteVideo,
     LatentStore,
     StoreFull,
@@ -35,19 +36,21 @@ from fourrc.server.store.base import (
     VideoGone,
     VideoMeta,
 )
-from fourrc.server.store.redis_errors import unavailable
+from fourrc.server.store.redis_errors import reply_code, unavailable
 
 # A half-written video expires on its own if its writer dies.
 PENDING_TTL_S = 3600
 # Bound the bytes buffered by one pipeline (redis-py buffers a pipeline in memory).
 PIPELINE_BYTES = 32 * 1024 * 1024
 
-# The first write of a generation: replace what the key holds (-1, writing nothing, when that is a
-# later attempt "{job}.{n}" of the same job: base.supersedes).  ARGV: generation, pending ttl.
+# The first write of a generation: replace what the key holds, writing nothing instead when that
+# is a published video (-3: base.AlreadyCommitted) or a later run "{job}.{n}" of the same job (-1:
+# base.supersedes).  ARGV: generation, pending ttl.
 _WRITE_PREFIX = """
 local g = redis.call('HGET', KEYS[1], 'gen')
 if g == ARGV[1] then return 0 end
 if g then
+  if redis.call('HEXISTS', KEYS[1], 'meta') == 1 then return -3 end
   local gj, ga = string.match(g, '^(.+)%.(%d+)$')
   local nj, na = string.match(ARGV[1], '^(.+)%.(%d+)$')
   if gj and nj and gj == nj and tonumber(ga) > tonumber(na) then return -1 end
@@ -87,6 +90,17 @@ return 1
 """
 
 
+# Delete the key only if its generation is job ARGV[1] or one of its runs ("{job}.{n}").
+_DISCARD = """
+local g = redis.call('HGET', KEYS[1], 'gen')
+if not g then return 0 end
+if g == ARGV[1] or string.sub(g, 1, #ARGV[1] + 1) == ARGV[1] .. '.' then
+  return redis.call('UNLINK', KEYS[1])
+end
+return 0
+"""
+
+
 def part_count(nbytes: int, part_bytes: int) -> int:
     return max(1, -(-nbytes // part_bytes))
 
@@ -101,7 +115,7 @@ def _read_error(exc: RedisError) -> Exception:
 
 
 def _write_error(exc: RedisError) -> Exception:
-    if isinstance(exc, OutOfMemoryError) or str(exc).startswith("OOM") or "'maxmemory'" in str(exc):
+    if isinstance(exc, OutOfMemoryError) or reply_code(exc) == "OOM" or "'maxmemory'" in str(exc):
         return StoreFull(f"latent Redis is full: {exc}")
     return _read_error(exc)
 
@@ -114,6 +128,7 @@ class RedisLatentStore(LatentStore):
         self._write_prefix = client.register_script(_WRITE_PREFIX)
         self._write_if_generation = client.register_script(_WRITE_IF_GENERATION)
         self._commit = client.register_script(_COMMIT)
+        self._discard = client.register_script(_DISCARD)
         # parts per frame written by this process, per (video, generation), until its commit
         self._written: dict[tuple[str, str], dict[int, int]] = {}
 
@@ -128,8 +143,11 @@ class RedisLatentStore(LatentStore):
 
     # -- writes ------------------------------------------------------------------------------
     async def _ensure_generation(self, key: str, video_id: str, generation: str) -> None:
-        if await self._write_prefix(keys=[key], args=[generation, PENDING_TTL_S]) == -1:
-            raise TakenOver(f"video {video_id}: a later attempt of this job holds it")
+        result = await self._write_prefix(keys=[key], args=[generation, PENDING_TTL_S])
+        if result == -3:
+            raise AlreadyCommitted(f"video {video_id} is already published")
+        if result == -1:
+            raise TakenOver(f"video {video_id}: a later run of this job holds it")
 
     async def _write_fields(self, key: str, video_id: str, generation: str, fields: list) -> None:
         """HSET ``fields`` (name, value, name, value, ...) while the key is this generation's."""
@@ -149,6 +167,12 @@ class RedisLatentStore(LatentStore):
             await self._ensure_generation(key, video_id, generation)
             written = self._written[(video_id, generation)] = {}
         return written
+
+    async def discard(self, video_id: str, job_generation: str) -> bool:
+        try:
+            return bool(await self._discard(keys=[self.key(video_id)], args=[job_generation]))
+        except RedisError as exc:
+            raise _read_error(exc) from exc
 
     async def abandon(self, video_id: str, generation: str) -> None:
         self._written.pop((video_id, generation), None)

@@ -255,3 +255,15 @@ async def test_redis_queue_recovers_from_an_empty_restart_it_did_not_notice(redi
         await queue.receive("w", block_ms=100)
     assert (await queue.receive("w", block_ms=100)).video_id == "v2"
     await queue.close()
+
+
+async def test_a_run_is_claimed_once(jobs):
+    """Two workers holding one delivery (one stalled, one that reclaimed it) both read runs = 0;
+    the claim is a compare-and-set on it, so only one of them gets run 1 (they both did, and
+    wrote the same latent generation)."""
+    await jobs.create(JobRecord(video_id="v", generation="g"), replace_generation=None, index_ttl_s=60)
+    claims = await asyncio.gather(*(jobs.update("v", "g", status="encoding", runs=1, attempts=1, only_active=True,
+                                                expect={"runs": 0}) for _ in range(2)))
+    assert sum(c is not None for c in claims) == 1
+    assert (await jobs.get("v")).runs == 1
+    assert await jobs.update("v", "g", runs=2, expect={"runs": 0}) is None

@@ -10,7 +10,7 @@ import msgpack
 import pytest
 import redis as redis_sync
 
-from fourrc.server.store import HotFrameCache, IncompleteVideo, TakenOver, VideoGone, VideoMeta
+from fourrc.server.store import AlreadyCommitted, HotFrameCache, IncompleteVideo, TakenOver, VideoGone, VideoMeta
 from fourrc.server.store.memory import MemoryLatentStore
 from fourrc.server.store.redis import RedisLatentStore, part_count
 
@@ -300,9 +300,14 @@ async def test_a_writer_whose_video_another_attempt_took_over_stops(store):
     meta = await store.get_meta(vid)
     assert meta.generation == "job.2"
     assert [bytes(b) for b in await store.read_frames(meta, [0, 1])] == [b"b" * 64, b"b" * 64]
-    # another job's generation (a new upload after the record was lost) does replace it
-    await store.write_frames(vid, {0: b"c" * 64}, generation="other.1")
-    assert await store.get_meta(vid) is None
+    # nor does another job of the same video id (a re-upload after its record was lost): the id
+    # is the hash of file, sampling and model, so the worker adopts the published video instead
+    with pytest.raises(AlreadyCommitted):
+        await store.write_frames(vid, {0: b"c" * 64}, generation="other.1")
+    assert (await store.get_meta(vid)).generation == "job.2"
+    # a cleanup by another job leaves it; the job's own cleanup removes it
+    assert not await store.discard(vid, "other") and not await store.discard(vid, "jo")
+    assert await store.discard(vid, "job") and await store.get_meta(vid) is None
     gone = uuid.uuid4().hex
     await store.write_frames(gone, {0: b"a" * 64}, generation="g.1")
     await store.delete(gone)

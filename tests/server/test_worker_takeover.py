@@ -73,3 +73,83 @@ async def test_a_stalled_attempt_leaves_the_video_its_successor_finished(redis_u
     assert await queue.depth() == 0
     for c in (jobs, queue, store_a, store_b):
         await c.close()
+
+
+def _backends(redis_url, key_prefix, claim_idle_ms=200):
+    return (RedisJobStore.from_url(redis_url, key_prefix), RedisJobQueue.from_url(redis_url, key_prefix, claim_idle_ms),
+            RedisLatentStore.from_url(redis_url, prefix=key_prefix))
+
+
+async def test_a_run_that_meets_a_published_video_adopts_it(redis_url, key_prefix, monkeypatch):
+    """Run 1 publishes the video, then stalls before marking the job ready; run 2 reclaims the
+    delivery.  Its first write used to replace run 1's published video (then a blip made run 2
+    give up and the record said ready with no latents).  Now it adopts the published video."""
+    monkeypatch.setattr(worker_module, "decode", _decoded)
+    jobs_a, queue, store_a = _backends(redis_url, key_prefix)
+    jobs_b, _, store_b = _backends(redis_url, key_prefix)
+    await jobs_a.create(JobRecord(video_id="v", generation="g", upload_path="/nonexistent"), replace_generation=None,
+                        index_ttl_s=60, queue=queue)
+    resume_a = asyncio.Event()
+    real_update = jobs_a.update
+
+    async def stalls_before_ready(vid, gen, ttl_s=None, **kw):
+        if kw.get("status") == "ready":
+            await resume_a.wait()
+        return await real_update(vid, gen, ttl_s, **kw)
+
+    monkeypatch.setattr(jobs_a, "update", stalls_before_ready)
+    a = EncodeWorker(GatedEncoder(None, b"a"), jobs_a, queue, store_a, heartbeat_ms=100_000, name="A")
+    b = EncodeWorker(GatedEncoder(None, b"b"), jobs_b, queue, store_b, heartbeat_ms=100_000, name="B")
+    task_a = asyncio.create_task(a.process(await queue.receive("A", block_ms=100)))
+    await asyncio.sleep(0.4)  # A has published and stalls; its delivery is idle past claim_idle_ms
+    assert (await store_b.get_meta("v")).generation == "g.1"
+    await b.process(await queue.receive("B", block_ms=100))
+    record, meta = await jobs_b.get("v"), await store_b.get_meta("v")
+    assert record.status == "ready" and meta.generation == "g.1"  # adopted, not rewritten
+    assert [bytes(f) for f in await store_b.read_frames(meta, [0, 1, 2])] == [b"a" * 64] * 3
+    resume_a.set()
+    await asyncio.wait_for(task_a, 20)
+    assert (await jobs_b.get("v")).status == "ready" and await store_b.get_meta("v") is not None
+    assert await queue.depth() == 0
+    for c in (jobs_a, jobs_b, queue, store_a, store_b):
+        await c.close()
+
+
+async def test_a_stale_run_of_a_deleted_job_leaves_the_reuploads_video(redis_url, key_prefix, monkeypatch):
+    """A run stalls before its first write; the user deletes the video and uploads the same file
+    again, and another worker encodes it.  The stale run resumed, replaced the new video and then
+    deleted it (its cleanup removed whatever had the video id)."""
+    monkeypatch.setattr(worker_module, "decode", _decoded)
+    jobs, queue, store_a = _backends(redis_url, key_prefix)
+    store_b = RedisLatentStore.from_url(redis_url, prefix=key_prefix)
+    await jobs.create(JobRecord(video_id="v", generation="g", upload_path="/nonexistent"), replace_generation=None,
+                      index_ttl_s=60, queue=queue)
+    resume_a = asyncio.Event()
+    real_write = store_a.write_frames
+    stalled = []
+
+    async def stalls_before_first_write(*args, **kw):
+        if not stalled:
+            stalled.append(True)
+            await resume_a.wait()
+        return await real_write(*args, **kw)
+
+    monkeypatch.setattr(store_a, "write_frames", stalls_before_first_write)
+    a = EncodeWorker(GatedEncoder(None, b"a"), jobs, queue, store_a, heartbeat_ms=50, name="A")
+    b = EncodeWorker(GatedEncoder(None, b"b"), jobs, queue, store_b, heartbeat_ms=50, name="B")
+    task_a = asyncio.create_task(a.process(await queue.receive("A", block_ms=100)))
+    await asyncio.sleep(0.3)
+    await jobs.delete("v")  # DELETE /videos/v, then the same upload again: a new job
+    await store_b.delete("v")
+    await jobs.create(JobRecord(video_id="v", generation="g2", upload_path="/nonexistent"), replace_generation=None,
+                      index_ttl_s=60, queue=queue)
+    await b.process(await queue.receive("B", block_ms=100))
+    assert (await store_b.get_meta("v")).generation == "g2.1"
+    resume_a.set()
+    await asyncio.wait_for(task_a, 20)
+    record, meta = await jobs.get("v"), await store_b.get_meta("v")
+    assert record.generation == "g2" and record.status == "ready"
+    assert meta is not None and meta.generation == "g2.1"
+    assert [bytes(f) for f in await store_b.read_frames(meta, [0, 1, 2])] == [b"b" * 64] * 3
+    for c in (jobs, queue, store_a, store_b):
+        await c.close()
