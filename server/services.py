@@ -176,7 +176,8 @@ class Services:
             if s.runs_embedded_worker:
                 self.worker = build_worker(s, model, info, self.jobs, self.queue, self.store, self.metrics,
                                            name="embedded")
-                self._tasks.append(asyncio.create_task(self.worker.run(self._stop), name="fourrc-worker"))
+                self._tasks.append(asyncio.create_task(self.worker.run(self._stop, grace_s=s.worker_grace_s),
+                                                       name="fourrc-worker"))
             else:
                 del model  # the API answers with ONNX Runtime only
                 log.info("this replica does not encode: uploads wait in the Redis job stream for a "
@@ -193,12 +194,12 @@ class Services:
             self.init_state = f"failed: {type(exc).__name__}: {exc}"
             log.exception("start-up failed")
 
-    async def stop(self, grace_s: float = 30.0) -> None:
+    async def stop(self) -> None:
         self._stop.set()
         for task in self._tasks:
-            if task.get_name() == "fourrc-worker":
+            if task.get_name() == "fourrc-worker":  # it finishes, or hands back, its job within the grace
                 try:
-                    await asyncio.wait_for(task, grace_s + 5)
+                    await asyncio.wait_for(task, self.settings.worker_grace_s + 5)
                 except asyncio.TimeoutError:
                     task.cancel()
             elif not task.done():

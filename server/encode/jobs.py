@@ -37,6 +37,7 @@ class JobRecord:
     error_code: str | None = None  # machine-readable reason of a failed encode
     attempts: int = 0  # attempts charged against the worker's max_attempts (a hand-back is not one)
     runs: int = 0  # times a worker claimed the job, never rewound: run n writes latents "{generation}.{n}"
+    claim: str = ""  # the token of the claim of run ``runs`` (a claim whose reply was lost is known by it)
     created_at: float = field(default_factory=time.time)
     updated_at: float = field(default_factory=time.time)
     expires_at: float | None = None

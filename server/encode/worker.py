@@ -95,7 +95,7 @@ class EncodeWorker:
         self.name = name or f"worker-{os.getpid()}-{uuid.uuid4().hex[:6]}"
         self.metrics = metrics
         self.current: Delivery | None = None
-        self.current_run = 0  # the run (JobRecord.runs) this worker claimed for ``current``
+        self.current_run: int | None = None  # the run (JobRecord.runs) claimed for ``current``; None: not yet
         self.handed_back = False  # a job was given back at shutdown (its encode thread may still run)
 
     # -- the loop ----------------------------------------------------------------------------
@@ -111,7 +111,7 @@ class EncodeWorker:
                 continue
             if delivery is None:
                 continue
-            self.current = delivery
+            self.current, self.current_run = delivery, None
             task = asyncio.create_task(self.process(delivery))
             stopper = asyncio.create_task(stop.wait())
             done, _ = await asyncio.wait({task, stopper}, return_when=asyncio.FIRST_COMPLETED)
@@ -131,6 +131,10 @@ class EncodeWorker:
             record = await self.jobs.get(delivery.video_id)
             if record is None or record.generation != delivery.generation:
                 await self.queue.ack(delivery)  # deleted or replaced: nothing to hand back
+                return
+            if self.current_run is None:  # stopped before claiming it: the delivery is still ours
+                if record.status in ACTIVE:
+                    await self.queue.requeue(delivery)
                 return
             if record.status not in ACTIVE or record.runs != self.current_run:
                 return  # finished, or another run took the job over: the delivery is that run's
@@ -152,23 +156,33 @@ class EncodeWorker:
             await self.queue.ack(delivery)  # deleted, replaced, or a duplicate delivery
             return
         attempt = record.attempts + 1
-        if attempt > self.max_attempts:
+        published = await self.store.get_meta(vid) is not None  # a stalled run published it, say
+        if attempt > self.max_attempts and not published:
             await self._fail(delivery, record,
                              record.error or f"encoding was interrupted {record.attempts} times (worker lost)",
                              record.error_code or "attempts_exhausted")
             return
         # Claim run n+1 by compare-and-set on runs: of two workers holding the same delivery (one
         # stalled, one that reclaimed it), only one gets each run, and so each latent generation.
-        run = record.runs + 1
+        # (max with attempts: a record written before runs existed numbered its latents by attempt.)
+        # The token tells a claim whose reply was lost (the retried compare-and-set fails) from
+        # one another worker won.
+        run, token = max(record.runs, record.attempts) + 1, uuid.uuid4().hex
         claimed = await self.jobs.update(vid, record.generation, status="encoding", stage="decoding", progress=0.0,
-                                         attempts=attempt, runs=run, only_active=True, expect={"runs": record.runs})
+                                         attempts=min(attempt, self.max_attempts), runs=run, claim=token,
+                                         only_active=True, expect={"runs": record.runs})
         if claimed is None:
-            await self._owner_check(delivery, record, run)  # acknowledges a job that is gone
-            return
+            if await self._owner_check(delivery, record, run) != "mine":  # acknowledges a job that is gone
+                return
+            claimed = await self.jobs.get(vid)
+            if claimed is None or claimed.claim != token:
+                return  # another worker claimed run n+1 (its delivery now)
         record, self.current_run = claimed, run
         heartbeat = asyncio.create_task(self._heartbeat(delivery))
         try:
             try:
+                if published:  # no need to encode: answer with it (below)
+                    raise AlreadyCommitted(f"video {vid} is published already")
                 await self._encode(delivery, record, run)
             except AlreadyCommitted:
                 # The video is published already (another run of this job finished it, or an
@@ -221,7 +235,9 @@ class EncodeWorker:
     async def _adopt(self, delivery: Delivery, record: JobRecord, run: int) -> None:
         """Finish the job with the video already published under its id."""
         meta = await self.store.get_meta(record.video_id)
-        if meta is None:  # removed since (deleted, expired, evicted): encode again
+        # adopt marks the video as this job's (a stale run of the job that published it must not
+        # clean it up any more); it fails when the video was removed since: encode again
+        if meta is None or not await self.store.adopt(record.video_id, meta.generation, record.generation):
             raise IncompleteVideo(f"video {record.video_id}: the published video went away")
         done = await self.jobs.update(
             record.video_id, record.generation, ttl_s=self.video_ttl_s + self.record_keep_s, status="ready",
@@ -244,9 +260,10 @@ class EncodeWorker:
                 log.warning("heartbeat failed: %s", exc)
 
     async def _progress(self, record: JobRecord, stage: str, progress: float) -> None:
-        # only_active: a report of this attempt must not reopen a record another attempt finished
+        # only_active and runs: a report of this run must not reopen a record another run
+        # finished, nor overwrite the stage of a run that took the job over
         await self.jobs.update(record.video_id, record.generation, stage=stage, progress=round(progress, 4),
-                               only_active=True)
+                               only_active=True, expect={"runs": record.runs})
 
     async def _encode(self, delivery: Delivery, record: JobRecord, run: int) -> None:
         vid, started = record.video_id, time.monotonic()
@@ -256,7 +273,7 @@ class EncodeWorker:
                                         self.max_duration_s, self.max_pixels)
         await self.jobs.update(vid, record.generation, stage="encoding", progress=0.3,
                                frame_count=int(len(video.frames)), timestamps=video.timestamps.tolist(),
-                               source_size=list(video.source_size), only_active=True)
+                               source_size=list(video.source_size), only_active=True, expect={"runs": run})
         loop = asyncio.get_running_loop()
         reports: list = []
 
@@ -307,9 +324,14 @@ class EncodeWorker:
             vid, record.generation, ttl_s=self.video_ttl_s + self.record_keep_s, status="ready", stage="done", progress=1.0,
             error=None, error_code=None, image_size=list(encoded.image_size), patch_grid=list(encoded.patch_grid),
             expires_at=time.time() + self.video_ttl_s, encode_seconds=round(seconds, 3),
+            only_active=True, expect={"runs": run},
         )
-        if done is None:  # deleted during the commit: do not leave our latents behind (only ours)
-            await self.store.discard(vid, generation)
+        if done is None:
+            if await self._owner_check(delivery, record, run) == "gone":
+                # deleted (or replaced) during the commit: do not leave our latents behind, unless
+                # a new job of the same id adopted them meanwhile (discard checks)
+                await self.store.discard(vid, generation)
+            return  # else another run of this job owns it now (it adopts what we published)
         if self.metrics is not None:
             self.metrics.encodes.labels(status="ready").inc()
             self.metrics.encode_seconds.observe(seconds)

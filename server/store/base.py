@@ -128,8 +128,15 @@ class LatentStore(abc.ABC):
         write raises :class:`IncompleteVideo` when the video was evicted or deleted meanwhile."""
 
     async def discard(self, video_id: str, job_generation: str) -> bool:
-        """Delete the video only if its latents belong to job ``job_generation`` (any of its runs):
-        a worker's cleanup must not remove what a newer job of the same video id wrote."""
+        """Delete the video only if it belongs to job ``job_generation`` (written by any of its
+        runs, and not adopted by another job since): a worker's cleanup must not remove what a
+        newer job of the same video id wrote or adopted."""
+        raise NotImplementedError
+
+    async def adopt(self, video_id: str, generation: str, job_generation: str) -> bool:
+        """Mark the published video of ``generation`` as job ``job_generation``'s answer (a job
+        that met it published already), so that :meth:`discard` by the job that published it
+        leaves it.  False when it is no longer there."""
         raise NotImplementedError
 
     async def abandon(self, video_id: str, generation: str) -> None:

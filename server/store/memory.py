@@ -29,6 +29,7 @@ class _Entry:
     meta: VideoMeta | None = None
     expires_at: float = float("inf")
     nbytes: int = 0
+    adopted_by: str | None = None  # the job that adopted the published video (LatentStore.adopt)
 
 
 class MemoryLatentStore(LatentStore):
@@ -110,9 +111,17 @@ class MemoryLatentStore(LatentStore):
     async def discard(self, video_id: str, job_generation: str) -> bool:
         with self._lock:
             entry = self._live(video_id)
-            if entry is None or not same_job(entry.generation, job_generation):
+            if entry is None or not same_job(entry.adopted_by or entry.generation, job_generation):
                 return False
             return self._drop(video_id)
+
+    async def adopt(self, video_id: str, generation: str, job_generation: str) -> bool:
+        with self._lock:
+            entry = self._live(video_id)
+            if entry is None or entry.meta is None or entry.generation != generation:
+                return False
+            entry.adopted_by = job_generation
+            return True
 
     async def abandon(self, video_id: str, generation: str) -> None:
         with self._lock:

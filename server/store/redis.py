@@ -82,7 +82,7 @@ if g ~= ARGV[1] then return -1 end
 for i = 4, #ARGV do
   if redis.call('HEXISTS', KEYS[1], ARGV[i]) == 0 then return -2 end
 end
-local extra = redis.call('HEXISTS', KEYS[1], 'meta')
+local extra = redis.call('HEXISTS', KEYS[1], 'meta') + redis.call('HEXISTS', KEYS[1], 'job')
 if redis.call('HLEN', KEYS[1]) - extra ~= #ARGV - 2 then return -2 end
 redis.call('HSET', KEYS[1], 'meta', ARGV[2])
 redis.call('EXPIRE', KEYS[1], ARGV[3])
@@ -90,9 +90,17 @@ return 1
 """
 
 
-# Delete the key only if its generation is job ARGV[1] or one of its runs ("{job}.{n}").
+# Mark a published video as the answer of job ARGV[2] (base.LatentStore.adopt).  ARGV: generation, job.
+_ADOPT = """
+if redis.call('HGET', KEYS[1], 'gen') ~= ARGV[1] or redis.call('HEXISTS', KEYS[1], 'meta') == 0 then return 0 end
+redis.call('HSET', KEYS[1], 'job', ARGV[2])
+return 1
+"""
+
+# Delete the key only if it belongs to job ARGV[1]: its adopter's job if it has one, else its
+# generation is ARGV[1] or one of its runs ("{job}.{n}").
 _DISCARD = """
-local g = redis.call('HGET', KEYS[1], 'gen')
+local g = redis.call('HGET', KEYS[1], 'job') or redis.call('HGET', KEYS[1], 'gen')
 if not g then return 0 end
 if g == ARGV[1] or string.sub(g, 1, #ARGV[1] + 1) == ARGV[1] .. '.' then
   return redis.call('UNLINK', KEYS[1])
@@ -129,6 +137,7 @@ class RedisLatentStore(LatentStore):
         self._write_if_generation = client.register_script(_WRITE_IF_GENERATION)
         self._commit = client.register_script(_COMMIT)
         self._discard = client.register_script(_DISCARD)
+        self._adopt = client.register_script(_ADOPT)
         # parts per frame written by this process, per (video, generation), until its commit
         self._written: dict[tuple[str, str], dict[int, int]] = {}
 
@@ -173,6 +182,12 @@ class RedisLatentStore(LatentStore):
             return bool(await self._discard(keys=[self.key(video_id)], args=[job_generation]))
         except RedisError as exc:
             raise _read_error(exc) from exc
+
+    async def adopt(self, video_id: str, generation: str, job_generation: str) -> bool:
+        try:
+            return bool(await self._adopt(keys=[self.key(video_id)], args=[generation, job_generation]))
+        except RedisError as exc:
+            raise _write_error(exc) from exc
 
     async def abandon(self, video_id: str, generation: str) -> None:
         self._written.pop((video_id, generation), None)

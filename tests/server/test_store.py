@@ -356,3 +356,17 @@ async def test_a_redis_that_refuses_writes_after_a_failed_save_is_unavailable(re
     await jobs.close()
     r.config_set("save", "")  # else the shutdown's own save fails and Redis refuses to exit
     r.close()
+
+
+async def test_an_adopted_video_is_kept_by_the_cleanup_of_the_job_that_published_it(store):
+    """Job g published the video, job g2 (a re-upload) adopted it: g's late cleanup leaves it."""
+    vid = uuid.uuid4().hex
+    await store.write_frames(vid, {0: b"a" * 64}, generation="g.1")
+    await store.commit(make_meta(vid, 1, 64, "g.1"), ttl_s=60)
+    assert not await store.adopt(vid, "g.0", "g2")  # only the published generation
+    assert await store.adopt(vid, "g.1", "g2")
+    assert not await store.discard(vid, "g") and not await store.discard(vid, "g.1")
+    assert (await store.get_meta(vid)).generation == "g.1"
+    await store.commit(make_meta(vid, 1, 64, "g.1"), ttl_s=60)  # a retried commit still succeeds
+    assert await store.discard(vid, "g2") and await store.get_meta(vid) is None
+    assert not await store.adopt(vid, "g.1", "g2")  # gone

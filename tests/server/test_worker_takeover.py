@@ -153,3 +153,36 @@ async def test_a_stale_run_of_a_deleted_job_leaves_the_reuploads_video(redis_url
     assert [bytes(f) for f in await store_b.read_frames(meta, [0, 1, 2])] == [b"b" * 64] * 3
     for c in (jobs, queue, store_a, store_b):
         await c.close()
+
+
+async def test_a_job_out_of_attempts_adopts_the_video_its_stalled_run_published(redis_url, key_prefix, monkeypatch):
+    """max_attempts 1: run 1 publishes, then stalls before marking the job ready; the reclaiming
+    worker finds the attempts used up.  It failed the job and deleted the published video, and
+    then run 1 turned the failed record into a ready one without latents."""
+    monkeypatch.setattr(worker_module, "decode", _decoded)
+    jobs_a, queue, store_a = _backends(redis_url, key_prefix)
+    jobs_b, _, store_b = _backends(redis_url, key_prefix)
+    await jobs_a.create(JobRecord(video_id="v", generation="g", upload_path="/nonexistent"), replace_generation=None,
+                        index_ttl_s=60, queue=queue)
+    resume_a = asyncio.Event()
+    real_update = jobs_a.update
+
+    async def stalls_before_ready(vid, gen, ttl_s=None, **kw):
+        if kw.get("status") == "ready":
+            await resume_a.wait()
+        return await real_update(vid, gen, ttl_s, **kw)
+
+    monkeypatch.setattr(jobs_a, "update", stalls_before_ready)
+    a = EncodeWorker(GatedEncoder(None, b"a"), jobs_a, queue, store_a, heartbeat_ms=100_000, max_attempts=1, name="A")
+    b = EncodeWorker(GatedEncoder(None, b"b"), jobs_b, queue, store_b, heartbeat_ms=100_000, max_attempts=1, name="B")
+    task_a = asyncio.create_task(a.process(await queue.receive("A", block_ms=100)))
+    await asyncio.sleep(0.4)
+    await b.process(await queue.receive("B", block_ms=100))
+    assert (await jobs_b.get("v")).status == "ready" and (await store_b.get_meta("v")).generation == "g.1"
+    resume_a.set()
+    await asyncio.wait_for(task_a, 20)
+    record, meta = await jobs_b.get("v"), await store_b.get_meta("v")
+    assert record.status == "ready" and record.error is None and meta is not None
+    assert await queue.depth() == 0
+    for c in (jobs_a, jobs_b, queue, store_a, store_b):
+        await c.close()
