@@ -141,13 +141,7 @@ class HeadBatcher:
             if len(batch) == 1
             else {k: np.concatenate([p.feeds[k] for p in batch]) for k in batch[0].feeds}
         )
-        started = time.perf_counter()
-        outputs = await asyncio.to_thread(self._run, feeds)
-        self.calls += 1
-        if self.metrics is not None:
-            self.metrics.head_calls.labels(head=self.name).inc()
-            self.metrics.head_seconds.labels(head=self.name).observe(time.perf_counter() - started)
-            self.metrics.head_batch_size.labels(head=self.name).observe(n)
+        outputs = await _timed_run(self, feeds, n)
         offset = 0
         for p in batch:
             part = {k: v[offset : offset + p.n] for k, v in outputs.items()}
@@ -168,11 +162,17 @@ class DirectHead:
         self.depth = 0
 
     async def __call__(self, feeds: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
-        started = time.perf_counter()
-        outputs = await asyncio.to_thread(self._run, feeds)
-        self.calls += 1
-        if self.metrics is not None:
-            self.metrics.head_calls.labels(head=self.name).inc()
-            self.metrics.head_seconds.labels(head=self.name).observe(time.perf_counter() - started)
-            self.metrics.head_batch_size.labels(head=self.name).observe(next(iter(feeds.values())).shape[0])
-        return outputs
+        return await _timed_run(self, feeds, next(iter(feeds.values())).shape[0])
+
+
+async def _timed_run(head, feeds: dict[str, np.ndarray], n: int) -> dict[str, np.ndarray]:
+    """One ONNX Runtime call of ``head`` (a HeadBatcher or DirectHead) off the event loop, counted
+    in ``head.calls`` and the head metrics (calls, seconds, batch size ``n``)."""
+    started = time.perf_counter()
+    outputs = await asyncio.to_thread(head._run, feeds)
+    head.calls += 1
+    if head.metrics is not None:
+        head.metrics.head_calls.labels(head=head.name).inc()
+        head.metrics.head_seconds.labels(head=head.name).observe(time.perf_counter() - started)
+        head.metrics.head_batch_size.labels(head=head.name).observe(n)
+    return outputs

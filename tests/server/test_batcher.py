@@ -61,7 +61,8 @@ async def test_batches_respect_max_batch_and_never_mix_grids(session):
     assert all(np.all(o["y"] == 2 * i + 1) for i, o in enumerate(outs[:6]))
 
 
-async def test_full_queue_is_refused(session):
+def _held(session, max_queue: int):
+    """A batcher of one item per call whose calls wait until ``release`` is set."""
     import threading
 
     release = threading.Event()
@@ -71,7 +72,11 @@ async def test_full_queue_is_refused(session):
         release.wait(10)
         return run(feeds)
 
-    batcher = HeadBatcher("affine", slow, max_batch=1, max_wait_ms=0, max_queue=2)
+    return HeadBatcher("affine", slow, max_batch=1, max_wait_ms=0, max_queue=max_queue), release, run
+
+
+async def test_full_queue_is_refused(session):
+    batcher, release, run = _held(session, max_queue=2)
     x = np.zeros((1, 1, 1, 1), np.float32)
     first = asyncio.create_task(batcher({"x": x}))  # running
     await asyncio.sleep(0.05)
@@ -107,16 +112,7 @@ async def test_a_request_larger_than_max_batch_runs_in_chunks(session):
 async def test_a_cancelled_request_leaves_the_queue_and_does_not_run(session):
     """A client that goes away (or a failed sibling call) while its request waits: the request
     is withdrawn, frees its place in the queue, and ONNX Runtime never runs it."""
-    import threading
-
-    release = threading.Event()
-    run = Counting(session)
-
-    def slow(feeds):
-        release.wait(10)
-        return run(feeds)
-
-    batcher = HeadBatcher("affine", slow, max_batch=1, max_wait_ms=0, max_queue=3)
+    batcher, release, run = _held(session, max_queue=3)
     x = np.zeros((1, 1, 1, 1), np.float32)
     first = asyncio.create_task(batcher({"x": x}))  # running
     await asyncio.sleep(0.05)

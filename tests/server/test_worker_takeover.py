@@ -75,6 +75,35 @@ async def test_a_stalled_attempt_leaves_the_video_its_successor_finished(redis_u
         await c.close()
 
 
+def _stall_before_ready(jobs, monkeypatch) -> asyncio.Event:
+    """Make ``jobs``' worker stall (after publishing) before it marks the job ready, until the
+    returned event is set."""
+    resume = asyncio.Event()
+    real_update = jobs.update
+
+    async def stalls_before_ready(vid, gen, ttl_s=None, **kw):
+        if kw.get("status") == "ready":
+            await resume.wait()
+        return await real_update(vid, gen, ttl_s, **kw)
+
+    monkeypatch.setattr(jobs, "update", stalls_before_ready)
+    return resume
+
+
+async def _publisher_that_stalls(redis_url, key_prefix, monkeypatch, **worker_options):
+    """One job, and two workers on their own clients: A (its run publishes "a" frames, then
+    stalls before marking the job ready until ``resume_a`` is set) and B ("b" frames)."""
+    monkeypatch.setattr(worker_module, "decode", _decoded)
+    jobs_a, queue, store_a = _backends(redis_url, key_prefix)
+    jobs_b, _, store_b = _backends(redis_url, key_prefix)
+    await jobs_a.create(JobRecord(video_id="v", generation="g", upload_path="/nonexistent"), replace_generation=None,
+                        index_ttl_s=60, queue=queue)
+    resume_a = _stall_before_ready(jobs_a, monkeypatch)
+    a = EncodeWorker(GatedEncoder(None, b"a"), jobs_a, queue, store_a, heartbeat_ms=100_000, name="A", **worker_options)
+    b = EncodeWorker(GatedEncoder(None, b"b"), jobs_b, queue, store_b, heartbeat_ms=100_000, name="B", **worker_options)
+    return jobs_a, jobs_b, queue, store_a, store_b, a, b, resume_a
+
+
 def _backends(redis_url, key_prefix, claim_idle_ms=200):
     return (RedisJobStore.from_url(redis_url, key_prefix), RedisJobQueue.from_url(redis_url, key_prefix, claim_idle_ms),
             RedisLatentStore.from_url(redis_url, prefix=key_prefix))
@@ -84,22 +113,8 @@ async def test_a_run_that_meets_a_published_video_adopts_it(redis_url, key_prefi
     """Run 1 publishes the video, then stalls before marking the job ready; run 2 reclaims the
     delivery.  Its first write used to replace run 1's published video (then a blip made run 2
     give up and the record said ready with no latents).  Now it adopts the published video."""
-    monkeypatch.setattr(worker_module, "decode", _decoded)
-    jobs_a, queue, store_a = _backends(redis_url, key_prefix)
-    jobs_b, _, store_b = _backends(redis_url, key_prefix)
-    await jobs_a.create(JobRecord(video_id="v", generation="g", upload_path="/nonexistent"), replace_generation=None,
-                        index_ttl_s=60, queue=queue)
-    resume_a = asyncio.Event()
-    real_update = jobs_a.update
-
-    async def stalls_before_ready(vid, gen, ttl_s=None, **kw):
-        if kw.get("status") == "ready":
-            await resume_a.wait()
-        return await real_update(vid, gen, ttl_s, **kw)
-
-    monkeypatch.setattr(jobs_a, "update", stalls_before_ready)
-    a = EncodeWorker(GatedEncoder(None, b"a"), jobs_a, queue, store_a, heartbeat_ms=100_000, name="A")
-    b = EncodeWorker(GatedEncoder(None, b"b"), jobs_b, queue, store_b, heartbeat_ms=100_000, name="B")
+    jobs_a, jobs_b, queue, store_a, store_b, a, b, resume_a = await _publisher_that_stalls(
+        redis_url, key_prefix, monkeypatch)
     task_a = asyncio.create_task(a.process(await queue.receive("A", block_ms=100)))
     await asyncio.sleep(0.4)  # A has published and stalls; its delivery is idle past claim_idle_ms
     assert (await store_b.get_meta("v")).generation == "g.1"
@@ -159,22 +174,8 @@ async def test_a_job_out_of_attempts_adopts_the_video_its_stalled_run_published(
     """max_attempts 1: run 1 publishes, then stalls before marking the job ready; the reclaiming
     worker finds the attempts used up.  It failed the job and deleted the published video, and
     then run 1 turned the failed record into a ready one without latents."""
-    monkeypatch.setattr(worker_module, "decode", _decoded)
-    jobs_a, queue, store_a = _backends(redis_url, key_prefix)
-    jobs_b, _, store_b = _backends(redis_url, key_prefix)
-    await jobs_a.create(JobRecord(video_id="v", generation="g", upload_path="/nonexistent"), replace_generation=None,
-                        index_ttl_s=60, queue=queue)
-    resume_a = asyncio.Event()
-    real_update = jobs_a.update
-
-    async def stalls_before_ready(vid, gen, ttl_s=None, **kw):
-        if kw.get("status") == "ready":
-            await resume_a.wait()
-        return await real_update(vid, gen, ttl_s, **kw)
-
-    monkeypatch.setattr(jobs_a, "update", stalls_before_ready)
-    a = EncodeWorker(GatedEncoder(None, b"a"), jobs_a, queue, store_a, heartbeat_ms=100_000, max_attempts=1, name="A")
-    b = EncodeWorker(GatedEncoder(None, b"b"), jobs_b, queue, store_b, heartbeat_ms=100_000, max_attempts=1, name="B")
+    jobs_a, jobs_b, queue, store_a, store_b, a, b, resume_a = await _publisher_that_stalls(
+        redis_url, key_prefix, monkeypatch, max_attempts=1)
     task_a = asyncio.create_task(a.process(await queue.receive("A", block_ms=100)))
     await asyncio.sleep(0.4)
     await b.process(await queue.receive("B", block_ms=100))
