@@ -108,11 +108,11 @@ class JobStore(abc.ABC):
         """Update fields of the record if it still has ``generation`` (and, with ``only_active``,
         is still queued or encoding; with ``expect``, has those field values: a worker claims a
         job with ``expect={"runs": n}``, so two workers never claim the same run); the new
-        record, or None.  Concurrent updates of one record
-        are merged, none lost.  ``only_active`` is for reports of a running attempt (progress, a
-        failure) that must not overwrite a record another attempt of the same job already
-        finished.  With ``ttl_s`` the record gets that lifetime, and the tenant's index lives at
-        least as long (so that the listing shows the record as long as it lives)."""
+        record, or None.  Concurrent updates of one record are merged, none lost.
+        ``only_active`` is for reports of a running run (progress, a failure) that must not
+        overwrite a record another run of the same job already finished.  With ``ttl_s`` the
+        record gets that lifetime, and the tenant's index lives at least as long (so that the
+        listing shows the record as long as it lives)."""
 
     @abc.abstractmethod
     async def delete(self, video_id: str) -> bool: ...

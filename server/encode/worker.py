@@ -221,6 +221,13 @@ class EncodeWorker:
         if requeued is not None:
             await self.queue.requeue(delivery)
 
+    async def _settle(self, delivery: Delivery, record: JobRecord) -> None:
+        """The job is done (ready or failed): acknowledge its delivery and remove its upload.  The
+        delivery is settled first, so nothing after it (a file that will not go) fails the job."""
+        await self.queue.ack(delivery)
+        with contextlib.suppress(OSError):
+            Path(record.upload_path).unlink(missing_ok=True)
+
     async def _owner_check(self, delivery: Delivery, record: JobRecord, run: int) -> str:
         """"mine" while run ``run`` still owns the job; "gone" when the job was deleted or
         replaced by a new upload (its delivery is then acknowledged here); "other" when another
@@ -247,9 +254,7 @@ class EncodeWorker:
             only_active=True, expect={"runs": run})
         if done is not None:
             log.info("published already (%s): adopted", meta.generation, extra={"video_id": record.video_id})
-            await self.queue.ack(delivery)
-            with contextlib.suppress(OSError):
-                Path(record.upload_path).unlink(missing_ok=True)
+            await self._settle(delivery, record)
 
     async def _heartbeat(self, delivery: Delivery) -> None:
         while True:
@@ -336,9 +341,7 @@ class EncodeWorker:
             self.metrics.encodes.labels(status="ready").inc()
             self.metrics.encode_seconds.observe(seconds)
         log.info("encoded %d frames in %.2fs", len(encoded.frames), seconds, extra={"video_id": vid})
-        await self.queue.ack(delivery)
-        with contextlib.suppress(OSError):  # the delivery is settled: nothing below may fail the job
-            Path(record.upload_path).unlink(missing_ok=True)
+        await self._settle(delivery, record)
 
     async def _fail(self, delivery: Delivery, record: JobRecord, message: str, code: str,
                     run: int | None = None) -> None:
@@ -355,9 +358,7 @@ class EncodeWorker:
         await self.store.discard(record.video_id, record.generation)
         if self.metrics is not None:
             self.metrics.encodes.labels(status="failed").inc()
-        await self.queue.ack(delivery)
-        with contextlib.suppress(OSError):
-            Path(record.upload_path).unlink(missing_ok=True)
+        await self._settle(delivery, record)
 
 
 def latent_generation(record: JobRecord, run: int) -> str:

@@ -122,8 +122,8 @@ class LatentStore(abc.ABC):
 
         The first write of a generation replaces a half-written video of another generation,
         unless that is a later run of the same job (:func:`supersedes`); it never replaces a
-        published one (:class:`AlreadyCommitted`).  A later write of the same generation by this store object
-        continues it.  Both raise :class:`TakenOver` (writing nothing) when the video belongs to
+        published one (:class:`AlreadyCommitted`).  A later write of the same generation by
+        this store object continues it.  Both raise :class:`TakenOver` (writing nothing) when the video belongs to
         another attempt (a later one, or any other once this write has begun), and a continuing
         write raises :class:`IncompleteVideo` when the video was evicted or deleted meanwhile."""
 
