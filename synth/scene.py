@@ -86,11 +86,30 @@ class Scene:
         """Camera centres in the world (T, 3)."""
         return self.cam_to_world()[:, :3, 3]
 
+    def _frame(self, t) -> int:
+        """A frame index checked against 0..T-1 (numpy would wrap a negative one round to the end)."""
+        if isinstance(t, (bool, np.bool_)) or not isinstance(t, (int, np.integer)):
+            raise TypeError(f"a frame index must be an integer, not {type(t).__name__}")
+        if not 0 <= t < self.num_frames:
+            raise IndexError(f"frame {t} out of range: the scene has frames 0..{self.num_frames - 1}")
+        return int(t)
+
+    def _frames(self, targets) -> np.ndarray:
+        """Frame indices (K,) int64 checked against 0..T-1; ``targets`` a scalar or a sequence."""
+        arr = np.atleast_1d(np.asarray(targets))
+        if arr.size and not np.issubdtype(arr.dtype, np.integer):
+            raise TypeError(f"frame indices must be integers, not {arr.dtype}")
+        arr = arr.astype(np.int64).reshape(-1)
+        if arr.size and (arr.min() < 0 or arr.max() >= self.num_frames):
+            raise IndexError(f"frames {arr[(arr < 0) | (arr >= self.num_frames)].tolist()} out of range: "
+                             f"the scene has frames 0..{self.num_frames - 1}")
+        return arr
+
     # ------------------------------------------------------------------ positions
     def positions_multi(self, src: int, targets, dtype=np.float32) -> np.ndarray:
         """World positions at each time ``targets`` (K,) of the surface points seen at every pixel
         of frame ``src``.  Returns (K, H, W, 3); NaN where frame src sees nothing."""
-        targets = np.atleast_1d(np.asarray(targets, dtype=np.int64))
+        src, targets = self._frame(src), self._frames(targets)
         ids = self.object_id[src].reshape(-1)
         pts = self.local[src].reshape(-1, 3).astype(np.float64)
         out = np.full((len(targets), ids.size, 3), np.nan)
@@ -193,7 +212,7 @@ class Scene:
         rounding to the nearest pixel on surfaces seen at grazing angles.
         ``method="raycast"``: exact, casts the ray from frame tgt's camera centre to the point.
         """
-        targets = np.atleast_1d(np.asarray(targets, dtype=np.int64))
+        src, targets = self._frame(src), self._frames(targets)
         ids = self.object_id[src].reshape(-1)
         pts = self.local[src].reshape(-1, 3).astype(np.float64)
         world = self.positions_multi(src, targets, dtype=np.float64).reshape(len(targets), -1, 3)
@@ -219,7 +238,8 @@ class Scene:
     def tracks(self, src: int, pixels: np.ndarray, targets=None, dtype=np.float32) -> np.ndarray:
         """World positions (K', N, 3) at times ``targets`` (K',; default all frames) of the points
         seen at ``pixels`` (N, 2) = (u, v) of frame ``src`` (rounded to the nearest pixel)."""
-        targets = np.arange(self.num_frames) if targets is None else np.atleast_1d(np.asarray(targets, np.int64))
+        targets = np.arange(self.num_frames) if targets is None else self._frames(targets)
+        src = self._frame(src)
         u, v = self._pixel_index(pixels)
         ids = self.object_id[src][v, u]
         pts = self.local[src][v, u].astype(np.float64)
@@ -235,7 +255,8 @@ class Scene:
         self, src: int, pixels: np.ndarray, targets=None, method: str = "depth", depth_rtol: float = 0.01
     ) -> np.ndarray:
         """(K', N) bool visibility of the tracks of :meth:`tracks` in each target frame."""
-        targets = np.arange(self.num_frames) if targets is None else np.atleast_1d(np.asarray(targets, np.int64))
+        targets = np.arange(self.num_frames) if targets is None else self._frames(targets)
+        src = self._frame(src)
         u, v = self._pixel_index(pixels)
         ids = self.object_id[src][v, u]
         pts = self.local[src][v, u].astype(np.float64)
@@ -248,6 +269,7 @@ class Scene:
         """The same scene with the world re-expressed in camera ``ref``'s frame (the model's world
         frame): poses <- E_ref poses, extrinsics <- E_t E_ref^-1.  Pixels, depth, ids and local
         coordinates are unchanged; positions() then returns camera-ref coordinates."""
+        ref = self._frame(ref)
         e_ref = geometry.to_homogeneous(self.extrinsics[ref])
         e_inv = geometry.invert_rigid(e_ref)
         poses = np.einsum("ij,otjk->otik", e_ref, self.poses)
@@ -258,6 +280,7 @@ class Scene:
     # ------------------------------------------------------------------ re-rendering
     def render(self, t: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Re-render frame t from the stored primitives and poses: (rgb, depth, ids, local)."""
+        t = self._frame(t)
         light = np.asarray(self.meta["light_dir"], dtype=np.float64)
         if self.meta.get("world", "synth") != "synth":
             raise ValueError("render() needs the synth world frame (the light is fixed there)")

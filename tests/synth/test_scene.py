@@ -143,6 +143,24 @@ def test_tracks_sample_the_dense_ground_truth(scene):
         scene.tracks(0, np.array([[W + 3, 0]]), targets)
 
 
+def test_frame_indices_are_checked_not_wrapped(scene):
+    # numpy indexing would read frame T-1 for -1 (and a float index would be truncated)
+    T = scene.num_frames
+    for call in (lambda: scene.positions(-1, 0), lambda: scene.positions(0, -1),
+                 lambda: scene.positions_multi(0, [0, T]), lambda: scene.visibility(0, -2),
+                 lambda: scene.tracks(0, np.array([[1, 1]]), [-1]), lambda: scene.tracks(T, np.array([[1, 1]])),
+                 lambda: scene.track_visibility(0, np.array([[1, 1]]), [T]),
+                 lambda: scene.in_camera_frame(-1), lambda: scene.render(T)):
+        with pytest.raises(IndexError, match="out of range"):
+            call()
+    with pytest.raises(TypeError):
+        scene.positions_multi(0, [0.5])
+    with pytest.raises(TypeError):
+        scene.positions(1.0, 0)
+    assert scene.positions_multi(0, []).shape == (0, H, W, 3)
+    np.testing.assert_array_equal(scene.positions(np.int64(1), np.int32(2)), scene.positions(1, 2))
+
+
 def test_in_camera_frame_rebases_world_to_the_reference_camera(scene):
     ref = 3
     c = scene.in_camera_frame(ref)
