@@ -16,6 +16,8 @@ _EXPORTS: dict[str, str] = {
     # manifest (stdlib only)
     "FORMAT_VERSION": "manifest",
     "MANIFEST_NAME": "manifest",
+    "MIN_GRID": "manifest",
+    "MIN_FRAME_SIDE": "manifest",
     "ExportError": "manifest",
     "IncompleteExportError": "manifest",
     "StaleExportError": "manifest",

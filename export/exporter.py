@@ -48,6 +48,7 @@ from torch import nn
 from .manifest import (
     FORMAT_VERSION,
     HEAD_NAMES,
+    MIN_GRID,
     ExportError,
     ExportParityError,
     check_export,
@@ -59,7 +60,6 @@ log = logging.getLogger("fourrc.export")
 
 OPSET = 20
 EXPORTER = "dynamo"
-MIN_GRID = 3
 EXPORT_SHAPE = {"batch": 2, "h": 3, "w": 5}
 # (batch, h, w) of the export-time parity check: both differ from EXPORT_SHAPE.
 CHECK_SHAPES: tuple[tuple[int, int, int], ...] = ((1, 4, 6), (3, 5, 3))

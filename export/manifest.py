@@ -29,6 +29,10 @@ from typing import Any
 FORMAT_VERSION = 1
 MANIFEST_NAME = "manifest.json"
 HEAD_NAMES = ("geometry", "camera", "motion")
+# Smallest patch grid side the exported heads accept (DualDPT's stride-2 level needs >= 3; see
+# fourrc.export.exporter).  The server refuses uploads whose frames would be smaller.
+MIN_GRID = 3
+MIN_FRAME_SIDE = MIN_GRID * 14  # px (14 px patches)
 
 
 class ExportError(RuntimeError):

@@ -16,6 +16,7 @@ from pathlib import Path
 from fastapi import APIRouter, Depends, Path as PathParam, Query, Request, Response
 from fastapi.responses import JSONResponse, StreamingResponse
 
+from fourrc.export.manifest import MIN_FRAME_SIDE
 from fourrc.model.preprocess import processed_size
 from fourrc.server.api.deps import get_services, get_tenant, reject_unknown_query, video_key
 from fourrc.server.api.docs import errors
@@ -191,18 +192,14 @@ async def upload_video(
             upload.discard()
 
 
-# The heads need a patch grid of at least 3 x 3 (DualDPT's stride-2 level; see the export manifest).
-MIN_PATCHES = 3
-
-
 def check_processed_size(height: int, width: int, resolution: int) -> None:
     """422 when the processed frames (long side = resolution, sides rounded to multiples of 14)
     would be too small for the heads, e.g. a very elongated video at a low resolution."""
     H, W = processed_size(height, width, resolution)
-    if min(H, W) < MIN_PATCHES * 14:
+    if min(H, W) < MIN_FRAME_SIDE:
         raise Unprocessable(
             f"a {width}x{height} video at resolution {resolution} gives {W}x{H} processed frames; both sides "
-            f"must be at least {MIN_PATCHES * 14} px: ask for a larger resolution", code="resolution_too_small")
+            f"must be at least {MIN_FRAME_SIDE} px: ask for a larger resolution", code="resolution_too_small")
 
 
 async def _record(services, video_id: str, tenant: str) -> JobRecord:
