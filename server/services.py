@@ -144,10 +144,32 @@ class Services:
                         "anyone who reaches it can upload, read and delete every video")
         else:
             log.info("API keys required: %d tenants", len(self.auth.keys.tenants))
-        removed = remove_stale_uploads(self.settings.upload_dir, self.settings.stale_upload_s)
-        if removed:
-            log.info("removed %d stale partial uploads from %s", removed, self.settings.upload_dir)
         self._tasks.append(asyncio.create_task(self._init(), name="fourrc-init"))
+        self._tasks.append(asyncio.create_task(self._sweep_uploads(), name="fourrc-upload-sweep"))
+
+    async def _sweep_uploads(self) -> None:
+        """Remove uploads no live job needs: at start, then every ``upload_sweep_s``.  Files are
+        left behind by processes that died mid-upload or mid-job, by a job's end whose last reply
+        was lost, and by an upload whose job creation had an unknown outcome (a lost reply: the
+        file is kept in case the job exists).  A later pass takes only files untouched for a
+        whole interval, so a stalled upload in progress gets at least that long."""
+        age = self.settings.stale_upload_s
+        while True:
+            try:
+                stale = await asyncio.to_thread(remove_stale_uploads, self.settings.upload_dir, age)
+                orphans = await remove_orphan_uploads(self.jobs, self.settings.upload_dir, age)
+                if stale or orphans:
+                    log.info("removed %d partial uploads and %d uploads whose jobs are gone or ended from %s",
+                             stale, orphans, self.settings.upload_dir)
+            except Exception as exc:  # noqa: BLE001 - e.g. Redis not reachable: the next pass
+                log.warning("upload folder not cleaned: %s", exc)
+            if not self.settings.upload_sweep_s:
+                return
+            try:
+                await asyncio.wait_for(self._stop.wait(), self.settings.upload_sweep_s)
+                return
+            except asyncio.TimeoutError:
+                age = max(self.settings.stale_upload_s, self.settings.upload_sweep_s)
 
     async def _init(self) -> None:
         try:
@@ -184,12 +206,6 @@ class Services:
                          "`fourrc worker` (or start the replica with --embedded-worker)")
             self.init_state = "ready"
             log.info("ready: model %s (%s), heads from %s", info.preset, info.hash[:12], export_dir)
-            try:
-                orphans = await remove_orphan_uploads(self.jobs, self.settings.upload_dir, self.settings.stale_upload_s)
-                if orphans:
-                    log.info("removed %d uploads whose jobs are gone", orphans)
-            except Exception as exc:  # noqa: BLE001 - e.g. Redis not reachable yet: next start
-                log.warning("upload folder not cleaned: %s", exc)
         except Exception as exc:  # noqa: BLE001 - reported by /readyz, the process stays up
             self.init_state = f"failed: {type(exc).__name__}: {exc}"
             log.exception("start-up failed")

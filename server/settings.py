@@ -64,7 +64,12 @@ class Settings(BaseSettings):
     )
     max_upload_bytes: int = Field(512 * MiB, gt=0, description="largest accepted upload (413 above)")
     stale_upload_s: int = Field(
-        3600, ge=0, description="at start, partial uploads untouched this long are removed from FOURRC_UPLOAD_DIR"
+        3600, ge=0, description="at start, uploads untouched this long that no live job needs (partial, or their job "
+        "never came to be, is gone or ended) are removed from FOURRC_UPLOAD_DIR"
+    )
+    upload_sweep_s: int = Field(
+        600, ge=0, description="how often FOURRC_UPLOAD_DIR is swept again for such uploads, taking those untouched "
+        "for the larger of this and FOURRC_STALE_UPLOAD_S (0 = only at start)"
     )
     max_request_bytes: int = Field(1 * MiB, gt=0, description="largest JSON request body, e.g. POST /query (413 above)")
     max_duration_s: float = Field(600.0, gt=0, description="longest accepted video, seconds (422 above)")

@@ -34,7 +34,9 @@ from fourrc.server.encode.jobs import ACTIVE, JobRecord, JobStore
 from fourrc.server.encode.queue import Delivery, JobQueue
 from fourrc.server.errors import APIError
 from fourrc.server.ingest.decode import Sampling, decode
-from fourrc.server.store.base import AlreadyCommitted, IncompleteVideo, LatentStore, StoreFull, TakenOver, VideoMeta
+from fourrc.server.store.base import (
+    AlreadyCommitted, IncompleteVideo, LatentStore, StoreFull, TakenOver, VideoMeta, job_of, same_job,
+)
 
 log = logging.getLogger("fourrc.worker")
 
@@ -123,7 +125,12 @@ class EncodeWorker:
                     log.info("handing job back on shutdown", extra={"video_id": delivery.video_id})
                     await self._hand_back(delivery)
                     self.handed_back = True
+                except Exception:  # noqa: BLE001 - reported below; the delivery is reclaimed later
+                    pass
             stopper.cancel()
+            if task.done() and not task.cancelled() and task.exception() is not None:
+                log.error("job stopped by an error (its delivery is reclaimed after the idle timeout): %r",
+                          task.exception(), extra={"video_id": delivery.video_id})
             self.current = None
 
     async def _hand_back(self, delivery: Delivery) -> None:
@@ -192,10 +199,14 @@ class EncodeWorker:
         except asyncio.CancelledError:
             raise
         except TakenOver as exc:
-            # A newer run of this job (its delivery reclaimed from us while we stalled) owns it
-            # now: leave the video and the delivery to that run.
+            # A newer run of this job (its delivery reclaimed from us while we stalled), or a
+            # newer job of the video id, owns it now: leave the video and the delivery to it.
             log.warning("stopping: %s", exc, extra={"video_id": vid})
             if await self._owner_check(delivery, record, run) == "mine":  # no other run: retry
+                if exc.holder is not None and not same_job(exc.holder, record.generation):
+                    # Our job is the current one, so the "later" job is a stale one whose record
+                    # is gone (its clock ran ahead of ours): remove what it half-wrote.
+                    await self.store.discard(vid, job_of(exc.holder))
                 await self._retry(delivery, record, run, exc)
         except APIError as exc:  # the video itself is bad: no retry
             log.info("video rejected: %s", exc.message, extra={"video_id": vid})
@@ -332,9 +343,12 @@ class EncodeWorker:
             only_active=True, expect={"runs": run},
         )
         if done is None:
-            if await self._owner_check(delivery, record, run) == "gone":
-                # deleted (or replaced) during the commit: do not leave our latents behind, unless
-                # a new job of the same id adopted them meanwhile (discard checks)
+            owner = await self._owner_check(delivery, record, run)
+            current = None if owner == "gone" else await self.jobs.get(vid)
+            if owner == "gone" or (current is not None and current.status == "failed"):
+                # deleted (or replaced), or failed by another worker (out of attempts), during
+                # the commit: do not leave our latents behind, unless a new job of the same id
+                # adopted them meanwhile (discard checks)
                 await self.store.discard(vid, generation)
             return  # else another run of this job owns it now (it adopts what we published)
         if self.metrics is not None:

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import abc
 import re
+import secrets
+import time
 from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass, field
 from typing import Any
@@ -22,15 +24,40 @@ class IncompleteVideo(Exception):
 
 
 _RUN = re.compile(r"(.+)\.([0-9]+)")
+_JOB = re.compile(r"t([0-9]{19})x[0-9a-f]{12}")
+
+
+def new_job_generation(now_ns: int | None = None) -> str:
+    """A new job's generation, ``"t{creation time, ns, 19 digits}x{48 random bits, hex}"``:
+    unique, and ordered by creation, so that the latent store can tell the later of two jobs of
+    one video id (a deleted job and the re-upload that followed) without reading the job records,
+    which may live in another Redis.  The order is the API replicas' clocks'; a skew larger than
+    the time between a DELETE and the re-upload only costs the new job a retry (the worker
+    discards what the stale job wrote)."""
+    return f"t{time.time_ns() if now_ns is None else now_ns:019d}x{secrets.token_hex(6)}"
+
+
+def job_of(generation: str) -> str:
+    """The job generation of latent ``generation`` ``"{job}.{run}"`` (itself when it has no run)."""
+    run = _RUN.fullmatch(generation)
+    return run[1] if run else generation
 
 
 def supersedes(current: str, new: str) -> bool:
-    """Whether generation ``current`` is a later run of the same job than ``new``.  The worker
-    writes run n of job generation g as ``"{g}.{n}"``; a stalled run whose job another worker
-    took over must not replace the newer run's video, even on its first write.  (The Redis
-    store's Lua script applies the same rule.)"""
+    """Whether a half-written video of generation ``current`` must not be replaced by the first
+    write of generation ``new``: ``current`` is a later run of the same job, or a run of a later
+    job (both jobs' generations from :func:`new_job_generation`).  The worker writes run n of job
+    generation g as ``"{g}.{n}"``; a stalled run whose job another worker took over, or whose job
+    was deleted and uploaded again, must not wipe the newer video, even on its first write.
+    Generations of any other form (jobs made before the order existed) order only by run.  (The
+    Redis store's Lua script applies the same rule.)"""
     cur, new_ = _RUN.fullmatch(current), _RUN.fullmatch(new)
-    return bool(cur and new_ and cur[1] == new_[1] and int(cur[2]) > int(new_[2]))
+    if not (cur and new_):
+        return False
+    if cur[1] == new_[1]:
+        return int(cur[2]) > int(new_[2])
+    cur_job, new_job = _JOB.fullmatch(cur[1]), _JOB.fullmatch(new_[1])
+    return bool(cur_job and new_job and int(cur_job[1]) > int(new_job[1]))
 
 
 def same_job(generation: str, job_generation: str) -> bool:
@@ -41,7 +68,11 @@ def same_job(generation: str, job_generation: str) -> bool:
 class TakenOver(IncompleteVideo):
     """Another encode of the video (another generation) took it over while this writer was
     writing it.  The writer must stop and leave the video to the other one: its later writes
-    would wipe what the other has written."""
+    would wipe what the other has written.  ``holder``: that generation, where the store knows it."""
+
+    def __init__(self, message: str, holder: str | None = None):
+        super().__init__(message)
+        self.holder = holder
 
 
 class AlreadyCommitted(TakenOver):
@@ -121,7 +152,7 @@ class LatentStore(abc.ABC):
         """Store serialised frames; ``generation`` identifies this encode (a restart starts a new one).
 
         The first write of a generation replaces a half-written video of another generation,
-        unless that is a later run of the same job (:func:`supersedes`); it never replaces a
+        unless that is a later run of the same job or a run of a later job (:func:`supersedes`); it never replaces a
         published one (:class:`AlreadyCommitted`).  A later write of the same generation by
         this store object continues it.  Both raise :class:`TakenOver` (writing nothing) when the video belongs to
         another attempt (a later one, or any other once this write has begun), and a continuing

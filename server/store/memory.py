@@ -72,7 +72,7 @@ class MemoryLatentStore(LatentStore):
             if entry is not None and entry.meta is not None:
                 raise AlreadyCommitted(f"video {video_id} is already published ({entry.generation})")
             if entry is not None and supersedes(entry.generation, generation):
-                raise TakenOver(f"video {video_id}: a later run ({entry.generation}) of this job holds it")
+                raise TakenOver(f"video {video_id}: a later run or job ({entry.generation}) holds it", entry.generation)
             if entry is not None:
                 self._drop(video_id)
             entry = _Entry(generation=generation)

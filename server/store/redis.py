@@ -44,8 +44,9 @@ PENDING_TTL_S = 3600
 PIPELINE_BYTES = 32 * 1024 * 1024
 
 # The first write of a generation: replace what the key holds, writing nothing instead when that
-# is a published video (-3: base.AlreadyCommitted) or a later run "{job}.{n}" of the same job (-1:
-# base.supersedes).  ARGV: generation, pending ttl.
+# is a published video (-3: base.AlreadyCommitted) or a later run "{job}.{n}" of the same job or a
+# run of a later job ({-1, holder}: base.supersedes; job times are fixed-width digit strings, so
+# they compare as strings).  ARGV: generation, pending ttl.
 _WRITE_PREFIX = """
 local g = redis.call('HGET', KEYS[1], 'gen')
 if g == ARGV[1] then return 0 end
@@ -53,7 +54,15 @@ if g then
   if redis.call('HEXISTS', KEYS[1], 'meta') == 1 then return -3 end
   local gj, ga = string.match(g, '^(.+)%.(%d+)$')
   local nj, na = string.match(ARGV[1], '^(.+)%.(%d+)$')
-  if gj and nj and gj == nj and tonumber(ga) > tonumber(na) then return -1 end
+  if gj and nj then
+    if gj == nj then
+      if tonumber(ga) > tonumber(na) then return {-1, g} end
+    else
+      local gt = string.match(gj, '^t(%d+)x%x+$')
+      local nt = string.match(nj, '^t(%d+)x%x+$')
+      if gt and nt and #gt == #nt and gt > nt then return {-1, g} end
+    end
+  end
 end
 redis.call('UNLINK', KEYS[1])
 redis.call('HSET', KEYS[1], 'gen', ARGV[1])
@@ -155,8 +164,9 @@ class RedisLatentStore(LatentStore):
         result = await self._write_prefix(keys=[key], args=[generation, PENDING_TTL_S])
         if result == -3:
             raise AlreadyCommitted(f"video {video_id} is already published")
-        if result == -1:
-            raise TakenOver(f"video {video_id}: a later run of this job holds it")
+        if isinstance(result, list):  # [-1, holder]
+            holder = result[1].decode() if isinstance(result[1], bytes) else str(result[1])
+            raise TakenOver(f"video {video_id}: a later run or job ({holder}) holds it", holder)
 
     async def _write_fields(self, key: str, video_id: str, generation: str, fields: list) -> None:
         """HSET ``fields`` (name, value, name, value, ...) while the key is this generation's."""

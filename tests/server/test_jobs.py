@@ -195,6 +195,39 @@ async def test_orphan_uploads_are_removed(jobs, tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["t.live-g1.video", "upload-x.video"]
 
 
+async def test_the_upload_folder_is_swept_while_the_server_runs(tmp_path):
+    """Uploads no job needs are removed at start and then every FOURRC_UPLOAD_SWEEP_S, not only
+    at start (a job's end whose last reply was lost, or an upload kept because its job creation
+    had an unknown outcome, left files behind until the next restart).  A later pass takes only
+    files untouched for a whole interval."""
+    import os
+
+    from fourrc.server.services import Services
+    from fourrc.server.settings import Settings
+
+    services = Services(Settings(upload_dir=tmp_path, stale_upload_s=0, upload_sweep_s=1))
+    await services.jobs.create(JobRecord(video_id="live", generation="g1"), replace_generation=None, index_ttl_s=60)
+    sweeper = asyncio.create_task(services._sweep_uploads())
+    try:
+        await asyncio.sleep(0.3)  # the first pass has run
+        old = time.time() - 30
+        later = {name: tmp_path / name for name in ("gone-g1.video", "upload-y.part", "live-g1.video", "fresh-g2.video")}
+        for name, path in later.items():
+            path.write_bytes(b"x")
+            if name != "fresh-g2.video":
+                os.utime(path, (old, old))
+            else:  # touched "just now" as the next pass sees it
+                os.utime(path, (time.time() + 30, time.time() + 30))
+        deadline = time.monotonic() + 10
+        while (tmp_path / "gone-g1.video").exists() or (tmp_path / "upload-y.part").exists():
+            assert time.monotonic() < deadline, sorted(p.name for p in tmp_path.iterdir())
+            await asyncio.sleep(0.1)
+        assert sorted(p.name for p in tmp_path.iterdir()) == ["fresh-g2.video", "live-g1.video"]
+    finally:
+        services._stop.set()
+        await asyncio.wait_for(sweeper, 5)  # it ends with the services
+
+
 async def test_concurrent_updates_of_one_record_are_merged_not_lost(jobs):
     """A worker's progress reports, its stage updates and a replayed delivery's writes can overlap;
     each update's fields survive (the Redis store merged client-side and the last write won)."""

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import re
 import time
 import uuid
 
@@ -11,6 +12,7 @@ import pytest
 import redis as redis_sync
 
 from fourrc.server.store import AlreadyCommitted, HotFrameCache, IncompleteVideo, TakenOver, VideoGone, VideoMeta
+from fourrc.server.store.base import job_of, new_job_generation, supersedes
 from fourrc.server.store.memory import MemoryLatentStore
 from fourrc.server.store.redis import RedisLatentStore, part_count
 
@@ -370,3 +372,39 @@ async def test_an_adopted_video_is_kept_by_the_cleanup_of_the_job_that_published
     await store.commit(make_meta(vid, 1, 64, "g.1"), ttl_s=60)  # a retried commit still succeeds
     assert await store.discard(vid, "g2") and await store.get_meta(vid) is None
     assert not await store.adopt(vid, "g.1", "g2")  # gone
+
+
+async def test_a_run_of_an_earlier_job_never_replaces_a_later_jobs_half_written_video(store):
+    """A stale run of a deleted job resumes while the re-upload's job writes the same video id:
+    whichever writes first, the later job keeps the video (job generations are ordered by their
+    creation time), and the refusal names the holder.  Generations without the order (jobs from
+    before it) keep the old rule: any first write of another job replaces a half-written video."""
+    old, new = new_job_generation(10**18), new_job_generation(10**18 + 1)
+    vid = uuid.uuid4().hex
+    await store.write_frames(vid, {0: b"n" * 64}, generation=f"{new}.1")  # the new job's run writes
+    with pytest.raises(TakenOver) as info:  # the stale run's first write
+        await store.write_frames(vid, {0: b"o" * 64}, generation=f"{old}.3")
+    assert info.value.holder == f"{new}.1"
+    await store.write_frames(vid, {1: b"n" * 64}, generation=f"{new}.1")  # the new run goes on
+    await store.commit(make_meta(vid, 2, 64, f"{new}.1"), ttl_s=60)
+    meta = await store.get_meta(vid)
+    assert [bytes(b) for b in await store.read_frames(meta, [0, 1])] == [b"n" * 64] * 2
+    other = uuid.uuid4().hex  # the stale run wrote first: the new job's first write replaces it
+    await store.write_frames(other, {0: b"o" * 64}, generation=f"{old}.1")
+    await store.write_frames(other, {0: b"n" * 64}, generation=f"{new}.1")
+    with pytest.raises(TakenOver):
+        await store.write_frames(other, {1: b"o" * 64}, generation=f"{old}.1")
+    legacy = uuid.uuid4().hex
+    await store.write_frames(legacy, {0: b"a" * 64}, generation="b" * 32 + ".1")
+    await store.write_frames(legacy, {0: b"c" * 64}, generation=f"{old}.1")  # unordered: replaced
+    await store.write_frames(legacy, {1: b"c" * 64}, generation=f"{old}.1")
+
+
+def test_job_generations_are_unique_and_ordered_by_creation():
+    made = [new_job_generation() for _ in range(200)]
+    assert len(set(made)) == 200 and all(re.fullmatch(r"t[0-9]{19}x[0-9a-f]{12}", g) for g in made)
+    a, b = new_job_generation(5 * 10**17), new_job_generation(2 * 10**18)  # fixed width: 0-padded
+    assert supersedes(f"{b}.1", f"{a}.7") and not supersedes(f"{a}.7", f"{b}.1")
+    assert supersedes(f"{a}.2", f"{a}.1") and not supersedes(f"{a}.1", f"{a}.1")
+    assert not supersedes("x" * 32 + ".1", f"{a}.1") and not supersedes(f"{b}", f"{a}.1")
+    assert job_of(f"{a}.12") == a and job_of(a) == a

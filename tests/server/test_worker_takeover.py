@@ -8,16 +8,22 @@ the queue, the job records and the latent store are the real Redis ones."""
 from __future__ import annotations
 
 import asyncio
+import logging
 import threading
+import time
 import types
 
 import numpy as np
 import pytest
 
 import fourrc.server.encode.worker as worker_module
-from fourrc.server.encode.jobs import JobRecord, RedisJobStore
-from fourrc.server.encode.queue import RedisJobQueue
+from fourrc.server.api.routers.videos import delete_video
+from fourrc.server.encode.jobs import JobRecord, MemoryJobStore, RedisJobStore
+from fourrc.server.encode.queue import MemoryJobQueue, RedisJobQueue
 from fourrc.server.encode.worker import EncodeWorker
+from fourrc.server.store import HotFrameCache, StoreUnavailable
+from fourrc.server.store.base import new_job_generation
+from fourrc.server.store.memory import MemoryLatentStore
 from fourrc.server.store.redis import RedisLatentStore
 
 pytestmark = pytest.mark.anyio
@@ -187,3 +193,155 @@ async def test_a_job_out_of_attempts_adopts_the_video_its_stalled_run_published(
     assert await queue.depth() == 0
     for c in (jobs_a, jobs_b, queue, store_a, store_b):
         await c.close()
+
+
+def _stall_first_call(obj, name: str, monkeypatch) -> tuple[asyncio.Event, asyncio.Event]:
+    """Make the first call of ``obj.name`` wait (a GC pause, a slow network) until the second
+    returned event is set; the first one is set when it starts waiting."""
+    reached, resume = asyncio.Event(), asyncio.Event()
+    real = getattr(obj, name)
+
+    async def stalls(*args, **kw):
+        if not reached.is_set():
+            reached.set()
+            await resume.wait()
+        return await real(*args, **kw)
+
+    monkeypatch.setattr(obj, name, stalls)
+    return reached, resume
+
+
+async def test_a_stale_run_of_a_deleted_job_never_wipes_the_reuploads_half_written_video(
+        redis_url, key_prefix, monkeypatch):
+    """A run passes its ownership check and stalls before its first write; the user deletes the
+    video and uploads it again, and the new job's worker is half-way through writing it.  The
+    stale run's first write replaced (wiped) the half-written video, so the new job's next write
+    failed: with one attempt the accepted upload ended failed.  Job generations are now ordered
+    by creation, and the earlier job's write is refused."""
+    monkeypatch.setattr(worker_module, "decode", _decoded)
+    jobs, queue, store_a = _backends(redis_url, key_prefix)
+    store_c = RedisLatentStore.from_url(redis_url, prefix=key_prefix)
+    g, g2 = new_job_generation(), new_job_generation()
+    await jobs.create(JobRecord(video_id="v", generation=g, upload_path="/nonexistent"), replace_generation=None,
+                      index_ttl_s=60, queue=queue)
+    a_reached, resume_a = _stall_first_call(store_a, "write_frames", monkeypatch)
+    c_reached, resume_c = _stall_first_call(store_c, "write_extra", monkeypatch)
+    a = EncodeWorker(GatedEncoder(None, b"a"), jobs, queue, store_a, heartbeat_ms=50, name="A", max_attempts=1)
+    c = EncodeWorker(GatedEncoder(None, b"c"), jobs, queue, store_c, heartbeat_ms=50, name="C", max_attempts=1)
+    task_a = asyncio.create_task(a.process(await queue.receive("A", block_ms=100)))
+    await asyncio.wait_for(a_reached.wait(), 10)
+    await jobs.delete("v")  # DELETE /videos/v, then the same upload again: a new job
+    await store_c.discard("v", g)
+    await jobs.create(JobRecord(video_id="v", generation=g2, upload_path="/nonexistent"), replace_generation=None,
+                      index_ttl_s=60, queue=queue)
+    task_c = asyncio.create_task(c.process(await queue.receive("C", block_ms=100)))
+    await asyncio.wait_for(c_reached.wait(), 10)  # C has written its frames, not yet its extra
+    resume_a.set()
+    await asyncio.wait_for(task_a, 20)  # refused: it acknowledges its delivery and stops
+    resume_c.set()
+    await asyncio.wait_for(task_c, 20)
+    record, meta = await jobs.get("v"), await store_c.get_meta("v")
+    assert record.generation == g2 and record.status == "ready" and record.attempts == 1
+    assert meta.generation == f"{g2}.1"
+    assert [bytes(f) for f in await store_c.read_frames(meta, [0, 1, 2])] == [b"c" * 64] * 3
+    assert await queue.depth() == 0 and await queue.receive("C", block_ms=100) is None
+    for x in (jobs, queue, store_a, store_c):
+        await x.close()
+
+
+async def test_a_job_failed_while_its_stale_run_wrote_leaves_no_latents(redis_url, key_prefix, monkeypatch):
+    """max_attempts 1: a run passes its ownership check and stalls before writing; the worker
+    that reclaims it finds the attempts used up and fails the job.  The stale run then published
+    its video, saw its ready update refused and left the latents of a failed job published (and
+    served by the query endpoints, which read the store)."""
+    monkeypatch.setattr(worker_module, "decode", _decoded)
+    jobs, queue, store_a = _backends(redis_url, key_prefix)
+    store_b = RedisLatentStore.from_url(redis_url, prefix=key_prefix)
+    await jobs.create(JobRecord(video_id="v", generation=new_job_generation(), upload_path="/nonexistent"),
+                      replace_generation=None, index_ttl_s=60, queue=queue)
+    reached, resume = _stall_first_call(store_a, "write_frames", monkeypatch)
+    a = EncodeWorker(GatedEncoder(None, b"a"), jobs, queue, store_a, heartbeat_ms=100_000, name="A", max_attempts=1)
+    b = EncodeWorker(GatedEncoder(None, b"b"), jobs, queue, store_b, heartbeat_ms=100_000, name="B", max_attempts=1)
+    task_a = asyncio.create_task(a.process(await queue.receive("A", block_ms=100)))
+    await asyncio.wait_for(reached.wait(), 10)
+    await asyncio.sleep(0.4)  # A's delivery idles past claim_idle_ms
+    await b.process(await queue.receive("B", block_ms=100))
+    assert (await jobs.get("v")).status == "failed"
+    resume.set()
+    await asyncio.wait_for(task_a, 20)
+    record = await jobs.get("v")
+    assert record.status == "failed" and record.error_code == "attempts_exhausted"
+    assert await store_b.get_meta("v") is None
+    for x in (jobs, queue, store_a, store_b):
+        await x.close()
+
+
+async def test_a_delete_racing_a_reupload_leaves_the_video_the_new_job_adopted(redis_url, key_prefix, monkeypatch):
+    """DELETE /videos/{id} removes the record, then the latents.  In between the same file is
+    uploaded again and its job adopts the video, still published, and says ready; the DELETE
+    then removed that video (a ready job without latents).  It now removes only its own job's."""
+    monkeypatch.setattr(worker_module, "decode", _decoded)
+    VID = "0" * 32  # a public id (the open server's storage id is the same)
+    jobs, queue, store = _backends(redis_url, key_prefix)
+    worker = EncodeWorker(GatedEncoder(None, b"a"), jobs, queue, store, heartbeat_ms=100_000, name="W")
+    await jobs.create(JobRecord(video_id=VID, generation=new_job_generation(), upload_path="/nonexistent"),
+                      replace_generation=None, index_ttl_s=60, queue=queue)
+    await worker.process(await queue.receive("W", block_ms=100))
+    reached, resume = _stall_first_call(store, "discard", monkeypatch)
+    services = types.SimpleNamespace(jobs=jobs, store=store, hot_cache=HotFrameCache(1 << 20))
+    deleting = asyncio.create_task(delete_video(video_id=VID, services=services, tenant=""))
+    await asyncio.wait_for(reached.wait(), 10)  # the record is gone, the latents not yet
+    g2 = new_job_generation()
+    await jobs.create(JobRecord(video_id=VID, generation=g2, upload_path="/nonexistent"), replace_generation=None,
+                      index_ttl_s=60, queue=queue)
+    await worker.process(await queue.receive("W", block_ms=100))  # adopts the published video
+    assert (await jobs.get(VID)).status == "ready"
+    resume.set()
+    assert (await asyncio.wait_for(deleting, 10)).status_code == 204
+    record, meta = await jobs.get(VID), await store.get_meta(VID)
+    assert record.generation == g2 and record.status == "ready" and meta is not None
+    for x in (jobs, queue, store):
+        await x.close()
+
+
+async def test_a_job_that_fails_during_the_shutdown_grace_does_not_escape_the_loop(caplog):
+    """A job whose task raises while the worker waits out its grace (the state Redis lost, say)
+    made ``run`` raise, so the embedded server's stop skipped closing its stores."""
+    jobs, queue, store = MemoryJobStore(), MemoryJobQueue(), MemoryLatentStore(1 << 20)
+    await jobs.create(JobRecord(video_id="v", generation=new_job_generation(), upload_path="/nonexistent"),
+                      replace_generation=None, index_ttl_s=60, queue=queue)
+    worker = EncodeWorker(GatedEncoder(None), jobs, queue, store, name="W")
+    stop = asyncio.Event()
+
+    async def fails_after_stop(delivery):
+        stop.set()
+        await asyncio.sleep(0.05)
+        raise StoreUnavailable("state Redis unreachable")
+
+    worker.process = fails_after_stop
+    with caplog.at_level(logging.ERROR, logger="fourrc.worker"):
+        await asyncio.wait_for(worker.run(stop, grace_s=5), 10)
+    assert "state Redis unreachable" in caplog.text and worker.current is None
+
+
+async def test_a_stale_job_with_a_clock_ahead_costs_the_current_job_one_retry(redis_url, key_prefix, monkeypatch):
+    """Job generations are ordered by the API replicas' clocks.  When a stale job's replica ran
+    ahead, its half-written video looks later than the current job's: the current job's first
+    write is refused, and its worker (the job is its own) removes the stale job's video and
+    retries, instead of burning its attempts against it."""
+    monkeypatch.setattr(worker_module, "decode", _decoded)
+    jobs, queue, store = _backends(redis_url, key_prefix)
+    ahead = new_job_generation(time.time_ns() + 60 * 10**9)  # a deleted job, from a replica 60 s ahead
+    await store.write_frames("v", {0: b"x" * 64}, generation=f"{ahead}.1")
+    await jobs.create(JobRecord(video_id="v", generation=new_job_generation(), upload_path="/nonexistent"),
+                      replace_generation=None, index_ttl_s=60, queue=queue)
+    worker = EncodeWorker(GatedEncoder(None, b"b"), jobs, queue, store, heartbeat_ms=100_000, name="W")
+    await worker.process(await queue.receive("W", block_ms=100))
+    record = await jobs.get("v")
+    assert record.status == "queued" and "TakenOver" in record.error  # retried, the stale video gone
+    await worker.process(await queue.receive("W", block_ms=100))
+    record, meta = await jobs.get("v"), await store.get_meta("v")
+    assert record.status == "ready" and record.attempts == 2
+    assert [bytes(f) for f in await store.read_frames(meta, [0, 1, 2])] == [b"b" * 64] * 3
+    for x in (jobs, queue, store):
+        await x.close()

@@ -10,7 +10,6 @@ import asyncio
 import json
 import logging
 import time
-import uuid
 from pathlib import Path
 
 from fastapi import APIRouter, Depends, Path as PathParam, Query, Request, Response
@@ -29,6 +28,7 @@ from fourrc.server.ingest.identity import video_id as derive_video_id
 from fourrc.server.ingest.upload import receive_upload
 from fourrc.server.limits import too_many_encodes
 from fourrc.server.store import StoreUnavailable
+from fourrc.server.store.base import new_job_generation
 
 router = APIRouter(tags=["videos"], dependencies=[Depends(get_tenant), Depends(reject_unknown_query)])
 
@@ -159,7 +159,7 @@ async def upload_video(
             if existing.status == "ready" and await _guard(services.store.get_meta(vid)) is not None:
                 services.metrics.uploads.labels(outcome="cached").inc()
                 return _status_response(existing, services, 200)
-        generation = uuid.uuid4().hex
+        generation = new_job_generation()
         path = upload.path.with_name(f"{vid}-{generation}.video")
         upload.path.rename(path)
         upload.path = path
@@ -177,6 +177,11 @@ async def upload_video(
         except TooManyActive:
             services.metrics.uploads.labels(outcome="limited").inc()
             raise too_many_encodes(settings.max_encodes_per_tenant) from None
+        except Unavailable:
+            # the outcome is unknown (a lost reply): the record may exist and point at the file,
+            # so leave it (remove_orphan_uploads deletes it later if no job took it)
+            upload = None
+            raise
         if not created:  # another request for the same video won the race
             current = await _guard(services.jobs.get(vid))
             services.metrics.uploads.labels(outcome="duplicate").inc()
@@ -240,7 +245,9 @@ async def delete_video(video_id: str = VideoId, services=Depends(get_services), 
     key = video_key(video_id, tenant)
     record = await _record(services, key, tenant)
     await _guard(services.jobs.delete(key))
-    await _guard(services.store.delete(key))
+    # only this job's latents (its runs', or a video it adopted): a new upload of the same file,
+    # accepted since the record went, may have adopted or written the video meanwhile
+    await _guard(services.store.discard(key, record.generation))
     services.hot_cache.drop_video(key)
     if record.status in ACTIVE:
         Path(record.upload_path).unlink(missing_ok=True)
