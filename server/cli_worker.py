@@ -1,7 +1,9 @@
 """``fourrc worker``: an encode worker on the Redis job stream (run any number, on any host).
 
 SIGTERM/SIGINT stop it gracefully: the job in progress gets FOURRC_WORKER_GRACE_S (default
-30 s) to finish, then it is handed back to the stream for another worker.
+30 s) to finish, then it is handed back to the stream for another worker.  A job that runs past
+FOURRC_JOB_TIMEOUT_S fails its attempt; if its thread (a stuck decoder, a hung device) does not
+end, the worker exits with status 3 so that its supervisor starts a fresh process.
 """
 
 from __future__ import annotations
@@ -24,7 +26,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_settings_arguments(parser, only={
         "redis_url", "state_redis_url", "key_prefix", "checkpoint", "torch_threads", "latent_dtype",
         "video_ttl_s", "record_keep_s", "redis_part_bytes", "job_max_attempts", "job_claim_idle_ms", "job_heartbeat_ms",
-        "max_source_frames", "max_duration_s", "max_source_pixels", "upload_dir", "worker_grace_s",
+        "max_source_frames", "max_duration_s", "max_source_pixels", "upload_dir", "worker_grace_s", "job_timeout_s",
     })
 
 
@@ -43,7 +45,7 @@ async def _main(args: argparse.Namespace) -> int:
     model, info = await asyncio.to_thread(load_model, settings)
     store, jobs, queue = build_stores(settings)
     name = args.name or f"{socket.gethostname()}-{os.getpid()}"
-    worker = build_worker(settings, model, info, jobs, queue, store, name=name)
+    worker = build_worker(settings, model, info, jobs, queue, store, name=name, exit_when_wedged=True)
     stop = asyncio.Event()
     loop = asyncio.get_running_loop()
     for sig in (signal.SIGTERM, signal.SIGINT):
@@ -54,6 +56,10 @@ async def _main(args: argparse.Namespace) -> int:
     finally:
         for c in (store, jobs, queue):
             await c.close()
+    if worker.wedged:
+        log.error("worker %s exits: a timed-out job's thread does not end", name)
+        logging.shutdown()
+        os._exit(3)  # the stuck thread would keep the process alive
     log.info("worker %s stopped", name)
     if worker.handed_back:
         # The abandoned encode still runs in its thread; its results are discarded, so do not

@@ -103,7 +103,8 @@ def load_model(settings: Settings):
     return load_default_model()
 
 
-def build_worker(settings: Settings, model, info, jobs, queue, store, metrics=None, name=None) -> EncodeWorker:
+def build_worker(settings: Settings, model, info, jobs, queue, store, metrics=None, name=None,
+                 exit_when_wedged: bool = False) -> EncodeWorker:
     from fourrc.server.encode.encoder import ModelEncoder
 
     return EncodeWorker(
@@ -111,7 +112,8 @@ def build_worker(settings: Settings, model, info, jobs, queue, store, metrics=No
         latent_dtype=settings.latent_dtype, video_ttl_s=settings.video_ttl_s, record_keep_s=settings.record_keep_s,
         max_attempts=settings.job_max_attempts, heartbeat_ms=settings.job_heartbeat_ms,
         max_scan_frames=settings.max_source_frames, max_duration_s=settings.max_duration_s,
-        max_pixels=settings.max_source_pixels, name=name, metrics=metrics,
+        max_pixels=settings.max_source_pixels, job_timeout_s=settings.job_timeout_s, exit_when_wedged=exit_when_wedged,
+        name=name, metrics=metrics,
     )
 
 

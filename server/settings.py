@@ -108,6 +108,11 @@ class Settings(BaseSettings):
         60_000, gt=0, description="a job unacknowledged and without heartbeat this long is claimed by another worker"
     )
     job_heartbeat_ms: int = Field(5_000, gt=0, description="how often a worker refreshes its claim on a running job")
+    job_timeout_s: float = Field(
+        3600.0, ge=0, description="longest one attempt's decode and encode may run; past it the attempt fails "
+        "(retried within FOURRC_JOB_MAX_ATTEMPTS, then error_code encode_timeout), and a `fourrc worker` whose stuck "
+        "thread does not end exits for its supervisor to restart it (0 = no limit)"
+    )
     worker_grace_s: float = Field(
         30.0, ge=0, description="seconds a worker's running encode gets to finish on SIGTERM before it is handed back"
     )

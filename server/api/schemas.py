@@ -39,8 +39,9 @@ class VideoStatus(BaseModel):
     error: str | None = Field(None, description="why the encode failed (or why the last attempt did)")
     error_code: str | None = Field(
         None, description="machine-readable reason of a failed encode: the 422 code of a bad video "
-        "(undecodable_video, video_too_long, frame_too_large, empty_sampling, ...), store_full, or "
-        "attempts_exhausted (workers lost or errors on every attempt)")
+        "(undecodable_video, video_too_long, frame_too_large, empty_sampling, ...), store_full, "
+        "encode_timeout (the last attempt ran past FOURRC_JOB_TIMEOUT_S), or attempts_exhausted (workers lost "
+        "or errors on every attempt)")
     attempts: int = Field(description="encode attempts so far")
     frame_count: int | None = None
     timestamps: list[float] | None = Field(None, description="seconds of each encoded frame")

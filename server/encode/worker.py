@@ -13,14 +13,21 @@ The same class runs inside the API process (embedded mode, in-memory queue) and 
 
 A failed job carries ``error`` (text) and ``error_code``: the APIError's code for a bad video
 (``undecodable_video``, ``video_too_long``, ``frame_too_large``, ``empty_sampling``, ...),
-``store_full`` when the latent store refused the writes, ``attempts_exhausted`` otherwise.
-Latents half-written by a job that ends failed are deleted, so nothing of it stays behind.
+``store_full`` when the latent store refused the writes, ``encode_timeout`` when its last
+attempt ran past ``job_timeout_s``, ``attempts_exhausted`` otherwise.  Latents half-written by a
+job that ends failed are deleted, so nothing of it stays behind.
+
+A decode or encode runs in a thread, which cannot be stopped: past ``job_timeout_s`` the attempt
+fails and the thread is left to end (a decoder stuck on a hostile file, a hung device).  While
+such a thread runs the worker is :attr:`~EncodeWorker.wedged`; ``fourrc worker`` then exits so
+that its supervisor starts a fresh one, the embedded worker logs it and goes on.
 """
 
 from __future__ import annotations
 
 import asyncio
 import contextlib
+import functools
 import logging
 import os
 import time
@@ -63,6 +70,14 @@ class VideoEncoder(Protocol):
     def encode(self, frames: np.ndarray, timestamps: np.ndarray, dtype: str, progress=None) -> EncodedVideo: ...
 
 
+# How long ``fourrc worker`` waits for a timed-out job's thread before it exits as wedged.
+STUCK_WAIT_S = 10.0
+
+
+class JobTimeout(Exception):
+    """An attempt's decode and encode ran past ``job_timeout_s``."""
+
+
 class EncodeWorker:
     def __init__(
         self,
@@ -79,6 +94,8 @@ class EncodeWorker:
         max_scan_frames: int | None = None,
         max_duration_s: float | None = None,
         max_pixels: int | None = None,
+        job_timeout_s: float = 0.0,
+        exit_when_wedged: bool = False,
         name: str | None = None,
         metrics=None,
     ):
@@ -91,6 +108,9 @@ class EncodeWorker:
         self.record_keep_s = record_keep_s
         self.max_attempts = max_attempts
         self.heartbeat_s = heartbeat_ms / 1000
+        self.job_timeout_s = job_timeout_s
+        self.exit_when_wedged = exit_when_wedged
+        self._stuck: list[asyncio.Future] = []  # threads of timed-out attempts
         self.max_scan_frames = max_scan_frames
         self.max_duration_s = max_duration_s
         self.max_pixels = max_pixels
@@ -99,6 +119,12 @@ class EncodeWorker:
         self.current: Delivery | None = None
         self.current_run: int | None = None  # the run (JobRecord.runs) claimed for ``current``; None: not yet
         self.handed_back = False  # a job was given back at shutdown (its encode thread may still run)
+
+    @property
+    def wedged(self) -> bool:
+        """A thread of a timed-out attempt still runs."""
+        self._stuck = [f for f in self._stuck if not f.done()]
+        return bool(self._stuck)
 
     # -- the loop ----------------------------------------------------------------------------
     async def run(self, stop: asyncio.Event, grace_s: float = 30.0) -> None:
@@ -132,6 +158,13 @@ class EncodeWorker:
                 log.error("job stopped by an error (its delivery is reclaimed after the idle timeout): %r",
                           task.exception(), extra={"video_id": delivery.video_id})
             self.current = None
+            if self._stuck and self.exit_when_wedged:  # a thread about to end anyway gets a moment
+                await asyncio.wait(self._stuck, timeout=STUCK_WAIT_S)
+            if self.wedged:
+                log.error("%d thread(s) of timed-out jobs still run%s", len(self._stuck),
+                          ": this worker stops taking jobs" if self.exit_when_wedged else "")
+                if self.exit_when_wedged:
+                    return
 
     async def _hand_back(self, delivery: Delivery) -> None:
         try:
@@ -223,7 +256,8 @@ class EncodeWorker:
         """Queue the job again after a transient failure of run ``run``, or fail it when its
         attempts are used up."""
         message = f"{type(exc).__name__}: {exc}"
-        code = "store_full" if isinstance(exc, StoreFull) else "attempts_exhausted"
+        code = ("store_full" if isinstance(exc, StoreFull) else "encode_timeout" if isinstance(exc, JobTimeout)
+                else "attempts_exhausted")
         if record.attempts >= self.max_attempts:
             await self._fail(delivery, record, f"{message} (after {record.attempts} attempts)", code, run)
             return
@@ -281,29 +315,48 @@ class EncodeWorker:
         await self.jobs.update(record.video_id, record.generation, stage=stage, progress=round(progress, 4),
                                only_active=True, expect={"runs": record.runs})
 
+    async def _in_thread(self, deadline: float | None, fn, *args):
+        """``fn(*args)`` in a thread until ``deadline`` (``time.monotonic()``; None: no limit).
+        Past it raise :class:`JobTimeout`; the thread goes on (it cannot be stopped) and is
+        counted in :attr:`wedged` until it ends."""
+        future = asyncio.get_running_loop().run_in_executor(None, functools.partial(fn, *args))
+        if deadline is None:
+            return await future
+        try:
+            return await asyncio.wait_for(asyncio.shield(future), max(0.0, deadline - time.monotonic()))
+        except asyncio.TimeoutError:
+            future.add_done_callback(lambda f: f.cancelled() or f.exception())  # its outcome: nobody's
+            self._stuck.append(future)
+            raise JobTimeout(f"decoding and encoding took longer than {self.job_timeout_s:g} s") from None
+
     async def _encode(self, delivery: Delivery, record: JobRecord, run: int) -> None:
         vid, started = record.video_id, time.monotonic()
+        deadline = started + self.job_timeout_s if self.job_timeout_s else None
         sampling = Sampling(**record.sampling)
         transform = self.encoder.frame_transform(record.resolution)
-        video = await asyncio.to_thread(decode, Path(record.upload_path), sampling, transform, self.max_scan_frames,
-                                        self.max_duration_s, self.max_pixels)
+        video = await self._in_thread(deadline, decode, Path(record.upload_path), sampling, transform,
+                                      self.max_scan_frames, self.max_duration_s, self.max_pixels)
         await self.jobs.update(vid, record.generation, stage="encoding", progress=0.3,
                                frame_count=int(len(video.frames)), timestamps=video.timestamps.tolist(),
                                source_size=list(video.source_size), only_active=True, expect={"runs": run})
         loop = asyncio.get_running_loop()
         reports: list = []
+        timed_out = False
 
         def on_progress(fraction: float) -> None:  # called from the encoder thread
-            reports.append(asyncio.run_coroutine_threadsafe(
-                self._progress(record, "encoding", 0.3 + 0.6 * fraction), loop))
+            if not timed_out:  # a timed-out thread's reports would reopen the requeued record
+                reports.append(asyncio.run_coroutine_threadsafe(
+                    self._progress(record, "encoding", 0.3 + 0.6 * fraction), loop))
 
         await self.jobs.incr_counter(ENCODER_RUNS)
         if self.metrics is not None:
             self.metrics.encoder_runs.inc()
         try:
-            encoded = await asyncio.to_thread(
-                self.encoder.encode, video.frames, video.timestamps, self.latent_dtype, on_progress
-            )
+            encoded = await self._in_thread(deadline, self.encoder.encode, video.frames, video.timestamps,
+                                            self.latent_dtype, on_progress)
+        except JobTimeout:
+            timed_out = True
+            raise
         finally:
             # Every progress report lands before what follows (the next stage, "ready", or the
             # requeue of a failed attempt): none can arrive after it and overwrite it.

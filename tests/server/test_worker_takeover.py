@@ -345,3 +345,51 @@ async def test_a_stale_job_with_a_clock_ahead_costs_the_current_job_one_retry(re
     assert [bytes(f) for f in await store.read_frames(meta, [0, 1, 2])] == [b"b" * 64] * 3
     for x in (jobs, queue, store):
         await x.close()
+
+
+async def test_a_job_that_hangs_past_its_timeout_fails_its_attempt_and_the_worker_says_wedged(monkeypatch):
+    """A decoder stuck on a hostile file (or a hung device) kept its job encoding for ever: the
+    heartbeat kept the delivery, so no other worker took it, and it held a slot of the tenant's
+    encode limit.  Past job_timeout_s the attempt fails (retried, then error_code
+    encode_timeout); the stuck thread cannot be stopped, so the worker says it is wedged until
+    the thread ends, and a late progress report of that thread does not reopen the record."""
+    gate = threading.Event()
+    monkeypatch.setattr(worker_module, "decode", _decoded)
+    jobs, queue, store = MemoryJobStore(), MemoryJobQueue(), MemoryLatentStore(1 << 20)
+    await jobs.create(JobRecord(video_id="v", generation=new_job_generation(), upload_path="/nonexistent"),
+                      replace_generation=None, index_ttl_s=60, queue=queue)
+    worker = EncodeWorker(GatedEncoder(gate), jobs, queue, store, name="W", max_attempts=2, job_timeout_s=0.3,
+                          heartbeat_ms=50)
+    await asyncio.wait_for(worker.process(await queue.receive("W", block_ms=100)), 10)
+    record = await jobs.get("v")
+    assert record.status == "queued" and record.error_code == "encode_timeout" and worker.wedged
+    await asyncio.wait_for(worker.process(await queue.receive("W", block_ms=100)), 10)  # hangs again
+    record = await jobs.get("v")
+    assert record.status == "failed" and record.error_code == "encode_timeout" and "0.3 s" in record.error
+    gate.set()  # the stuck threads end (and report progress 1.0)
+    deadline = time.monotonic() + 10
+    while worker.wedged:
+        assert time.monotonic() < deadline
+        await asyncio.sleep(0.05)
+    await asyncio.sleep(0.1)
+    assert (await jobs.get("v")).status == "failed" and await store.get_meta("v") is None
+
+
+async def test_a_worker_told_to_exit_when_wedged_stops_taking_jobs(monkeypatch):
+    """``fourrc worker`` (exit_when_wedged) returns from ``run`` after a job whose thread does not
+    end, and exits for its supervisor to restart it; later jobs wait in the queue for others."""
+    monkeypatch.setattr(worker_module, "STUCK_WAIT_S", 0.2)
+    gate = threading.Event()
+    monkeypatch.setattr(worker_module, "decode", _decoded)
+    jobs, queue, store = MemoryJobStore(), MemoryJobQueue(), MemoryLatentStore(1 << 20)
+    for vid in ("v", "w"):
+        await jobs.create(JobRecord(video_id=vid, generation=new_job_generation(), upload_path="/nonexistent"),
+                          replace_generation=None, index_ttl_s=60, queue=queue)
+    worker = EncodeWorker(GatedEncoder(gate), jobs, queue, store, name="W", max_attempts=1, job_timeout_s=0.3,
+                          exit_when_wedged=True)
+    try:
+        await asyncio.wait_for(worker.run(asyncio.Event()), 10)  # returns by itself
+        assert worker.wedged
+        assert {(await jobs.get(v)).status for v in ("v", "w")} == {"failed", "queued"}
+    finally:
+        gate.set()
