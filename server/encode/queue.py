@@ -80,6 +80,10 @@ class MemoryJobQueue(JobQueue):
         return self._queue.qsize() + self._in_flight
 
 
+# Most XAUTOCLAIM calls per receive (each scans 10 pending entries): 1000 running jobs.
+AUTOCLAIM_CALLS = 100
+
+
 class RedisJobQueue(JobQueue):
     GROUP = "encoders"
 
@@ -132,13 +136,20 @@ class RedisJobQueue(JobQueue):
 
     async def receive(self, consumer: str, block_ms: int = 1000) -> Delivery | None:
         await self._call(self._ensure_group())
-        # Abandoned jobs first: pending longer than claim_idle_ms without a heartbeat.
-        _, claimed, _ = await self._call(
-            self._r.xautoclaim(self.stream, self.GROUP, consumer, self.claim_idle_ms, "0-0", count=1)
-        )
-        for message_id, fields in claimed:
-            if fields:  # None for entries deleted since they were delivered
-                return self._delivery(message_id, fields)
+        # Abandoned jobs first: pending longer than claim_idle_ms without a heartbeat.  XAUTOCLAIM
+        # looks at COUNT x 10 pending entries per call, so follow its cursor through the whole
+        # pending list (one entry per running job, so a few calls): from "0-0" alone, an abandoned
+        # job behind ten running ones was never found.
+        cursor = "0-0"
+        for _ in range(AUTOCLAIM_CALLS):
+            cursor, claimed, _ = await self._call(
+                self._r.xautoclaim(self.stream, self.GROUP, consumer, self.claim_idle_ms, cursor, count=1)
+            )
+            for message_id, fields in claimed:
+                if fields:  # None for entries deleted since they were delivered
+                    return self._delivery(message_id, fields)
+            if cursor in (b"0-0", "0-0"):
+                break
         reply = await self._call(
             self._r.xreadgroup(self.GROUP, consumer, {self.stream: ">"}, count=1, block=block_ms)
         )

@@ -72,6 +72,24 @@ async def test_redis_queue_at_least_once_and_claims_abandoned_jobs(redis_url, ke
     await q2.close()
 
 
+async def test_redis_queue_finds_an_abandoned_job_behind_many_running_ones(redis_url, key_prefix):
+    """XAUTOCLAIM scans ten pending entries per call; the queue started at "0-0" every time,
+    so a job abandoned behind ten or more running ones waited until they had all finished."""
+    q = RedisJobQueue.from_url(redis_url, prefix=key_prefix, claim_idle_ms=300)
+    for i in range(25):
+        await q.submit(f"v{i}", "g")
+    running = [await q.receive(f"live{i}", block_ms=100) for i in range(24)]
+    abandoned = await q.receive("dead", block_ms=100)
+    for _ in range(3):  # the running ones keep heartbeating; the abandoned one idles
+        await asyncio.sleep(0.15)
+        for i, d in enumerate(running):
+            await q.heartbeat(d, f"live{i}")
+    again = await q.receive("w", block_ms=100)
+    assert again is not None and again.message_id == abandoned.message_id
+    assert await q.receive("w", block_ms=100) is None  # and nothing running is taken
+    await q.close()
+
+
 async def test_redis_queue_heartbeat_keeps_a_running_job(redis_url, key_prefix):
     q = RedisJobQueue.from_url(redis_url, prefix=key_prefix, claim_idle_ms=300)
     await q.submit("a", "g")
