@@ -154,12 +154,16 @@ class Services:
         left behind by processes that died mid-upload or mid-job, by a job's end whose last reply
         was lost, and by an upload whose job creation had an unknown outcome (a lost reply: the
         file is kept in case the job exists).  A later pass takes only files untouched for a
-        whole interval, so a stalled upload in progress gets at least that long."""
-        age = self.settings.stale_upload_s
+        whole interval, so a stalled upload in progress gets at least that long.  Without Redis
+        a later pass leaves the jobs' files alone: the records are this process's own, and
+        another embedded server sharing the folder has jobs it cannot see (nor loses replies)."""
+        age, first = self.settings.stale_upload_s, True
         while True:
             try:
                 stale = await asyncio.to_thread(remove_stale_uploads, self.settings.upload_dir, age)
-                orphans = await remove_orphan_uploads(self.jobs, self.settings.upload_dir, age)
+                orphans = 0
+                if first or self.settings.uses_redis:
+                    orphans = await remove_orphan_uploads(self.jobs, self.settings.upload_dir, age)
                 if stale or orphans:
                     log.info("removed %d partial uploads and %d uploads whose jobs are gone or ended from %s",
                              stale, orphans, self.settings.upload_dir)
@@ -171,7 +175,7 @@ class Services:
                 await asyncio.wait_for(self._stop.wait(), self.settings.upload_sweep_s)
                 return
             except asyncio.TimeoutError:
-                age = max(self.settings.stale_upload_s, self.settings.upload_sweep_s)
+                age, first = max(self.settings.stale_upload_s, self.settings.upload_sweep_s), False
 
     async def _init(self) -> None:
         try:

@@ -69,7 +69,8 @@ class Settings(BaseSettings):
     )
     upload_sweep_s: int = Field(
         600, ge=0, description="how often FOURRC_UPLOAD_DIR is swept again for such uploads, taking those untouched "
-        "for the larger of this and FOURRC_STALE_UPLOAD_S (0 = only at start)"
+        "for the larger of this and FOURRC_STALE_UPLOAD_S (with Redis; an embedded server's own jobs need no sweep, and "
+        "another one's share the folder unseen; 0 = only at start)"
     )
     max_request_bytes: int = Field(1 * MiB, gt=0, description="largest JSON request body, e.g. POST /query (413 above)")
     max_duration_s: float = Field(600.0, gt=0, description="longest accepted video, seconds (422 above)")

@@ -80,7 +80,7 @@ class MemoryJobQueue(JobQueue):
         return self._queue.qsize() + self._in_flight
 
 
-# Most XAUTOCLAIM calls per receive (each scans 10 pending entries): 1000 running jobs.
+# Most abandoned entries one receive tries to claim (each lost to another worker or deleted).
 AUTOCLAIM_CALLS = 100
 
 
@@ -136,20 +136,22 @@ class RedisJobQueue(JobQueue):
 
     async def receive(self, consumer: str, block_ms: int = 1000) -> Delivery | None:
         await self._call(self._ensure_group())
-        # Abandoned jobs first: pending longer than claim_idle_ms without a heartbeat.  XAUTOCLAIM
-        # looks at COUNT x 10 pending entries per call, so follow its cursor through the whole
-        # pending list (one entry per running job, so a few calls): from "0-0" alone, an abandoned
-        # job behind ten running ones was never found.
-        cursor = "0-0"
+        # Abandoned jobs first: pending longer than claim_idle_ms without a heartbeat.  XPENDING
+        # IDLE scans the whole pending list in Redis, in one round trip, however many jobs run
+        # (XAUTOCLAIM looks at COUNT x 10 entries per call); XCLAIM with the same min idle time
+        # takes the entry only if no other worker (or heartbeat) got to it first.
         for _ in range(AUTOCLAIM_CALLS):
-            cursor, claimed, _ = await self._call(
-                self._r.xautoclaim(self.stream, self.GROUP, consumer, self.claim_idle_ms, cursor, count=1)
-            )
-            for message_id, fields in claimed:
-                if fields:  # None for entries deleted since they were delivered
-                    return self._delivery(message_id, fields)
-            if cursor in (b"0-0", "0-0"):
+            pending = await self._call(self._r.xpending_range(
+                self.stream, self.GROUP, "-", "+", 1, idle=self.claim_idle_ms))
+            if not pending:
                 break
+            message_id = pending[0]["message_id"]
+            claimed = await self._call(
+                self._r.xclaim(self.stream, self.GROUP, consumer, self.claim_idle_ms, [message_id]))
+            for message_id, fields in claimed:
+                if fields:  # an entry deleted since it was delivered leaves the pending list here
+                    return self._delivery(message_id, fields)
+            # another worker claimed it first, or it was deleted: look again
         reply = await self._call(
             self._r.xreadgroup(self.GROUP, consumer, {self.stream: ">"}, count=1, block=block_ms)
         )

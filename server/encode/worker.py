@@ -27,9 +27,9 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
-import functools
 import logging
 import os
+import threading
 import time
 import uuid
 from pathlib import Path
@@ -316,18 +316,34 @@ class EncodeWorker:
                                only_active=True, expect={"runs": record.runs})
 
     async def _in_thread(self, deadline: float | None, fn, *args):
-        """``fn(*args)`` in a thread until ``deadline`` (``time.monotonic()``; None: no limit).
-        Past it raise :class:`JobTimeout`; the thread goes on (it cannot be stopped) and is
-        counted in :attr:`wedged` until it ends."""
-        future = asyncio.get_running_loop().run_in_executor(None, functools.partial(fn, *args))
-        if deadline is None:
-            return await future
-        try:
-            return await asyncio.wait_for(asyncio.shield(future), max(0.0, deadline - time.monotonic()))
-        except asyncio.TimeoutError:
+        """``fn(*args)`` in a thread of its own until ``deadline`` (``time.monotonic()``; None: no
+        limit).  Past it raise :class:`JobTimeout`; the thread goes on (it cannot be stopped) and
+        is counted in :attr:`wedged` until it ends.  Not the loop's default executor: a stuck
+        thread must not take a slot every ``asyncio.to_thread`` of the process needs, nor keep the
+        process from exiting (daemon)."""
+        loop = asyncio.get_running_loop()
+        future = loop.create_future()
+
+        def settle(result, exc) -> None:
+            if not future.done():
+                future.set_exception(exc) if exc is not None else future.set_result(result)
+
+        def target() -> None:
+            try:
+                result, exc = fn(*args), None
+            except BaseException as e:  # noqa: BLE001 - handed to the awaiting coroutine
+                result, exc = None, e
+            with contextlib.suppress(RuntimeError):  # the loop closed meanwhile
+                loop.call_soon_threadsafe(settle, result, exc)
+
+        threading.Thread(target=target, name=f"fourrc-job-{getattr(fn, '__name__', 'fn')}", daemon=True).start()
+        timeout = None if deadline is None else max(0.0, deadline - time.monotonic())
+        done, _ = await asyncio.wait({future}, timeout=timeout)  # not wait_for: fn's own TimeoutError is fn's
+        if not done:
             future.add_done_callback(lambda f: f.cancelled() or f.exception())  # its outcome: nobody's
             self._stuck.append(future)
-            raise JobTimeout(f"decoding and encoding took longer than {self.job_timeout_s:g} s") from None
+            raise JobTimeout(f"decoding and encoding took longer than {self.job_timeout_s:g} s")
+        return future.result()
 
     async def _encode(self, delivery: Delivery, record: JobRecord, run: int) -> None:
         vid, started = record.video_id, time.monotonic()
@@ -341,12 +357,15 @@ class EncodeWorker:
                                source_size=list(video.source_size), only_active=True, expect={"runs": run})
         loop = asyncio.get_running_loop()
         reports: list = []
-        timed_out = False
+        abandoned = False  # set on the loop, read there: no report runs after it
+
+        async def report(fraction: float) -> None:
+            if not abandoned:  # a timed-out or handed-back thread's reports would rewrite the requeued record
+                await self._progress(record, "encoding", 0.3 + 0.6 * fraction)
 
         def on_progress(fraction: float) -> None:  # called from the encoder thread
-            if not timed_out:  # a timed-out thread's reports would reopen the requeued record
-                reports.append(asyncio.run_coroutine_threadsafe(
-                    self._progress(record, "encoding", 0.3 + 0.6 * fraction), loop))
+            if not abandoned:
+                reports.append(asyncio.run_coroutine_threadsafe(report(fraction), loop))
 
         await self.jobs.incr_counter(ENCODER_RUNS)
         if self.metrics is not None:
@@ -354,8 +373,8 @@ class EncodeWorker:
         try:
             encoded = await self._in_thread(deadline, self.encoder.encode, video.frames, video.timestamps,
                                             self.latent_dtype, on_progress)
-        except JobTimeout:
-            timed_out = True
+        except BaseException:  # JobTimeout, or cancelled (hand-back at shutdown): the thread goes on
+            abandoned = True
             raise
         finally:
             # Every progress report lands before what follows (the next stage, "ready", or the

@@ -60,6 +60,14 @@ def supersedes(current: str, new: str) -> bool:
     return bool(cur_job and new_job and int(cur_job[1]) > int(new_job[1]))
 
 
+def later_job(job: str, than: str) -> bool:
+    """Whether job generation ``job`` was created after job ``than`` (both from
+    :func:`new_job_generation`; a job of that form is later than any of another form, which
+    predate it)."""
+    a, b = _JOB.fullmatch(job), _JOB.fullmatch(than)
+    return bool(a and (not b or int(a[1]) > int(b[1])))
+
+
 def same_job(generation: str, job_generation: str) -> bool:
     """Whether latent ``generation`` belongs to job ``job_generation`` (is it, or one of its runs)."""
     return generation == job_generation or generation.startswith(job_generation + ".")
@@ -158,10 +166,12 @@ class LatentStore(abc.ABC):
         another attempt (a later one, or any other once this write has begun), and a continuing
         write raises :class:`IncompleteVideo` when the video was evicted or deleted meanwhile."""
 
-    async def discard(self, video_id: str, job_generation: str) -> bool:
+    async def discard(self, video_id: str, job_generation: str, *, or_earlier: bool = False) -> bool:
         """Delete the video only if it belongs to job ``job_generation`` (written by any of its
         runs, and not adopted by another job since): a worker's cleanup must not remove what a
-        newer job of the same video id wrote or adopted."""
+        newer job of the same video id wrote or adopted.  ``or_earlier`` (DELETE, once the record
+        is gone): also when it belongs to an earlier job (:func:`later_job`), which cannot be live
+        any more; only a later job's (a racing re-upload) is kept."""
         raise NotImplementedError
 
     async def adopt(self, video_id: str, generation: str, job_generation: str) -> bool:

@@ -16,6 +16,8 @@ from fourrc.server.store.base import (
     TakenOver,
     VideoGone,
     VideoMeta,
+    job_of,
+    later_job,
     same_job,
     supersedes,
 )
@@ -108,10 +110,13 @@ class MemoryLatentStore(LatentStore):
             entry.extras[name] = bytes(data)
             self._add_bytes(entry, len(data) - (len(old) if old is not None else 0), keep=video_id)
 
-    async def discard(self, video_id: str, job_generation: str) -> bool:
+    async def discard(self, video_id: str, job_generation: str, *, or_earlier: bool = False) -> bool:
         with self._lock:
             entry = self._live(video_id)
-            if entry is None or not same_job(entry.adopted_by or entry.generation, job_generation):
+            if entry is None:
+                return False
+            owner = entry.adopted_by or entry.generation
+            if not same_job(owner, job_generation) and (not or_earlier or later_job(job_of(owner), job_generation)):
                 return False
             return self._drop(video_id)
 

@@ -114,6 +114,11 @@ if not g then return 0 end
 if g == ARGV[1] or string.sub(g, 1, #ARGV[1] + 1) == ARGV[1] .. '.' then
   return redis.call('UNLINK', KEYS[1])
 end
+if ARGV[2] == '1' then  -- or_earlier: keep only a later job's (base.later_job)
+  local gt = string.match(string.match(g, '^(.+)%.%d+$') or g, '^t(%d%d%d%d%d%d%d%d%d%d%d%d%d%d%d%d%d%d%d)x%x+$')
+  local dt = string.match(ARGV[1], '^t(%d%d%d%d%d%d%d%d%d%d%d%d%d%d%d%d%d%d%d)x%x+$')
+  if not (gt and (not dt or gt > dt)) then return redis.call('UNLINK', KEYS[1]) end
+end
 return 0
 """
 
@@ -187,9 +192,9 @@ class RedisLatentStore(LatentStore):
             written = self._written[(video_id, generation)] = {}
         return written
 
-    async def discard(self, video_id: str, job_generation: str) -> bool:
+    async def discard(self, video_id: str, job_generation: str, *, or_earlier: bool = False) -> bool:
         try:
-            return bool(await self._discard(keys=[self.key(video_id)], args=[job_generation]))
+            return bool(await self._discard(keys=[self.key(video_id)], args=[job_generation, int(or_earlier)]))
         except RedisError as exc:
             raise _read_error(exc) from exc
 

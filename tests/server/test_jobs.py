@@ -90,6 +90,36 @@ async def test_redis_queue_finds_an_abandoned_job_behind_many_running_ones(redis
     await q.close()
 
 
+async def test_redis_queue_finds_an_abandoned_job_behind_a_thousand_running_ones(redis_url, key_prefix):
+    """One look at the whole pending list per receive (XPENDING IDLE), not ten entries per call."""
+    q = RedisJobQueue.from_url(redis_url, prefix=key_prefix, claim_idle_ms=300)
+    pipe = q._r.pipeline(transaction=False)
+    for i in range(1201):
+        pipe.xadd(q.stream, {"video_id": f"v{i}", "generation": "g"})
+    await q.ensure_ready()
+    await pipe.execute()
+    reply = await q._r.xreadgroup(q.GROUP, "many", {q.stream: ">"}, count=1201)
+    ids = [message_id for message_id, _ in reply[0][1]]
+    await asyncio.sleep(0.4)
+    await q._r.xclaim(q.stream, q.GROUP, "many", 0, ids[:-1], justid=True)  # 1200 heartbeats
+    again = await q.receive("w", block_ms=100)
+    assert again is not None and again.message_id == ids[-1].decode()
+    await q.close()
+
+
+async def test_redis_queue_skips_an_abandoned_entry_deleted_from_the_stream(redis_url, key_prefix):
+    q = RedisJobQueue.from_url(redis_url, prefix=key_prefix, claim_idle_ms=200)
+    await q.submit("a", "g")
+    await q.submit("b", "g")
+    first, second = await q.receive("dead", block_ms=100), await q.receive("dead", block_ms=100)
+    await q._r.xdel(q.stream, first.message_id)  # gone from the stream, still pending
+    await asyncio.sleep(0.3)
+    again = await q.receive("w", block_ms=100)
+    assert again is not None and again.message_id == second.message_id
+    assert await q.receive("w", block_ms=100) is None
+    await q.close()
+
+
 async def test_redis_queue_heartbeat_keeps_a_running_job(redis_url, key_prefix):
     q = RedisJobQueue.from_url(redis_url, prefix=key_prefix, claim_idle_ms=300)
     await q.submit("a", "g")
@@ -213,17 +243,20 @@ async def test_orphan_uploads_are_removed(jobs, tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["t.live-g1.video", "upload-x.video"]
 
 
-async def test_the_upload_folder_is_swept_while_the_server_runs(tmp_path):
+@pytest.mark.parametrize("mode", ["redis", "memory"])
+async def test_the_upload_folder_is_swept_while_the_server_runs(tmp_path, mode, redis_url, key_prefix):
     """Uploads no job needs are removed at start and then every FOURRC_UPLOAD_SWEEP_S, not only
     at start (a job's end whose last reply was lost, or an upload kept because its job creation
     had an unknown outcome, left files behind until the next restart).  A later pass takes only
-    files untouched for a whole interval."""
+    files untouched for a whole interval.  Without Redis a later pass leaves jobs' files alone:
+    another embedded server sharing the folder has records this one cannot see."""
     import os
 
     from fourrc.server.services import Services
     from fourrc.server.settings import Settings
 
-    services = Services(Settings(upload_dir=tmp_path, stale_upload_s=0, upload_sweep_s=1))
+    backend = {"redis_url": redis_url, "key_prefix": key_prefix} if mode == "redis" else {}
+    services = Services(Settings(upload_dir=tmp_path, stale_upload_s=0, upload_sweep_s=1, **backend))
     await services.jobs.create(JobRecord(video_id="live", generation="g1"), replace_generation=None, index_ttl_s=60)
     sweeper = asyncio.create_task(services._sweep_uploads())
     try:
@@ -237,13 +270,16 @@ async def test_the_upload_folder_is_swept_while_the_server_runs(tmp_path):
             else:  # touched "just now" as the next pass sees it
                 os.utime(path, (time.time() + 30, time.time() + 30))
         deadline = time.monotonic() + 10
-        while (tmp_path / "gone-g1.video").exists() or (tmp_path / "upload-y.part").exists():
+        while (tmp_path / "upload-y.part").exists() or (mode == "redis" and (tmp_path / "gone-g1.video").exists()):
             assert time.monotonic() < deadline, sorted(p.name for p in tmp_path.iterdir())
             await asyncio.sleep(0.1)
-        assert sorted(p.name for p in tmp_path.iterdir()) == ["fresh-g2.video", "live-g1.video"]
+        kept = ["fresh-g2.video", "live-g1.video"] + (["gone-g1.video"] if mode == "memory" else [])
+        assert sorted(p.name for p in tmp_path.iterdir()) == sorted(kept)
     finally:
         services._stop.set()
         await asyncio.wait_for(sweeper, 5)  # it ends with the services
+        for closeable in (services.store, services.jobs, services.queue, services.limits):
+            await closeable.close()
 
 
 async def test_concurrent_updates_of_one_record_are_merged_not_lost(jobs):

@@ -408,3 +408,25 @@ def test_job_generations_are_unique_and_ordered_by_creation():
     assert supersedes(f"{a}.2", f"{a}.1") and not supersedes(f"{a}.1", f"{a}.1")
     assert not supersedes("x" * 32 + ".1", f"{a}.1") and not supersedes(f"{b}", f"{a}.1")
     assert job_of(f"{a}.12") == a and job_of(a) == a
+
+
+async def test_a_delete_removes_an_earlier_or_its_own_jobs_video_but_not_a_later_jobs(store):
+    """``discard(..., or_earlier=True)`` (DELETE, once the record is gone) removes the video of
+    the deleted job or of any earlier one, which no live job can own any more (a record lost,
+    a stale run's late publish); only a later job's (a racing re-upload's) stays.  Owners of
+    the older form (plain ids) count as earlier."""
+    early, mine, late = (new_job_generation(10**18 + i) for i in range(3))
+    for owner, kept in ((early, False), ("c" * 32, False), (mine, False), (late, True)):
+        vid = uuid.uuid4().hex
+        await store.write_frames(vid, {0: b"a" * 64}, generation=f"{owner}.1")
+        await store.commit(make_meta(vid, 1, 64, f"{owner}.1"), ttl_s=60)
+        if owner != mine:
+            assert not await store.discard(vid, mine)  # the plain rule (a worker's cleanup): only its own
+        removed = await store.discard(vid, mine, or_earlier=True)
+        assert removed is not kept and (await store.get_meta(vid) is not None) is kept, owner
+    adopted = uuid.uuid4().hex  # adopted by a later job: the adopter owns it now
+    await store.write_frames(adopted, {0: b"a" * 64}, generation=f"{early}.1")
+    await store.commit(make_meta(adopted, 1, 64, f"{early}.1"), ttl_s=60)
+    assert await store.adopt(adopted, f"{early}.1", late)
+    assert not await store.discard(adopted, mine, or_earlier=True)
+    assert await store.discard(adopted, late, or_earlier=True)

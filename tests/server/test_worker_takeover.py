@@ -393,3 +393,95 @@ async def test_a_worker_told_to_exit_when_wedged_stops_taking_jobs(monkeypatch):
         assert {(await jobs.get(v)).status for v in ("v", "w")} == {"failed", "queued"}
     finally:
         gate.set()
+
+
+async def test_a_delete_removes_an_earlier_jobs_latents_that_no_live_job_owns(redis_url, key_prefix, monkeypatch):
+    """The record of the job that published a video was lost (a state Redis restarted empty);
+    the same file is uploaded again, and its job, still queued, is deleted.  The DELETE removed
+    only latents of the deleted job, so the earlier job's video stayed and was served: a user's
+    DELETE must remove their video unless a later job (a racing re-upload) owns it now."""
+    monkeypatch.setattr(worker_module, "decode", _decoded)
+    VID = "1" * 32
+    jobs, queue, store = _backends(redis_url, key_prefix)
+    worker = EncodeWorker(GatedEncoder(None, b"a"), jobs, queue, store, heartbeat_ms=100_000, name="W")
+    await jobs.create(JobRecord(video_id=VID, generation=new_job_generation(), upload_path="/nonexistent"),
+                      replace_generation=None, index_ttl_s=60, queue=queue)
+    await worker.process(await queue.receive("W", block_ms=100))
+    assert await store.get_meta(VID) is not None
+    await jobs.delete(VID)  # the record is lost, the latents (another Redis) are not
+    await jobs.create(JobRecord(video_id=VID, generation=new_job_generation(), upload_path="/nonexistent"),
+                      replace_generation=None, index_ttl_s=60, queue=queue)  # the re-upload, queued
+    services = types.SimpleNamespace(jobs=jobs, store=store, hot_cache=HotFrameCache(1 << 20))
+    assert (await delete_video(video_id=VID, services=services, tenant="")).status_code == 204
+    assert await jobs.get(VID) is None and await store.get_meta(VID) is None
+    for x in (jobs, queue, store):
+        await x.close()
+
+
+async def test_stuck_job_threads_are_not_the_event_loops_executor(monkeypatch):
+    """Timed-out decode/encode threads ran in the loop's default executor, which every
+    ``asyncio.to_thread`` of the process shares (upload probes, the sweep): a few hostile
+    uploads filled it, and then every upload hung and every job timed out waiting for a thread."""
+    import concurrent.futures
+
+    gate = threading.Event()
+    monkeypatch.setattr(worker_module, "decode", _decoded)
+    asyncio.get_running_loop().set_default_executor(concurrent.futures.ThreadPoolExecutor(max_workers=1))
+    jobs, queue, store = MemoryJobStore(), MemoryJobQueue(), MemoryLatentStore(1 << 20)
+    await jobs.create(JobRecord(video_id="v", generation=new_job_generation(), upload_path="/nonexistent"),
+                      replace_generation=None, index_ttl_s=60, queue=queue)
+    worker = EncodeWorker(GatedEncoder(gate), jobs, queue, store, name="W", max_attempts=1, job_timeout_s=0.2)
+    try:
+        await asyncio.wait_for(worker.process(await queue.receive("W", block_ms=100)), 10)
+        assert worker.wedged and (await jobs.get("v")).error_code == "encode_timeout"
+        assert await asyncio.wait_for(asyncio.to_thread(lambda: 42), 2) == 42  # the executor is free
+    finally:
+        gate.set()
+
+
+class _RaisesTimeoutError(GatedEncoder):
+    def encode(self, frames, timestamps, dtype, progress=None):
+        raise TimeoutError("device watchdog")
+
+
+async def test_an_encoders_own_timeout_error_is_not_read_as_the_job_timeout(monkeypatch):
+    """``asyncio.TimeoutError`` is ``TimeoutError``: waiting with ``wait_for`` read an
+    encoder's own TimeoutError as the job timeout (error_code encode_timeout)."""
+    monkeypatch.setattr(worker_module, "decode", _decoded)
+    jobs, queue, store = MemoryJobStore(), MemoryJobQueue(), MemoryLatentStore(1 << 20)
+    await jobs.create(JobRecord(video_id="v", generation=new_job_generation(), upload_path="/nonexistent"),
+                      replace_generation=None, index_ttl_s=60, queue=queue)
+    worker = EncodeWorker(_RaisesTimeoutError(), jobs, queue, store, name="W", max_attempts=1, job_timeout_s=60)
+    await worker.process(await queue.receive("W", block_ms=100))
+    record = await jobs.get("v")
+    assert record.status == "failed" and record.error_code == "attempts_exhausted"
+    assert "TimeoutError: device watchdog" in record.error and not worker.wedged
+
+
+class _SlowReporter(GatedEncoder):
+    def encode(self, frames, timestamps, dtype, progress=None):
+        for i in range(1, 21):
+            time.sleep(0.05)
+            progress(i / 20)
+        return super().encode(frames, timestamps, dtype)
+
+
+async def test_a_handed_back_jobs_thread_does_not_rewrite_the_requeued_record(monkeypatch):
+    """At shutdown a job past its grace is handed back (queued again); its encode thread cannot
+    be stopped, and its progress reports kept landing on the requeued record (stage encoding,
+    progress climbing, from a run nobody runs)."""
+    monkeypatch.setattr(worker_module, "decode", _decoded)
+    jobs, queue, store = MemoryJobStore(), MemoryJobQueue(), MemoryLatentStore(1 << 20)
+    await jobs.create(JobRecord(video_id="v", generation=new_job_generation(), upload_path="/nonexistent"),
+                      replace_generation=None, index_ttl_s=60, queue=queue)
+    worker = EncodeWorker(_SlowReporter(), jobs, queue, store, name="W", heartbeat_ms=50)
+    stop = asyncio.Event()
+    running = asyncio.create_task(worker.run(stop, grace_s=0.1))
+    await asyncio.sleep(0.2)
+    stop.set()
+    await asyncio.wait_for(running, 10)
+    handed = await jobs.get("v")
+    assert handed.status == "queued" and worker.handed_back
+    await asyncio.sleep(1.2)  # the thread has finished meanwhile
+    later = await jobs.get("v")
+    assert (later.status, later.stage, later.progress) == (handed.status, handed.stage, handed.progress)

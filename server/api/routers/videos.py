@@ -245,9 +245,10 @@ async def delete_video(video_id: str = VideoId, services=Depends(get_services), 
     key = video_key(video_id, tenant)
     record = await _record(services, key, tenant)
     await _guard(services.jobs.delete(key))
-    # only this job's latents (its runs', or a video it adopted): a new upload of the same file,
-    # accepted since the record went, may have adopted or written the video meanwhile
-    await _guard(services.store.discard(key, record.generation))
+    # this job's latents (its runs', or a video it adopted) and an earlier job's (a record lost, a
+    # stale run's late publish): only a new upload of the same file, accepted since the record
+    # went, may have adopted or written the video meanwhile
+    await _guard(services.store.discard(key, record.generation, or_earlier=True))
     services.hot_cache.drop_video(key)
     if record.status in ACTIVE:
         Path(record.upload_path).unlink(missing_ok=True)
