@@ -32,4 +32,12 @@ def run(args: argparse.Namespace) -> int:
     # worker then finishes or hands back its job (Services.stop).
     uvicorn.run(app, host=settings.host, port=settings.port, log_level=args.log_level,
                 timeout_graceful_shutdown=30)
+    from fourrc.server.encode.worker import job_threads_alive
+
+    if job_threads_alive():  # an abandoned decode/encode still runs: do not finalize under it
+        import logging
+        import os
+
+        logging.shutdown()
+        os._exit(0)
     return 0

@@ -155,8 +155,9 @@ class Services:
         was lost, and by an upload whose job creation had an unknown outcome (a lost reply: the
         file is kept in case the job exists).  A later pass takes only files untouched for a
         whole interval, so a stalled upload in progress gets at least that long.  Without Redis
-        a later pass leaves the jobs' files alone: the records are this process's own, and
-        another embedded server sharing the folder has jobs it cannot see (nor loses replies)."""
+        a later pass leaves the jobs' files alone: the records are this process's own (and lose
+        no replies), and an embedded server sharing the folder by mistake (FOURRC_UPLOAD_DIR is
+        one per embedded server) would have jobs this one cannot see."""
         age, first = self.settings.stale_upload_s, True
         while True:
             try:

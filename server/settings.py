@@ -60,7 +60,9 @@ class Settings(BaseSettings):
 
     # --- upload and pre-processing ----------------------------------------------------------
     upload_dir: Path = Field(
-        Path("/tmp/fourrc-uploads"), description="where uploads are streamed (shared with workers)"
+        Path("/tmp/fourrc-uploads"),
+        description="where uploads are streamed (shared with `fourrc worker`s; embedded servers, which cannot see "
+        "each other's jobs, need one each)",
     )
     max_upload_bytes: int = Field(512 * MiB, gt=0, description="largest accepted upload (413 above)")
     stale_upload_s: int = Field(

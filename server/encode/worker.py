@@ -148,6 +148,8 @@ class EncodeWorker:
                     await asyncio.wait_for(asyncio.shield(task), grace_s)
                 except asyncio.TimeoutError:
                     task.cancel()
+                    # its finally first: a progress report in flight lands before the hand-back
+                    await asyncio.wait({task}, timeout=5)
                     log.info("handing job back on shutdown", extra={"video_id": delivery.video_id})
                     await self._hand_back(delivery)
                     self.handed_back = True
@@ -332,13 +334,19 @@ class EncodeWorker:
             try:
                 result, exc = fn(*args), None
             except BaseException as e:  # noqa: BLE001 - handed to the awaiting coroutine
-                result, exc = None, e
+                # a Future refuses StopIteration (TypeError in the callback: never settled)
+                result, exc = None, (RuntimeError(f"{fn!r} raised StopIteration") if isinstance(e, StopIteration)
+                                     else e)
             with contextlib.suppress(RuntimeError):  # the loop closed meanwhile
                 loop.call_soon_threadsafe(settle, result, exc)
 
         threading.Thread(target=target, name=f"fourrc-job-{getattr(fn, '__name__', 'fn')}", daemon=True).start()
         timeout = None if deadline is None else max(0.0, deadline - time.monotonic())
-        done, _ = await asyncio.wait({future}, timeout=timeout)  # not wait_for: fn's own TimeoutError is fn's
+        try:
+            done, _ = await asyncio.wait({future}, timeout=timeout)  # not wait_for: fn's own TimeoutError is fn's
+        except asyncio.CancelledError:  # handed back: the thread goes on, its outcome is nobody's
+            future.add_done_callback(lambda f: f.cancelled() or f.exception())
+            raise
         if not done:
             future.add_done_callback(lambda f: f.cancelled() or f.exception())  # its outcome: nobody's
             self._stuck.append(future)
@@ -445,6 +453,13 @@ class EncodeWorker:
         if self.metrics is not None:
             self.metrics.encodes.labels(status="failed").inc()
         await self._settle(delivery, record)
+
+
+def job_threads_alive() -> bool:
+    """Whether a decode/encode thread (a timed-out or handed-back attempt's) still runs: the
+    process must then leave with ``os._exit`` (a daemon thread inside torch at interpreter
+    finalization aborts it: "terminate called without an active exception")."""
+    return any(t.name.startswith("fourrc-job-") and t.is_alive() for t in threading.enumerate())
 
 
 def latent_generation(record: JobRecord, run: int) -> str:

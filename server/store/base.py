@@ -160,11 +160,12 @@ class LatentStore(abc.ABC):
         """Store serialised frames; ``generation`` identifies this encode (a restart starts a new one).
 
         The first write of a generation replaces a half-written video of another generation,
-        unless that is a later run of the same job or a run of a later job (:func:`supersedes`); it never replaces a
-        published one (:class:`AlreadyCommitted`).  A later write of the same generation by
-        this store object continues it.  Both raise :class:`TakenOver` (writing nothing) when the video belongs to
-        another attempt (a later one, or any other once this write has begun), and a continuing
-        write raises :class:`IncompleteVideo` when the video was evicted or deleted meanwhile."""
+        unless that is a later run of the same job or a run of a later job (:func:`supersedes`);
+        it never replaces a published one (:class:`AlreadyCommitted`).  A later write of the same
+        generation by this store object continues it.  Both raise :class:`TakenOver` (writing
+        nothing) when the video belongs to another attempt (a later one, or any other once this
+        write has begun), and a continuing write raises :class:`IncompleteVideo` when the video
+        was evicted or deleted meanwhile."""
 
     async def discard(self, video_id: str, job_generation: str, *, or_earlier: bool = False) -> bool:
         """Delete the video only if it belongs to job ``job_generation`` (written by any of its

@@ -58,9 +58,9 @@ if g then
     if gj == nj then
       if tonumber(ga) > tonumber(na) then return {-1, g} end
     else
-      local gt = string.match(gj, '^t(%d+)x%x+$')
-      local nt = string.match(nj, '^t(%d+)x%x+$')
-      if gt and nt and #gt == #nt and gt > nt then return {-1, g} end
+      local job = '^t(' .. string.rep('%d', 19) .. ')x' .. string.rep('[0-9a-f]', 12) .. '$'  -- base._JOB
+      local gt, nt = string.match(gj, job), string.match(nj, job)
+      if gt and nt and gt > nt then return {-1, g} end
     end
   end
 end
@@ -115,8 +115,9 @@ if g == ARGV[1] or string.sub(g, 1, #ARGV[1] + 1) == ARGV[1] .. '.' then
   return redis.call('UNLINK', KEYS[1])
 end
 if ARGV[2] == '1' then  -- or_earlier: keep only a later job's (base.later_job)
-  local gt = string.match(string.match(g, '^(.+)%.%d+$') or g, '^t(%d%d%d%d%d%d%d%d%d%d%d%d%d%d%d%d%d%d%d)x%x+$')
-  local dt = string.match(ARGV[1], '^t(%d%d%d%d%d%d%d%d%d%d%d%d%d%d%d%d%d%d%d)x%x+$')
+  local job = '^t(' .. string.rep('%d', 19) .. ')x' .. string.rep('[0-9a-f]', 12) .. '$'  -- base._JOB
+  local gt = string.match(string.match(g, '^(.+)%.%d+$') or g, job)
+  local dt = string.match(ARGV[1], job)
   if not (gt and (not dt or gt > dt)) then return redis.call('UNLINK', KEYS[1]) end
 end
 return 0

@@ -430,3 +430,19 @@ async def test_a_delete_removes_an_earlier_or_its_own_jobs_video_but_not_a_later
     assert await store.adopt(adopted, f"{early}.1", late)
     assert not await store.discard(adopted, mine, or_earlier=True)
     assert await store.discard(adopted, late, or_earlier=True)
+
+
+async def test_the_discard_and_write_rules_read_job_times_alike_in_lua_and_python(store):
+    """The Redis store's Lua scripts and the memory store (Python) must agree on which strings are
+    ordered job generations: only ``t`` + 19 digits + ``x`` + 12 lowercase hex digits.  The Lua
+    pattern took any hex, so an odd generation was a "later job" in Redis and not in memory."""
+    mine, late = new_job_generation(10**18 + 5), f"{10**18 + 9:019d}"
+    odd = [f"t{late}xABCDEF012345", f"t{late}xabc", f"t{late}x{'a' * 40}", f"t{late}xabcdef012345\n"]
+    for job in odd:  # none is ordered: earlier than any ordered job, so DELETE removes its video
+        vid = uuid.uuid4().hex
+        await store.write_frames(vid, {0: b"a" * 64}, generation=f"{job}.1")
+        await store.commit(make_meta(vid, 1, 64, f"{job}.1"), ttl_s=60)
+        assert await store.discard(vid, mine, or_earlier=True), job
+        half = uuid.uuid4().hex  # nor does it hold a half-written video against an ordered job
+        await store.write_frames(half, {0: b"a" * 64}, generation=f"{job}.1")
+        await store.write_frames(half, {0: b"b" * 64}, generation=f"{mine}.1")

@@ -485,3 +485,75 @@ async def test_a_handed_back_jobs_thread_does_not_rewrite_the_requeued_record(mo
     await asyncio.sleep(1.2)  # the thread has finished meanwhile
     later = await jobs.get("v")
     assert (later.status, later.stage, later.progress) == (handed.status, handed.stage, handed.progress)
+
+
+async def test_a_report_in_flight_at_the_hand_back_lands_before_it(monkeypatch):
+    """At shutdown the job past its grace was cancelled and handed back at once; a progress
+    report already on its way (a slow state Redis) then landed on the requeued record."""
+    gate = threading.Event()
+
+    class ReportsThenHangs(GatedEncoder):
+        def encode(self, frames, timestamps, dtype, progress=None):
+            progress(0.5)
+            gate.wait(10)
+            raise RuntimeError("never mind")
+
+    monkeypatch.setattr(worker_module, "decode", _decoded)
+    jobs, queue, store = MemoryJobStore(), MemoryJobQueue(), MemoryLatentStore(1 << 20)
+    await jobs.create(JobRecord(video_id="v", generation=new_job_generation(), upload_path="/nonexistent"),
+                      replace_generation=None, index_ttl_s=60, queue=queue)
+    real_update = jobs.update
+
+    async def slow_progress(vid, gen, ttl_s=None, **kw):
+        if kw.get("stage") == "encoding" and kw.get("progress", 0) > 0.3:
+            await asyncio.sleep(0.5)  # a slow round trip
+        return await real_update(vid, gen, ttl_s, **kw)
+
+    monkeypatch.setattr(jobs, "update", slow_progress)
+    worker = EncodeWorker(ReportsThenHangs(), jobs, queue, store, name="W")
+    stop = asyncio.Event()
+    running = asyncio.create_task(worker.run(stop, grace_s=0.1))
+    try:
+        await asyncio.sleep(0.3)
+        stop.set()
+        await asyncio.wait_for(running, 10)
+        await asyncio.sleep(0.8)
+        record = await jobs.get("v")
+        assert (record.status, record.stage) == ("queued", "queued") and worker.handed_back
+    finally:
+        gate.set()
+
+
+async def test_a_stop_iteration_from_the_encoder_fails_the_attempt(monkeypatch):
+    """An asyncio future refuses StopIteration, so a decoder or encoder raising it never settled
+    its attempt: the job stayed encoding for ever (or timed out and left the worker wedged)."""
+
+    class RaisesStopIteration(GatedEncoder):
+        def encode(self, frames, timestamps, dtype, progress=None):
+            raise StopIteration
+
+    monkeypatch.setattr(worker_module, "decode", _decoded)
+    jobs, queue, store = MemoryJobStore(), MemoryJobQueue(), MemoryLatentStore(1 << 20)
+    await jobs.create(JobRecord(video_id="v", generation=new_job_generation(), upload_path="/nonexistent"),
+                      replace_generation=None, index_ttl_s=60, queue=queue)
+    worker = EncodeWorker(RaisesStopIteration(), jobs, queue, store, name="W", max_attempts=1, job_timeout_s=2)
+    await asyncio.wait_for(worker.process(await queue.receive("W", block_ms=100)), 10)
+    record = await jobs.get("v")
+    assert record.status == "failed" and record.error_code == "attempts_exhausted" and not worker.wedged
+    assert "StopIteration" in record.error
+
+
+def test_job_threads_alive_names_only_fourrcs_decode_and_encode_threads():
+    """``fourrc serve`` leaves with os._exit while such a thread runs: a daemon thread inside
+    torch at interpreter finalization aborts the process (status 134)."""
+    gate = threading.Event()
+    other = threading.Thread(target=gate.wait, name="someone-else", daemon=True)
+    other.start()
+    assert not worker_module.job_threads_alive()
+    job = threading.Thread(target=gate.wait, name="fourrc-job-encode", daemon=True)
+    job.start()
+    assert worker_module.job_threads_alive()
+    gate.set()
+    job.join(5)
+    other.join(5)
+    assert not worker_module.job_threads_alive()
