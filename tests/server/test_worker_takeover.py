@@ -145,17 +145,7 @@ async def test_a_stale_run_of_a_deleted_job_leaves_the_reuploads_video(redis_url
     store_b = RedisLatentStore.from_url(redis_url, prefix=key_prefix)
     await jobs.create(JobRecord(video_id="v", generation="g", upload_path="/nonexistent"), replace_generation=None,
                       index_ttl_s=60, queue=queue)
-    resume_a = asyncio.Event()
-    real_write = store_a.write_frames
-    stalled = []
-
-    async def stalls_before_first_write(*args, **kw):
-        if not stalled:
-            stalled.append(True)
-            await resume_a.wait()
-        return await real_write(*args, **kw)
-
-    monkeypatch.setattr(store_a, "write_frames", stalls_before_first_write)
+    _, resume_a = _stall_first_call(store_a, "write_frames", monkeypatch)
     a = EncodeWorker(GatedEncoder(None, b"a"), jobs, queue, store_a, heartbeat_ms=50, name="A")
     b = EncodeWorker(GatedEncoder(None, b"b"), jobs, queue, store_b, heartbeat_ms=50, name="B")
     task_a = asyncio.create_task(a.process(await queue.receive("A", block_ms=100)))
