@@ -56,7 +56,7 @@ async def _main(args: argparse.Namespace) -> int:
     finally:
         for c in (store, jobs, queue):
             await c.close()
-    if worker.wedged:
+    if worker.wedged or not stop.is_set():  # run() stopped taking jobs: it was wedged when it returned
         log.error("worker %s exits: a timed-out job's thread does not end", name)
         logging.shutdown()
         os._exit(3)  # the stuck thread would keep the process alive

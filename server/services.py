@@ -8,6 +8,7 @@ opens the ONNX Runtime sessions and, in embedded mode, starts the in-process enc
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import hashlib
 import logging
 import time
@@ -221,12 +222,23 @@ class Services:
         self._stop.set()
         for task in self._tasks:
             if task.get_name() == "fourrc-worker":  # it finishes, or hands back, its job within the grace
-                try:
-                    await asyncio.wait_for(task, self.settings.worker_grace_s + 5)
+                try:  # (after the grace: up to 5 s for the cancelled job's cleanup, then the hand-back)
+                    await asyncio.wait_for(task, self.settings.worker_grace_s + 15)
                 except asyncio.TimeoutError:
                     task.cancel()
             elif not task.done():
                 task.cancel()
+        if isinstance(self.jobs, MemoryJobStore):
+            # Embedded store: its queued and handed-back jobs die with this process (their ids
+            # answer 404 after a restart), so their upload files would only fill the disk.
+            dropped = await self.jobs.active()
+            for record in dropped:
+                if record.upload_path:
+                    with contextlib.suppress(OSError):
+                        Path(record.upload_path).unlink(missing_ok=True)
+            if dropped:
+                log.warning("%d queued or unfinished jobs end with this process (embedded store): upload them again",
+                            len(dropped))
         for closeable in (self.store, self.jobs, self.queue, self.limits):
             try:
                 await closeable.close()

@@ -152,6 +152,12 @@ class MemoryJobStore(JobStore):
         with self._lock:
             return self._live(video_id)
 
+    async def active(self) -> list[JobRecord]:
+        """Every queued or encoding job (they die with this process: see ``Services.stop``)."""
+        with self._lock:
+            live = (self._live(vid) for vid in list(self._records))
+            return [rec for rec in live if rec is not None and rec.status in ACTIVE]
+
     def _tenant_records(self, tenant: str) -> list[JobRecord]:
         out = []
         for vid in list(self._records):

@@ -247,7 +247,10 @@ class EncodeWorker:
             log.info("video rejected: %s", exc.message, extra={"video_id": vid})
             await self._fail(delivery, record, exc.message, exc.code, run)
         except Exception as exc:  # noqa: BLE001 - transient or unknown: retry within the budget
-            log.exception("encode attempt %d (run %d) failed", record.attempts, run, extra={"video_id": vid})
+            if isinstance(exc, JobTimeout):  # no traceback: it says where the wait ended, not the thread
+                log.warning("encode attempt %d (run %d): %s", record.attempts, run, exc, extra={"video_id": vid})
+            else:
+                log.exception("encode attempt %d (run %d) failed", record.attempts, run, extra={"video_id": vid})
             if await self._owner_check(delivery, record, run) == "mine":  # else: not ours to retry
                 await self._retry(delivery, record, run, exc)
         finally:

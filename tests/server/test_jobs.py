@@ -282,6 +282,26 @@ async def test_the_upload_folder_is_swept_while_the_server_runs(tmp_path, mode, 
             await closeable.close()
 
 
+async def test_an_embedded_servers_unfinished_jobs_leave_no_upload_files_at_stop(tmp_path):
+    """The embedded store's queued and handed-back jobs die with the process (404 after a
+    restart); their upload files stayed, and no later sweep takes an embedded job's files."""
+    from fourrc.server.services import Services
+    from fourrc.server.settings import Settings
+
+    services = Services(Settings(upload_dir=tmp_path))
+    files = {}
+    for vid, status in (("queued", "queued"), ("encoding", "encoding"), ("ready", "ready")):
+        files[vid] = tmp_path / f"{vid}-g1.video"
+        files[vid].write_bytes(b"x")
+        await services.jobs.create(JobRecord(video_id=vid, generation="g1", upload_path=str(files[vid])),
+                                   replace_generation=None, index_ttl_s=60)
+        if status != "queued":
+            await services.jobs.update(vid, "g1", status=status)
+    await services.jobs.create(JobRecord(video_id="no-file", generation="g1"), replace_generation=None, index_ttl_s=60)
+    await services.stop()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["ready-g1.video"]  # a ready job's file is the sweep's
+
+
 async def test_concurrent_updates_of_one_record_are_merged_not_lost(jobs):
     """A worker's progress reports, its stage updates and a replayed delivery's writes can overlap;
     each update's fields survive (the Redis store merged client-side and the last write won)."""
