@@ -541,16 +541,17 @@ def publish_export(tmp_dir: Path, final: Path, checkpoint_hash: str, fp16: bool,
 @contextlib.contextmanager
 def _lock(path: Path):
     """An advisory inter-process lock (POSIX flock) so that concurrent starts export only once;
-    correctness does not depend on it (publish_export is atomic on its own)."""
+    correctness does not depend on it (publish_export is atomic on its own).  Yields whether the
+    lock is held (False where there is no flock)."""
     try:
         import fcntl
     except ImportError:  # pragma: no cover - non-POSIX
-        yield
+        yield False
         return
     with open(path, "a+") as f:
         fcntl.flock(f, fcntl.LOCK_EX)
         try:
-            yield
+            yield True
         finally:
             fcntl.flock(f, fcntl.LOCK_UN)
 
@@ -570,9 +571,12 @@ def ensure_export(model: Any, checkpoint_info: Any, cache_dir: str | os.PathLike
     final = cache_dir / key
     if _valid(final, checkpoint_info.hash, fp16, opset):
         return final
-    with _lock(cache_dir / f".{key}.lock"):
+    with _lock(cache_dir / f".{key}.lock") as locked:
         if _valid(final, checkpoint_info.hash, fp16, opset):  # another process finished while we waited
             return final
+        if locked:  # every export of this key runs under the lock: these are of processes killed mid-export
+            for leftover in cache_dir.glob(f".{key}.tmp-*"):
+                shutil.rmtree(leftover, ignore_errors=True)
         tmp = Path(tempfile.mkdtemp(prefix=f".{key}.tmp-", dir=cache_dir))
         try:
             export_heads(model, tmp, checkpoint_hash=checkpoint_info.hash,

@@ -144,7 +144,13 @@ def test_manifest_identical_across_two_exports(da3_export, da3_checkpoint, tmp_p
 
     path, _, info = da3_checkpoint
     cache = tmp_path / "cache"
+    # what a process killed mid-export leaves (SIGTERM during a first start): removed under the
+    # lock; another key's temporary folder may be a live export and stays
+    for leftover in (f".{info.hash}.tmp-dead", f".{info.hash}-fp16.tmp-live"):
+        (cache / leftover).mkdir(parents=True)
+        (cache / leftover / "geometry.onnx").write_bytes(b"half")
     assert main(["export", "--checkpoint", str(path), "--cache", str(cache)]) == 0
+    assert not (cache / f".{info.hash}.tmp-dead").exists() and (cache / f".{info.hash}-fp16.tmp-live").exists()
     again = cache / info.hash
     assert (again / MANIFEST_NAME).read_bytes() == (da3_export / MANIFEST_NAME).read_bytes()
     for name in ("geometry.onnx", "camera.onnx"):
