@@ -38,7 +38,8 @@ class VideoStatus(BaseModel):
     progress: float = Field(ge=0, le=1)
     error: str | None = Field(None, description="why the encode failed (or why the last attempt did)")
     error_code: str | None = Field(
-        None, description="machine-readable reason of a failed encode: the 422 code of a bad video "
+        None, description="machine-readable reason of a failed encode (or of the last attempt's, while a retry "
+        "waits): the 422 code of a bad video "
         "(undecodable_video, video_too_long, frame_too_large, empty_sampling, ...), store_full, "
         "encode_timeout (the last attempt ran past FOURRC_JOB_TIMEOUT_S), or attempts_exhausted (workers lost "
         "or errors on every attempt)")
