@@ -3,12 +3,15 @@
 Requests that arrive while a call is running (or within ``max_wait_ms`` of an idle head) are
 merged into one ONNX Runtime call when their inputs have the same trailing shapes (same patch
 grid), up to ``max_batch`` items; a request of more items is run in chunks of ``max_batch`` (the
-memory of one call grows with its batch: ~50 MiB per motion pair at 252 px for ``tiny``).  At
-most one call per head runs at a time: on CPU one call already uses every core, so concurrency
-comes from batching, not from parallel calls.  A request that would take the waiting items past
-``max_queue`` is refused with :class:`Overloaded` (503; an idle head takes any request).  A
-request whose caller goes away (client disconnect, a failed sibling) leaves the queue at once:
-nothing runs for it.
+memory of one call grows with its batch: ~50 MiB per motion pair at 252 px for ``tiny``), at most
+:data:`CHUNKS_IN_FLIGHT` of them queued at a time, each next one behind what arrived meanwhile, so
+that a large request shares the head with the others instead of holding it.  At most one call per
+head runs at a time: on CPU one call already uses every core, so concurrency comes from batching,
+not from parallel calls.  A request whose first chunk would take the waiting items past
+``max_queue`` is refused with :class:`Overloaded` (503; an idle head takes any request); an
+admitted request's later chunks are not refused (a request of more than ``max_queue`` items was
+refused whenever anything else waited: under steady load, always).  A request whose caller goes
+away (client disconnect, a failed sibling) leaves the queue at once: nothing runs for it.
 """
 
 from __future__ import annotations
@@ -20,6 +23,11 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
+
+
+# Chunks of one request in the queue at a time: the next is queued as one returns, so the head
+# never waits for it.
+CHUNKS_IN_FLIGHT = 2
 
 
 class Overloaded(Exception):
@@ -64,27 +72,38 @@ class HeadBatcher:
     async def __call__(self, feeds: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
         """Run the head on ``feeds`` (each with the same leading batch size n >= 1)."""
         n = next(iter(feeds.values())).shape[0]
-        if self._queued_items + n > self.max_queue and self._queued_items > 0:
+        first = min(n, self.max_batch)
+        if self._queued_items + first > self.max_queue and self._queued_items > 0:
             raise Overloaded(f"{self.name} head queue is full: {self._queued_items} items waiting, this request "
-                             f"has {n}, the limit is {self.max_queue}")
+                             f"needs {first} in it, the limit is {self.max_queue}")
         key = tuple((k, v.shape[1:], v.dtype.str) for k, v in sorted(feeds.items()))
-        loop = asyncio.get_running_loop()
-        chunks = [_Pending({k: v[i : i + self.max_batch] for k, v in feeds.items()}, min(self.max_batch, n - i), key,
-                           loop.create_future())
-                  for i in range(0, n, self.max_batch)]
-        self._queue.extend(chunks)
-        self._queued_items += n
-        self._gauge()
-        if self._drainer is None or self._drainer.done():
-            self._drainer = asyncio.create_task(self._drain())
+        starts = range(0, n, self.max_batch)
+        waiting = deque(self._enqueue(feeds, i, n, key) for i in starts[:CHUNKS_IN_FLIGHT])
+        parts = []
         try:
-            parts = [await p.future for p in chunks]
+            for i in [*starts[CHUNKS_IN_FLIGHT:], None]:
+                while waiting and (i is None or len(waiting) == CHUNKS_IN_FLIGHT):
+                    parts.append(await waiting[0].future)  # left in ``waiting`` until done: withdrawn if cancelled
+                    waiting.popleft()
+                if i is not None:
+                    waiting.append(self._enqueue(feeds, i, n, key))
         except BaseException:  # cancelled (or a chunk failed): the rest must not run for nobody
-            self._withdraw(chunks)
+            self._withdraw(list(waiting))
             raise
         if len(parts) == 1:
             return parts[0]
         return {k: np.concatenate([part[k] for part in parts]) for k in parts[0]}
+
+    def _enqueue(self, feeds: dict[str, np.ndarray], start: int, n: int, key: tuple) -> _Pending:
+        """Queue the chunk of ``feeds`` from item ``start`` (views, no copies)."""
+        chunk = _Pending({k: v[start : start + self.max_batch] for k, v in feeds.items()},
+                         min(self.max_batch, n - start), key, asyncio.get_running_loop().create_future())
+        self._queue.append(chunk)
+        self._queued_items += chunk.n
+        self._gauge()
+        if self._drainer is None or self._drainer.done():
+            self._drainer = asyncio.create_task(self._drain())
+        return chunk
 
     def _withdraw(self, chunks: list[_Pending]) -> None:
         for p in chunks:

@@ -33,10 +33,11 @@ def session(tmp_path_factory):
 
 class Counting:
     def __init__(self, session):
-        self.session, self.batches = session, []
+        self.session, self.batches, self.order = session, [], []
 
     def __call__(self, feeds):
         self.batches.append(feeds["x"].shape[0])
+        self.order.append(float(feeds["x"].reshape(-1)[0]))  # which request ran: its first value
         (y,) = self.session.run(None, feeds)
         return {"y": y}
 
@@ -109,16 +110,45 @@ async def test_a_request_larger_than_max_batch_runs_in_chunks(session):
     np.testing.assert_array_equal(out["y"], 2 * x + 1)
 
 
+async def test_a_large_request_is_admitted_under_steady_load_and_shares_the_head(session):
+    """A request of more items than max_queue was refused whenever anything else waited (under
+    steady load: always), and an admitted one queued all its chunks at once, ahead of everything
+    that came after.  Now it needs room for its first chunk only, keeps two chunks queued, and
+    requests that arrive meanwhile run between its chunks."""
+    batcher, release, run = _held(session, max_queue=4)
+    x = np.full((1, 1, 1, 1), -1, np.float32)
+    busy = [asyncio.create_task(batcher({"x": x}))]  # running
+    await asyncio.sleep(0.05)
+    busy.append(asyncio.create_task(batcher({"x": x})))  # waiting: the head is not idle
+    await asyncio.sleep(0.01)
+    large = np.arange(10, dtype=np.float32).reshape(10, 1, 1, 1)  # more than max_queue
+    big = asyncio.create_task(batcher({"x": large}))
+    await asyncio.sleep(0.01)
+    assert batcher.depth == 3  # the waiting request and two chunks of the large one
+    late = asyncio.create_task(batcher({"x": np.full((1, 1, 1, 1), 100, np.float32)}))
+    await asyncio.sleep(0.01)
+    release.set()
+    out = await asyncio.wait_for(big, 10)
+    np.testing.assert_array_equal(out["y"], 2 * large + 1)
+    late_out = await late
+    await asyncio.gather(*busy)
+    assert late_out["y"].item() == 201.0 and len(run.batches) == 13
+    # the late request ran right after the two chunks queued before it, not after all ten
+    assert run.order == [-1.0, -1.0, 0.0, 1.0, 100.0, *map(float, range(2, 10))]
+
+
 async def test_a_cancelled_request_leaves_the_queue_and_does_not_run(session):
     """A client that goes away (or a failed sibling call) while its request waits: the request
     is withdrawn, frees its place in the queue, and ONNX Runtime never runs it."""
-    batcher, release, run = _held(session, max_queue=3)
+    batcher, release, run = _held(session, max_queue=2)
     x = np.zeros((1, 1, 1, 1), np.float32)
     first = asyncio.create_task(batcher({"x": x}))  # running
     await asyncio.sleep(0.05)
     gone = asyncio.create_task(batcher({"x": np.zeros((3, 1, 1, 1), np.float32)}))  # fills the queue
     await asyncio.sleep(0.01)
-    assert batcher.depth == 3
+    assert batcher.depth == 2  # its first two chunks (the third waits for a place)
+    with pytest.raises(Overloaded):
+        await batcher({"x": x})
     gone.cancel()
     await asyncio.sleep(0.01)
     assert batcher.depth == 0
