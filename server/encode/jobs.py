@@ -115,7 +115,10 @@ class JobStore(abc.ABC):
         listing shows the record as long as it lives)."""
 
     @abc.abstractmethod
-    async def delete(self, video_id: str) -> bool: ...
+    async def delete(self, video_id: str, generation: str | None = None) -> bool:
+        """Delete the record (only if it still has ``generation``, when given); whether it did.
+        DELETE /videos passes the generation it read, so that an upload of the same file that
+        replaced the record meanwhile keeps its record (the delete came first)."""
 
     @abc.abstractmethod
     async def incr_counter(self, name: str, amount: int = 1) -> int:
@@ -204,9 +207,13 @@ class MemoryJobStore(JobStore):
             self._records[video_id] = (current.to_json(), expires)
             return current
 
-    async def delete(self, video_id: str) -> bool:
+    async def delete(self, video_id: str, generation: str | None = None) -> bool:
         with self._lock:
-            return self._records.pop(video_id, None) is not None
+            current = self._live(video_id)
+            if current is None or (generation is not None and current.generation != generation):
+                return False
+            del self._records[video_id]
+            return True
 
     async def incr_counter(self, name: str, amount: int = 1) -> int:
         with self._lock:
@@ -398,15 +405,27 @@ class RedisJobStore(JobStore):
                 raise _state_error(exc) from exc
         raise StoreUnavailable(f"state Redis: job {video_id} changed {UPDATE_TRIES} times during one update")
 
-    async def delete(self, video_id: str) -> bool:
-        record = await self.get(video_id)
-        pipe = self._r.pipeline(transaction=True)
-        pipe.delete(self.key(video_id))
-        if record is not None:
-            pipe.zrem(self._index_key(record.tenant), video_id)
-            pipe.srem(self._active_key(record.tenant), video_id)
-        deleted, *_ = await self._call(pipe.execute())
-        return bool(deleted)
+    async def delete(self, video_id: str, generation: str | None = None) -> bool:
+        key = self.key(video_id)
+        for _ in range(UPDATE_TRIES):
+            try:
+                async with self._r.pipeline(transaction=True) as pipe:
+                    await pipe.watch(key)
+                    raw = await pipe.hget(key, "rec")
+                    record = None if raw is None else JobRecord.from_json(raw)
+                    if record is None or (generation is not None and record.generation != generation):
+                        return False
+                    pipe.multi()
+                    pipe.delete(key)
+                    pipe.zrem(self._index_key(record.tenant), video_id)
+                    pipe.srem(self._active_key(record.tenant), video_id)
+                    await pipe.execute()
+                    return True
+            except WatchError:
+                continue  # updated meanwhile (progress): read the generation again
+            except RedisError as exc:
+                raise _state_error(exc) from exc
+        raise StoreUnavailable(f"state Redis: job {video_id} changed {UPDATE_TRIES} times during one delete")
 
     async def incr_counter(self, name: str, amount: int = 1) -> int:
         return int(await self._call(self._r.hincrby(f"{self._prefix}:counters", name, amount)))

@@ -43,6 +43,22 @@ async def test_update_only_for_the_current_generation_and_round_trips_fields(job
     assert (await jobs.get("v")).status == "ready"
 
 
+async def test_delete_of_a_generation_keeps_a_record_that_replaced_it(jobs):
+    # DELETE /videos read g1; an upload of the same file replaced the record (g2) before the delete
+    await jobs.create(JobRecord(video_id="t.v", generation="g1", tenant="t"), replace_generation=None, index_ttl_s=60)
+    assert await jobs.create(JobRecord(video_id="t.v", generation="g2", tenant="t"), replace_generation="g1",
+                             index_ttl_s=60)
+    assert not await jobs.delete("t.v", "g1")
+    assert (await jobs.get("t.v")).generation == "g2"
+    assert [r.video_id for r in (await jobs.list_videos("t", limit=10))[0]] == ["t.v"]
+    assert await jobs.active_count("t") == 1
+    await jobs.update("t.v", "g2", progress=0.5)  # the same generation, updated: still deleted
+    assert await jobs.delete("t.v", "g2")
+    assert await jobs.get("t.v") is None
+    assert await jobs.list_videos("t", limit=10) == ([], 0) and await jobs.active_count("t") == 0
+    assert not await jobs.delete("t.v", "g2") and not await jobs.delete("t.v")
+
+
 async def test_counters_are_shared(jobs):
     assert await jobs.incr_counter("encoder_runs") == 1
     assert await jobs.incr_counter("encoder_runs", 2) == 3

@@ -244,7 +244,9 @@ async def get_video(video_id: str = VideoId, services=Depends(get_services), ten
 async def delete_video(video_id: str = VideoId, services=Depends(get_services), tenant: str = Depends(get_tenant)):
     key = video_key(video_id, tenant)
     record = await _record(services, key, tenant)
-    await _guard(services.jobs.delete(key))
+    # only the record read: an upload of the same file that replaced it meanwhile stands (this
+    # DELETE came first)
+    await _guard(services.jobs.delete(key, record.generation))
     # this job's latents (its runs', or a video it adopted) and an earlier job's (a record lost, a
     # stale run's late publish): only a new upload of the same file, accepted since the record
     # went, may have adopted or written the video meanwhile
