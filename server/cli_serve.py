@@ -32,9 +32,11 @@ def run(args: argparse.Namespace) -> int:
     # worker then finishes or hands back its job (Services.stop).
     uvicorn.run(app, host=settings.host, port=settings.port, log_level=args.log_level,
                 timeout_graceful_shutdown=30)
-    from fourrc.server.encode.worker import job_threads_alive
+    from fourrc.server import threads
 
-    if job_threads_alive():  # an abandoned decode/encode still runs: do not finalize under it
+    # a start-up step (a first-start export: ~70 s) or an abandoned decode/encode still runs:
+    # neither wait for it nor finalize the interpreter under it
+    if threads.alive():
         import logging
         import os
 

@@ -61,9 +61,11 @@ async def _main(args: argparse.Namespace) -> int:
         logging.shutdown()
         os._exit(3)  # the stuck thread would keep the process alive
     log.info("worker %s stopped", name)
-    if worker.handed_back:
+    from fourrc.server import threads
+
+    if worker.handed_back or threads.alive():
         # The abandoned encode still runs in its thread; its results are discarded, so do not
-        # wait for it (asyncio.run would join the executor first).
+        # wait for it nor finalize the interpreter under it.
         logging.shutdown()
         os._exit(0)
     return 0

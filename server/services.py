@@ -14,6 +14,7 @@ import logging
 import time
 from pathlib import Path
 
+from fourrc.server import threads
 from fourrc.server.api.schemas import ModelInfo
 from fourrc.server.encode.jobs import ACTIVE, JobStore, MemoryJobStore, RedisJobStore
 from fourrc.server.encode.queue import JobQueue, MemoryJobQueue, RedisJobQueue
@@ -182,7 +183,7 @@ class Services:
     async def _init(self) -> None:
         try:
             self.init_state = "loading model"
-            model, info = await asyncio.to_thread(load_model, self.settings)
+            model, info = await threads.in_thread(load_model, self.settings, name="load-model")
             self.model_info = ModelInfo(hash=info.hash, preset=info.preset, trained=bool(getattr(info, "trained", True)),
                                         motion=model.motion_head is not None)
             if not self.model_info.trained:
@@ -191,9 +192,10 @@ class Services:
             self.init_state = "exporting heads"
             from fourrc.export import ensure_export, load_heads
 
-            export_dir = await asyncio.to_thread(ensure_export, model, info, self.settings.onnx_cache_dir)
+            export_dir = await threads.in_thread(ensure_export, model, info, self.settings.onnx_cache_dir, name="export")
             self.init_state = "loading ONNX sessions"
-            self.heads = await asyncio.to_thread(load_heads, Path(export_dir), info.hash, self.settings.ort_threads)
+            self.heads = await threads.in_thread(load_heads, Path(export_dir), info.hash, self.settings.ort_threads,
+                                                name="load-heads")
             s = self.settings
             mk = lambda name, sess: HeadBatcher(name, sess.run, max_batch=s.batch_max_size,  # noqa: E731
                                                 max_wait_ms=s.batch_max_wait_ms, max_queue=s.query_queue_max,

@@ -19,7 +19,7 @@ import redis.asyncio as aioredis
 from redis.exceptions import RedisError, WatchError
 
 from fourrc.server.ingest.identity import tenant_tag
-from fourrc.server.store.base import StoreUnavailable
+from fourrc.server.store.base import StoreUnavailable, new_job_generation
 from fourrc.server.store.redis_errors import unavailable
 
 Status = Literal["queued", "encoding", "ready", "failed"]
@@ -119,6 +119,13 @@ class JobStore(abc.ABC):
         """Delete the record (only if it still has ``generation``, when given); whether it did.
         DELETE /videos passes the generation it read, so that an upload of the same file that
         replaced the record meanwhile keeps its record (the delete came first)."""
+
+    async def new_generation(self) -> str:
+        """A new job's generation (:func:`~fourrc.server.store.base.new_job_generation`) on this
+        store's clock: every process that creates jobs in it shares the clock, so the order of two
+        jobs of one video id (a deleted job and its re-upload) is never an artefact of two
+        replicas' clock skew."""
+        return new_job_generation()
 
     @abc.abstractmethod
     async def incr_counter(self, name: str, amount: int = 1) -> int:
@@ -426,6 +433,10 @@ class RedisJobStore(JobStore):
             except RedisError as exc:
                 raise _state_error(exc) from exc
         raise StoreUnavailable(f"state Redis: job {video_id} changed {UPDATE_TRIES} times during one delete")
+
+    async def new_generation(self) -> str:
+        seconds, micros = await self._call(self._r.time())  # the state Redis's clock, one for all replicas
+        return new_job_generation(seconds * 10**9 + micros * 1000)
 
     async def incr_counter(self, name: str, amount: int = 1) -> int:
         return int(await self._call(self._r.hincrby(f"{self._prefix}:counters", name, amount)))

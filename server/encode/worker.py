@@ -29,7 +29,6 @@ import asyncio
 import contextlib
 import logging
 import os
-import threading
 import time
 import uuid
 from pathlib import Path
@@ -37,6 +36,7 @@ from typing import Protocol
 
 import numpy as np
 
+from fourrc.server import threads
 from fourrc.server.encode.jobs import ACTIVE, JobRecord, JobStore
 from fourrc.server.encode.queue import Delivery, JobQueue
 from fourrc.server.errors import APIError
@@ -321,37 +321,15 @@ class EncodeWorker:
                                only_active=True, expect={"runs": record.runs})
 
     async def _in_thread(self, deadline: float | None, fn, *args):
-        """``fn(*args)`` in a thread of its own until ``deadline`` (``time.monotonic()``; None: no
-        limit).  Past it raise :class:`JobTimeout`; the thread goes on (it cannot be stopped) and
-        is counted in :attr:`wedged` until it ends.  Not the loop's default executor: a stuck
-        thread must not take a slot every ``asyncio.to_thread`` of the process needs, nor keep the
-        process from exiting (daemon)."""
-        loop = asyncio.get_running_loop()
-        future = loop.create_future()
-
-        def settle(result, exc) -> None:
-            if not future.done():
-                future.set_exception(exc) if exc is not None else future.set_result(result)
-
-        def target() -> None:
-            try:
-                result, exc = fn(*args), None
-            except BaseException as e:  # noqa: BLE001 - handed to the awaiting coroutine
-                # a Future refuses StopIteration (TypeError in the callback: never settled)
-                result, exc = None, (RuntimeError(f"{fn!r} raised StopIteration") if isinstance(e, StopIteration)
-                                     else e)
-            with contextlib.suppress(RuntimeError):  # the loop closed meanwhile
-                loop.call_soon_threadsafe(settle, result, exc)
-
-        threading.Thread(target=target, name=f"fourrc-job-{getattr(fn, '__name__', 'fn')}", daemon=True).start()
+        """``fn(*args)`` in a thread of its own (:mod:`fourrc.server.threads`) until ``deadline``
+        (``time.monotonic()``; None: no limit).  Past it raise :class:`JobTimeout`; the thread
+        goes on (it cannot be stopped) and is counted in :attr:`wedged` until it ends."""
+        future = threads.run_in_thread(fn, *args, name=f"job-{getattr(fn, '__name__', 'fn')}")
         timeout = None if deadline is None else max(0.0, deadline - time.monotonic())
-        try:
-            done, _ = await asyncio.wait({future}, timeout=timeout)  # not wait_for: fn's own TimeoutError is fn's
-        except asyncio.CancelledError:  # handed back: the thread goes on, its outcome is nobody's
-            future.add_done_callback(lambda f: f.cancelled() or f.exception())
-            raise
+        # not wait_for: fn's own TimeoutError is fn's; a cancelled wait (hand-back) leaves the
+        # thread running, its outcome nobody's
+        done, _ = await asyncio.wait({future}, timeout=timeout)
         if not done:
-            future.add_done_callback(lambda f: f.cancelled() or f.exception())  # its outcome: nobody's
             self._stuck.append(future)
             raise JobTimeout(f"decoding and encoding took longer than {self.job_timeout_s:g} s")
         return future.result()
@@ -456,13 +434,6 @@ class EncodeWorker:
         if self.metrics is not None:
             self.metrics.encodes.labels(status="failed").inc()
         await self._settle(delivery, record)
-
-
-def job_threads_alive() -> bool:
-    """Whether a decode/encode thread (a timed-out or handed-back attempt's) still runs: the
-    process must then leave with ``os._exit`` (a daemon thread inside torch at interpreter
-    finalization aborts it: "terminate called without an active exception")."""
-    return any(t.name.startswith("fourrc-job-") and t.is_alive() for t in threading.enumerate())
 
 
 def latent_generation(record: JobRecord, run: int) -> str:

@@ -31,9 +31,11 @@ def new_job_generation(now_ns: int | None = None) -> str:
     """A new job's generation, ``"t{creation time, ns, 19 digits}x{48 random bits, hex}"``:
     unique, and ordered by creation, so that the latent store can tell the later of two jobs of
     one video id (a deleted job and the re-upload that followed) without reading the job records,
-    which may live in another Redis.  The order is the API replicas' clocks'; a skew larger than
-    the time between a DELETE and the re-upload only costs the new job a retry (the worker
-    discards what the stale job wrote)."""
+    which may live in another Redis.  The API takes the time from the job store
+    (:meth:`JobStore.new_generation`: the state Redis's clock, shared by every replica); should
+    that clock step back (a failover to another host) by more than the time between a DELETE
+    and the re-upload, the new job only loses a retry (the worker discards what the stale job
+    wrote)."""
     return f"t{time.time_ns() if now_ns is None else now_ns:019d}x{secrets.token_hex(6)}"
 
 

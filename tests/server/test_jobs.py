@@ -59,6 +59,30 @@ async def test_delete_of_a_generation_keeps_a_record_that_replaced_it(jobs):
     assert not await jobs.delete("t.v", "g2") and not await jobs.delete("t.v")
 
 
+async def test_job_generations_use_the_state_redis_clock_not_the_replicas(redis_url, key_prefix, monkeypatch):
+    """Two API replicas whose clocks disagree still order the jobs they create by the one clock
+    they share: a re-upload through a replica 60 s behind is later than the deleted job."""
+    import redis.asyncio as aioredis
+
+    from fourrc.server.store.base import later_job
+
+    jobs = RedisJobStore.from_url(redis_url, prefix=key_prefix)
+    direct = aioredis.Redis.from_url(redis_url)
+    try:
+        ahead = await jobs.new_generation()  # the deleted job, from a replica with a correct clock
+        true_ns = time.time_ns
+        monkeypatch.setattr(time, "time_ns", lambda: true_ns() - 60 * 10**9)  # this replica: 60 s behind
+        s0, us0 = await direct.time()
+        later = await jobs.new_generation()
+        s1, us1 = await direct.time()
+        assert later_job(later, ahead)
+        assert s0 * 10**9 + us0 * 1000 <= int(later[1:20]) <= s1 * 10**9 + us1 * 1000
+        assert await MemoryJobStore().new_generation() < f"t{true_ns() - 59 * 10**9:019d}"  # local clock
+    finally:
+        await direct.aclose()
+        await jobs.close()
+
+
 async def test_counters_are_shared(jobs):
     assert await jobs.incr_counter("encoder_runs") == 1
     assert await jobs.incr_counter("encoder_runs", 2) == 3

@@ -315,13 +315,13 @@ async def test_a_job_that_fails_during_the_shutdown_grace_does_not_escape_the_lo
 
 
 async def test_a_stale_job_with_a_clock_ahead_costs_the_current_job_one_retry(redis_url, key_prefix, monkeypatch):
-    """Job generations are ordered by the API replicas' clocks.  When a stale job's replica ran
-    ahead, its half-written video looks later than the current job's: the current job's first
+    """Job generations are ordered by the state Redis's clock.  Should it step back (a failover
+    to another host), a stale job's half-written video looks later than the current job's: the current job's first
     write is refused, and its worker (the job is its own) removes the stale job's video and
     retries, instead of burning its attempts against it."""
     monkeypatch.setattr(worker_module, "decode", _decoded)
     jobs, queue, store = _backends(redis_url, key_prefix)
-    ahead = new_job_generation(time.time_ns() + 60 * 10**9)  # a deleted job, from a replica 60 s ahead
+    ahead = new_job_generation(time.time_ns() + 60 * 10**9)  # a deleted job, from a clock 60 s ahead
     await store.write_frames("v", {0: b"x" * 64}, generation=f"{ahead}.1")
     await jobs.create(JobRecord(video_id="v", generation=new_job_generation(), upload_path="/nonexistent"),
                       replace_generation=None, index_ttl_s=60, queue=queue)
@@ -531,19 +531,3 @@ async def test_a_stop_iteration_from_the_encoder_fails_the_attempt(monkeypatch):
     record = await jobs.get("v")
     assert record.status == "failed" and record.error_code == "attempts_exhausted" and not worker.wedged
     assert "StopIteration" in record.error
-
-
-def test_job_threads_alive_names_only_fourrcs_decode_and_encode_threads():
-    """``fourrc serve`` leaves with os._exit while such a thread runs: a daemon thread inside
-    torch at interpreter finalization aborts the process (status 134)."""
-    gate = threading.Event()
-    other = threading.Thread(target=gate.wait, name="someone-else", daemon=True)
-    other.start()
-    assert not worker_module.job_threads_alive()
-    job = threading.Thread(target=gate.wait, name="fourrc-job-encode", daemon=True)
-    job.start()
-    assert worker_module.job_threads_alive()
-    gate.set()
-    job.join(5)
-    other.join(5)
-    assert not worker_module.job_threads_alive()

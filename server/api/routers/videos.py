@@ -28,7 +28,6 @@ from fourrc.server.ingest.identity import video_id as derive_video_id
 from fourrc.server.ingest.upload import receive_upload
 from fourrc.server.limits import too_many_encodes
 from fourrc.server.store import StoreUnavailable
-from fourrc.server.store.base import new_job_generation
 
 router = APIRouter(tags=["videos"], dependencies=[Depends(get_tenant), Depends(reject_unknown_query)])
 
@@ -159,7 +158,7 @@ async def upload_video(
             if existing.status == "ready" and await _guard(services.store.get_meta(vid)) is not None:
                 services.metrics.uploads.labels(outcome="cached").inc()
                 return _status_response(existing, services, 200)
-        generation = new_job_generation()
+        generation = await _guard(services.jobs.new_generation())
         path = upload.path.with_name(f"{vid}-{generation}.video")
         upload.path.rename(path)
         upload.path = path
