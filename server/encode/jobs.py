@@ -13,7 +13,7 @@ import math
 import threading
 import time
 from dataclasses import asdict, dataclass, field
-from typing import Any, Literal
+from typing import Any, Callable, Literal
 
 import redis.asyncio as aioredis
 from redis.exceptions import RedisError, WatchError
@@ -377,62 +377,68 @@ class RedisJobStore(JobStore):
             await self._call(self._r.zrem(index, *gone))
         return records, total - len(gone)
 
+    async def _watched(self, video_id: str, what: str, plan: Callable[[JobRecord | None], tuple[Any, Any]]) -> Any:
+        """Optimistic read-modify-write of one record: ``plan(current record or None)`` returns
+        ``(result, queue)``, where ``queue(pipe)`` queues the writes (None: write nothing); they
+        apply only if nobody changed the record since it was read, else it is read again."""
+        key = self.key(video_id)
+        for _ in range(UPDATE_TRIES):
+            try:
+                async with self._r.pipeline(transaction=True) as pipe:
+                    await pipe.watch(key)
+                    raw = await pipe.hget(key, "rec")
+                    result, queue = plan(None if raw is None else JobRecord.from_json(raw))
+                    if queue is not None:
+                        pipe.multi()
+                        queue(pipe)
+                        await pipe.execute()
+                    return result
+            except WatchError:
+                continue  # another writer changed the record: plan again on the new one
+            except RedisError as exc:
+                raise _state_error(exc) from exc
+        raise StoreUnavailable(f"state Redis: job {video_id} changed {UPDATE_TRIES} times during one {what}")
+
     async def update(self, video_id: str, generation: str, ttl_s: int | None = None, *, only_active: bool = False,
                      expect: dict[str, Any] | None = None, **fields: Any) -> JobRecord | None:
-        key = self.key(video_id)
-        for _ in range(UPDATE_TRIES):
-            try:
-                async with self._r.pipeline(transaction=True) as pipe:
-                    await pipe.watch(key)
-                    raw = await pipe.hget(key, "rec")
-                    current = None if raw is None else JobRecord.from_json(raw)
-                    if not _applies(current, generation, only_active, expect):
-                        return None
-                    for k, v in fields.items():
-                        setattr(current, k, v)
-                    current.updated_at = time.time()
-                    pipe.multi()
-                    pipe.hset(key, mapping={"rec": current.to_json(), "st": current.status})
-                    if ttl_s is not None:
-                        # The tenant's index must list the record as long as it lives: put it back
-                        # (a job queued longer than the index's lifetime) and make the index live
-                        # at least as long (NX: a key that ZADD just made; GT: an older one).
-                        index = self._index_key(current.tenant)
-                        pipe.expire(key, ttl_s)
-                        pipe.zadd(index, {video_id: current.created_at}, nx=True)
-                        pipe.expire(index, ttl_s, nx=True)
-                        pipe.expire(index, ttl_s, gt=True)
-                    if current.status not in ACTIVE:
-                        pipe.srem(self._active_key(current.tenant), video_id)
-                    await pipe.execute()
-                    return current
-            except WatchError:
-                continue  # another writer changed the record: merge into the new one
-            except RedisError as exc:
-                raise _state_error(exc) from exc
-        raise StoreUnavailable(f"state Redis: job {video_id} changed {UPDATE_TRIES} times during one update")
+        def plan(current: JobRecord | None):
+            if not _applies(current, generation, only_active, expect):
+                return None, None
+            for k, v in fields.items():
+                setattr(current, k, v)
+            current.updated_at = time.time()
+
+            def queue(pipe) -> None:
+                pipe.hset(self.key(video_id), mapping={"rec": current.to_json(), "st": current.status})
+                if ttl_s is not None:
+                    # The tenant's index must list the record as long as it lives: put it back
+                    # (a job queued longer than the index's lifetime) and make the index live
+                    # at least as long (NX: a key that ZADD just made; GT: an older one).
+                    index = self._index_key(current.tenant)
+                    pipe.expire(self.key(video_id), ttl_s)
+                    pipe.zadd(index, {video_id: current.created_at}, nx=True)
+                    pipe.expire(index, ttl_s, nx=True)
+                    pipe.expire(index, ttl_s, gt=True)
+                if current.status not in ACTIVE:
+                    pipe.srem(self._active_key(current.tenant), video_id)
+
+            return current, queue
+
+        return await self._watched(video_id, "update", plan)
 
     async def delete(self, video_id: str, generation: str | None = None) -> bool:
-        key = self.key(video_id)
-        for _ in range(UPDATE_TRIES):
-            try:
-                async with self._r.pipeline(transaction=True) as pipe:
-                    await pipe.watch(key)
-                    raw = await pipe.hget(key, "rec")
-                    record = None if raw is None else JobRecord.from_json(raw)
-                    if record is None or (generation is not None and record.generation != generation):
-                        return False
-                    pipe.multi()
-                    pipe.delete(key)
-                    pipe.zrem(self._index_key(record.tenant), video_id)
-                    pipe.srem(self._active_key(record.tenant), video_id)
-                    await pipe.execute()
-                    return True
-            except WatchError:
-                continue  # updated meanwhile (progress): read the generation again
-            except RedisError as exc:
-                raise _state_error(exc) from exc
-        raise StoreUnavailable(f"state Redis: job {video_id} changed {UPDATE_TRIES} times during one delete")
+        def plan(current: JobRecord | None):
+            if current is None or (generation is not None and current.generation != generation):
+                return False, None
+
+            def queue(pipe) -> None:
+                pipe.delete(self.key(video_id))
+                pipe.zrem(self._index_key(current.tenant), video_id)
+                pipe.srem(self._active_key(current.tenant), video_id)
+
+            return True, queue
+
+        return await self._watched(video_id, "delete", plan)
 
     async def new_generation(self) -> str:
         seconds, micros = await self._call(self._r.time())  # the state Redis's clock, one for all replicas
