@@ -30,8 +30,12 @@ def run(args: argparse.Namespace) -> int:
     app = create_app(settings)
     # timeout_graceful_shutdown: in-flight requests get this long after SIGTERM; the embedded
     # worker then finishes or hands back its job (Services.stop).
-    uvicorn.run(app, host=settings.host, port=settings.port, log_level=args.log_level,
-                timeout_graceful_shutdown=30)
+    code = 0
+    try:
+        uvicorn.run(app, host=settings.host, port=settings.port, log_level=args.log_level,
+                    timeout_graceful_shutdown=30)
+    except SystemExit as exc:  # uvicorn could not start (port in use, a failed lifespan)
+        code = exc.code if isinstance(exc.code, int) else 1
     from fourrc.server import threads
 
     # a start-up step (a first-start export: ~70 s) or an abandoned decode/encode still runs:
@@ -41,5 +45,5 @@ def run(args: argparse.Namespace) -> int:
         import os
 
         logging.shutdown()
-        os._exit(0)
-    return 0
+        os._exit(code)
+    return code
