@@ -240,7 +240,7 @@ class EncodeWorker:
             if await self._owner_check(delivery, record, run) == "mine":  # no other run: retry
                 if exc.holder is not None and not same_job(exc.holder, record.generation):
                     # Our job is the current one, so the "later" job is a stale one whose record
-                    # is gone (its clock ran ahead of ours): remove what it half-wrote.
+                    # is gone (the clock stepped back since it was made): remove what it half-wrote.
                     await self.store.discard(vid, job_of(exc.holder))
                 await self._retry(delivery, record, run, exc)
         except APIError as exc:  # the video itself is bad: no retry
