@@ -136,7 +136,7 @@ class CameraGraph(nn.Module):
 
 
 class MotionGraph(nn.Module):
-    """``(source_tokens, target_tokens (B,4,h,w,2C), target_time_token (B,2C)) -> (motion, motion_conf)``."""
+    """``(source_tokens, target_tokens (B,4,h,w,2C), target_time_token (B,4,2C)) -> (motion, motion_conf)``."""
 
     def __init__(self, head: nn.Module) -> None:
         super().__init__()
@@ -157,9 +157,14 @@ def _half_geometry(head: nn.Module) -> nn.Module:
 
 def _half_motion(head: nn.Module) -> nn.Module:
     head = copy.deepcopy(head)
-    if not isinstance(getattr(head, "blocks", None), nn.ModuleList) or not isinstance(getattr(head, "dpt", None), nn.Module):
-        raise ExportError("fp16 export: the motion head has no .blocks / .dpt to run in half precision")
-    head.blocks = nn.ModuleList([HalfPrecision(b) for b in head.blocks])
+    if not isinstance(getattr(head, "dpt", None), nn.Module):
+        raise ExportError("fp16 export: the motion head has no .dpt to run in half precision")
+    if isinstance(getattr(head, "decoder", None), nn.Module):  # the released design's MotionDecoder
+        head.decoder = HalfPrecision(head.decoder)
+    elif isinstance(getattr(head, "blocks", None), nn.ModuleList):  # fourrc's first design
+        head.blocks = nn.ModuleList([HalfPrecision(b) for b in head.blocks])
+    else:
+        raise ExportError("fp16 export: the motion head has no .decoder / .blocks to run in half precision")
     head.dpt = HalfPrecision(head.dpt)
     return head
 
@@ -196,7 +201,7 @@ def _graph_specs(geometry_head: nn.Module, motion_head: nn.Module | None, featur
         return (_tokens(gen, b, C2), torch.tensor([PATCH_SIZE * hh, PATCH_SIZE * ww], dtype=torch.int64))
 
     def mot_inputs(b, hh, ww, gen):
-        return (_tokens(gen, b, 4, hh, ww, C2), _tokens(gen, b, 4, hh, ww, C2), _tokens(gen, b, C2))
+        return (_tokens(gen, b, 4, hh, ww, C2), _tokens(gen, b, 4, hh, ww, C2), _tokens(gen, b, 4, C2))
 
     specs = [
         _GraphSpec(
@@ -223,8 +228,9 @@ def _graph_specs(geometry_head: nn.Module, motion_head: nn.Module | None, featur
             "motion", MotionGraph(_half_motion(motion_head) if fp16 else motion_head), MotionGraph(motion_head),
             ("source_tokens", "target_tokens", "target_time_token"), MOTION_OUTPUTS, mot_inputs,
             {"source_tokens": {0: batch, 2: h, 3: w}, "target_tokens": {0: batch, 2: h, 3: w}, "target_time_token": {0: batch}},
-            "fp16 transformer blocks and DPT; fp32 I/O, token projections, time embedding" if fp16 else "fp32",
-            {"motion": "ΔP in world coordinates: P_i(τ) = points_i + motion", "batch": "pair b = (source b, target b)"},
+            "fp16 transformer blocks and DPT; fp32 I/O" if fp16 else "fp32",
+            {"motion": "ΔP in world coordinates: P_i(τ) = points_i + motion", "batch": "pair b = (source b, target b)",
+             "target_time_token": "the target frame's time token of each of the 4 out layers"},
         ))
     return specs
 

@@ -7,7 +7,7 @@ Layout of an export folder (``fourrc export --out DIR`` or ``ensure_export``'s c
     DIR/manifest.json
     DIR/geometry.onnx     patch_tokens, camera_token -> depth ... points
     DIR/camera.onnx       camera_token, image_size   -> extrinsics, intrinsics
-    DIR/motion.onnx       source_tokens, target_tokens, target_time_token -> motion, motion_conf
+    DIR/motion.onnx       source_tokens, target_tokens, target_time_token (B,4,2C) -> motion, motion_conf
                           (absent for a checkpoint without a motion head: "motion": null)
 
 Each model is ONE self-contained ``.onnx`` file (weights inside) while it is under the 2 GB

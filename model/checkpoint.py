@@ -1,4 +1,4 @@
-"""Checkpoints: our format and DA3's any-view format.
+"""Checkpoints: our format, the released 4RC's and DA3's any-view format.
 
 **Ours** (``format: fourrc``): a directory with
 
@@ -16,8 +16,16 @@ for the giant ``model.gs_head.*``, which we do not build and skip).  The file ho
 three names.  Such a model has no time token and no motion head: it answers geometry and refuses
 motion (``MotionUnavailableError``).
 
-Key checking is strict otherwise: a missing or unexpected key is a :class:`CheckpointError`
-naming the keys.  Floating tensors are loaded into fp32 whatever their stored dtype.
+**Released 4RC** (hub ids ``Luo-Yihang/4RC``, ``Luo-Yihang/4RC_geofinetune``; what
+``Arc.save_pretrained`` writes): ``config.json`` with the ``Arc`` constructor arguments
+(``motion_decoder_depth``, ``track_head_activation``, ...) and ``model.safetensors`` with the keys
+``backbone.pretrained.*``, ``head.*``, ``cam_dec.*``, ``motion_decoder.*``, ``track_head.*``.  The
+preset follows from the encoder's width and depth (``4rc-giant`` for the released weights,
+``4rc-small`` for the same design at ViT-S width).  ``hf:OWNER/NAME[@REVISION]`` names a hub
+repository: fetched with ``huggingface_hub`` when online, read from its cache when offline.
+
+Key checking is strict otherwise: a missing, unexpected or mis-shaped key is a
+:class:`CheckpointError` naming the keys.  Floating tensors are loaded into fp32 whatever their stored dtype.
 
 ``CheckpointInfo.hash``: sha256 (hex) over the weight file's bytes followed by the canonical JSON
 of ``{"format", "model"}``; stable across loads and machines.
@@ -52,6 +60,26 @@ DA3_PREFIXES: tuple[tuple[str, str], ...] = (
 )
 DA3_SKIPPED = ("model.gs_head.",)  # the giant's 3DGS head: not part of 4RC
 
+# Released 4RC (``Arc``) key prefix -> ours.
+RELEASED_PREFIXES: tuple[tuple[str, str], ...] = (
+    ("backbone.pretrained.", "encoder."),
+    ("head.", "geometry_head.dpt."),
+    ("cam_dec.", "geometry_head.camera."),
+    ("motion_decoder.", "motion_head.decoder."),
+    ("track_head.", "motion_head.dpt."),
+)
+# The ``Arc`` constructor arguments fourrc implements (the released values); another value is a
+# network fourrc does not build.  ``freeze`` only matters for training.
+RELEASED_CONFIG: dict[str, object] = {
+    "motion_decoder_depth": 4,
+    "motion_decoder_has_self_attention": True,
+    "motion_decoder_has_cross_attention": True,
+    "motion_decoder_use_adaln": True,
+    "track_head_activation": "inv_log",
+}
+RELEASED_IGNORED = ("freeze", "reference_preset")
+HF_PREFIX = "hf:"
+
 
 class CheckpointError(ValueError):
     """A checkpoint that cannot be loaded (unknown format, wrong keys, unsupported model)."""
@@ -59,7 +87,7 @@ class CheckpointError(ValueError):
 
 @dataclass
 class CheckpointInfo:
-    """What was loaded.  ``format``: "fourrc" | "da3" | "random"; ``missing_parts``: 4RC parts the
+    """What was loaded.  ``format``: "fourrc" | "4rc" (released layout) | "da3" | "random"; ``missing_parts``: 4RC parts the
     checkpoint lacks ("time_token", "motion_head", "camera_encoder"); ``trained``: False only for
     the seeded random fallback of ``load_default_model``."""
 
@@ -79,7 +107,7 @@ def missing_parts(config: ModelConfig) -> list[str]:
         parts.append("time_token")
     if not config.motion_head:
         parts.append("motion_head")
-    if not config.camera_encoder:
+    if not config.camera_encoder and not config.arch.released_design:  # the released 4RC has none
         parts.append("camera_encoder")
     return parts
 
@@ -150,7 +178,33 @@ def save_checkpoint(model, directory: str | Path, dtype: torch.dtype = torch.flo
     )
 
 
+def fetch_hub(spec: str) -> Path:
+    """``hf:OWNER/NAME[@REVISION]`` -> the local snapshot folder with ``config.json`` and
+    ``model.safetensors``: downloaded when the hub answers, else read from huggingface_hub's cache
+    (``HF_HUB_CACHE``; ``HF_HUB_OFFLINE=1`` skips the network)."""
+    try:
+        from huggingface_hub import snapshot_download
+    except ImportError as exc:  # pragma: no cover - a server install carries it
+        raise CheckpointError(f"{spec}: needs huggingface_hub (pip install huggingface_hub)") from exc
+    repo, _, revision = spec[len(HF_PREFIX):].partition("@")
+    if repo.count("/") != 1 or not all(repo.split("/")):
+        raise CheckpointError(f"{spec}: expected hf:OWNER/NAME[@REVISION]")
+    kwargs = dict(repo_id=repo, revision=revision or None, allow_patterns=[CONFIG_FILE, WEIGHTS_FILE])
+    try:
+        return Path(snapshot_download(**kwargs))
+    except Exception as online:  # no network, hub down, offline mode: the cache may have it
+        try:
+            return Path(snapshot_download(**kwargs, local_files_only=True))
+        except Exception:
+            raise CheckpointError(
+                f"{spec}: not reachable and not in the huggingface_hub cache ({type(online).__name__}: {online}); "
+                f"download it once (huggingface-cli download {repo} --local-dir DIR) and pass DIR"
+            ) from None
+
+
 def _resolve(path: str | Path) -> Path:
+    if str(path).startswith(HF_PREFIX):
+        path = fetch_hub(str(path))
     p = Path(path)
     if p.is_file():
         p = p.parent
@@ -165,13 +219,21 @@ def _short(keys: list[str], n: int = 8) -> str:
     return ", ".join(keys[:n]) + more
 
 
-def _load_strict(model: torch.nn.Module, sd: dict[str, torch.Tensor], where: str) -> None:
+def _load_strict(model: torch.nn.Module, sd: dict[str, torch.Tensor], where: str, name=lambda k: k) -> None:
+    """``load_state_dict`` that reports missing, unexpected and mis-shaped keys by ``name(key)``
+    (the checkpoint's own key names)."""
+    own = model.state_dict()
+    wrong = [f"{name(k)} {tuple(v.shape)} (model: {tuple(own[k].shape)})" for k, v in sd.items() if k in own and own[k].shape != v.shape]
+    if wrong:
+        raise CheckpointError(
+            f"{where}: weights do not match the model ({model.config.preset}): {len(wrong)} mis-shaped keys: {_short(wrong)}"
+        )
     res = model.load_state_dict(sd, strict=False)
     problems = []
     if res.missing_keys:
-        problems.append(f"{len(res.missing_keys)} missing keys: {_short(res.missing_keys)}")
+        problems.append(f"{len(res.missing_keys)} missing keys: {_short([name(k) for k in res.missing_keys])}")
     if res.unexpected_keys:
-        problems.append(f"{len(res.unexpected_keys)} unexpected keys: {_short(res.unexpected_keys)}")
+        problems.append(f"{len(res.unexpected_keys)} unexpected keys: {_short([name(k) for k in res.unexpected_keys])}")
     if problems:
         raise CheckpointError(f"{where}: weights do not match the model ({model.config.preset}): " + "; ".join(problems))
 
@@ -185,7 +247,8 @@ def _read_weights(weights: Path) -> dict[str, torch.Tensor]:
 
 
 def load_checkpoint(path: str | Path, device: str | torch.device = "cpu"):
-    """Load a checkpoint directory (ours or DA3's) -> ``(FourRC in eval mode, CheckpointInfo)``."""
+    """Load a checkpoint directory (ours, the released 4RC's or DA3's) or ``hf:OWNER/NAME`` ->
+    ``(FourRC in eval mode, CheckpointInfo)``."""
     from .fourrc import FourRC
 
     root = _resolve(path)
@@ -210,8 +273,13 @@ def load_checkpoint(path: str | Path, device: str | torch.device = "cpu"):
         )
     elif "model_name" in meta:
         model, info = _load_da3(root, meta["model_name"], weights)
+    elif set(meta) & set(RELEASED_CONFIG) or _has_released_keys(weights):
+        model, info = _load_released(root, meta, weights)
     else:
-        raise CheckpointError(f"{root / CONFIG_FILE}: neither a fourrc checkpoint (format) nor a DA3 one (model_name)")
+        raise CheckpointError(
+            f"{root / CONFIG_FILE}: neither a fourrc checkpoint (format), a released 4RC one (Arc's config) "
+            "nor a DA3 one (model_name)"
+        )
     model.checkpoint_hash = info.hash
     return model.to(device).eval(), info
 
@@ -257,3 +325,98 @@ def _load_da3(root: Path, model_name: str, weights: Path):
         missing_parts=parts, path=str(root), skipped_keys=skipped,
     )
     return model, info
+
+
+def _weight_keys(weights: Path) -> dict[str, tuple[int, ...]]:
+    """Names and shapes in a safetensors file, read from its header (no tensor is loaded)."""
+    from safetensors import safe_open
+
+    with safe_open(str(weights), framework="pt") as f:
+        return {k: tuple(f.get_slice(k).get_shape()) for k in f.keys()}
+
+
+def _has_released_keys(weights: Path) -> bool:
+    try:
+        keys = _weight_keys(weights)
+    except Exception:  # not a safetensors file: reported by the caller's error
+        return False
+    return any(k.startswith("backbone.pretrained.") for k in keys) and any(k.startswith("motion_decoder.") for k in keys)
+
+
+def released_preset(keys: dict[str, tuple[int, ...]], where: str = "checkpoint") -> str:
+    """The released-design preset of a released-layout state dict, from the encoder's width
+    (``cls_token``) and depth (number of ``blocks``)."""
+    from .presets import RELEASED_BY_SHAPE
+
+    cls = keys.get("backbone.pretrained.cls_token")
+    if cls is None or len(cls) != 3:
+        raise CheckpointError(f"{where}: no backbone.pretrained.cls_token: not a released 4RC checkpoint")
+    depth = 1 + max((int(k.split(".")[3]) for k in keys if k.startswith("backbone.pretrained.blocks.")), default=-1)
+    preset = RELEASED_BY_SHAPE.get((int(cls[-1]), depth))
+    if preset is None:
+        known = ", ".join(f"{n} (width {c}, {d} blocks)" for (c, d), n in RELEASED_BY_SHAPE.items())
+        raise CheckpointError(f"{where}: a released-layout encoder of width {cls[-1]} with {depth} blocks; fourrc builds {known}")
+    return preset
+
+
+def convert_released_state_dict(sd: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
+    """Released 4RC keys -> ours.  Unknown keys raise, naming them."""
+    out, unknown = {}, []
+    for k, v in sd.items():
+        for src, dst in RELEASED_PREFIXES:
+            if k.startswith(src):
+                out[dst + k[len(src):]] = v
+                break
+        else:
+            unknown.append(k)
+    if unknown:
+        raise CheckpointError(f"released 4RC checkpoint has {len(unknown)} keys outside the network: {_short(unknown)}")
+    return out
+
+
+def released_key(key: str) -> str:
+    """Our state-dict key -> the released checkpoint's name of it."""
+    for src, dst in RELEASED_PREFIXES:
+        if key.startswith(dst):
+            return src + key[len(dst):]
+    return key
+
+
+def _load_released(root: Path, meta: dict, weights: Path):
+    from .fourrc import FourRC
+
+    for key, value in RELEASED_CONFIG.items():
+        if meta.get(key, value) != value:
+            raise CheckpointError(
+                f"{root / CONFIG_FILE}: {key}={meta[key]!r}; fourrc builds the released network ({key}={value!r})"
+            )
+    unknown = sorted(set(meta) - set(RELEASED_CONFIG) - set(RELEASED_IGNORED))
+    if unknown:
+        raise CheckpointError(f"{root / CONFIG_FILE}: unknown Arc config keys {unknown}")
+    config = ModelConfig(preset=released_preset(_weight_keys(weights), str(root)), camera_encoder=False)
+    model = FourRC(config)
+    _load_strict(model, convert_released_state_dict(_read_weights(weights)), str(root), name=released_key)
+    info = CheckpointInfo(
+        hash=_file_hash(weights, "4rc", config), format="4rc", preset=config.preset, config=config,
+        missing_parts=missing_parts(config), path=str(root),
+    )
+    return model, info
+
+
+def save_released_checkpoint(model, directory: str | Path) -> CheckpointInfo:
+    """Write a released-design ``FourRC`` in the released 4RC layout (``Arc.save_pretrained``'s:
+    ``model.safetensors`` with ``Arc``'s key names, shared tensors once, fp32, and ``config.json``
+    with its constructor arguments), which the official code and :func:`load_checkpoint` read."""
+    from safetensors.torch import save_file
+
+    if not model.preset.released_design or model.camera_encoder is not None:
+        raise ValueError(f"only a released-design model without camera encoder has the released layout ({model.config.preset})")
+    tensors = {
+        released_key(k): v.detach().to("cpu", torch.float32).contiguous()
+        for k, v in _dedup_state_dict(model.state_dict()).items()
+    }
+    directory = Path(directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    save_file(tensors, str(directory / WEIGHTS_FILE), metadata={"format": "pt"})
+    (directory / CONFIG_FILE).write_text(json.dumps({"freeze": "none", **RELEASED_CONFIG}, indent=2) + "\n")
+    return load_checkpoint(directory)[1]

@@ -11,8 +11,9 @@ model with a warning).
 
 Output keys
 -----------
-S frames, processed size H x W (long side = ``--resolution``, sides multiples of 14), patch grid
-h = H/14, w = W/14.  Float arrays are float32.
+S frames, processed size H x W (long side = ``--resolution``, sides multiples of 14, by the
+checkpoint's own pre-processing: ``fourrc.model.preprocess.spec_for``), patch grid h = H/14,
+w = W/14.  Float arrays are float32.
 
 - ``depth`` (S, H, W): planar z-depth, relative scale.
 - ``depth_conf`` (S, H, W): depth confidence (>= 1, higher is more confident).
@@ -27,6 +28,8 @@ h = H/14, w = W/14.  Float arrays are float32.
 - ``reference_view`` () int64: the frame DA3's reference-view selection made the encoder's
   reference (0 for < 3 frames); the outputs are re-expressed in frame 0's camera regardless.
 - ``images`` (S, H, W, 3) uint8: the processed RGB frames the outputs are aligned with.
+- ``preprocessing`` () str: JSON of the pre-processing used (``PreprocessSpec``: name, resize,
+  normalization, resolution, max_frames).
 - with ``--motion-source I`` also ``motion`` (S, H, W, 3): world displacement ΔP of frame I's
   points from its time to each frame's time (zero for frame I itself), and ``motion_conf`` (S, H, W).
 """
@@ -52,16 +55,20 @@ VIDEO_EXTENSIONS = {".mp4", ".mov", ".avi", ".mkv", ".webm", ".m4v", ".mpg", ".m
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("inputs", nargs="+", metavar="INPUT", help="one video file, or image files")
-    parser.add_argument("--checkpoint", help="checkpoint directory (ours or DA3's); default: the default model")
-    parser.add_argument("--resolution", type=int, default=None, help="long side in pixels (default: the model's, else 504)")
+    parser.add_argument("--checkpoint", help="checkpoint directory (fourrc, released 4RC or DA3 layout) or "
+                        "hf:OWNER/NAME; default: the default model")
+    parser.add_argument("--resolution", type=int, default=None,
+                        help="long side in pixels (default: the checkpoint's: 512 for the released 4RC, else its "
+                        "training resolution, else 504)")
     parser.add_argument("--out", required=True, help="output .npz path")
     parser.add_argument("--motion-source", type=int, default=None, metavar="I", help="also write motion from frame I to every frame")
     parser.add_argument("--max-frames", type=int, default=None, help="video: keep at most this many frames")
     parser.add_argument("--stride", type=int, default=1, help="video: keep every k-th frame")
     parser.add_argument("--fps", type=float, default=1.0, help="images: frame rate for their timestamps (default 1)")
     parser.add_argument("--use-ray-pose", action="store_true", help="cameras from the ray map (RANSAC) instead of the camera decoder")
-    parser.add_argument("--ref-view-strategy", default="saddle_balanced",
-                        choices=["saddle_balanced", "saddle_sim_range", "first", "middle"])
+    parser.add_argument("--ref-view-strategy", default=None,
+                        choices=["saddle_balanced", "saddle_sim_range", "first", "middle"],
+                        help="the encoder's reference view (default: the model's: first for the released 4RC)")
     parser.add_argument("--device", default=None, help="torch device (default: cuda if available, else cpu)")
 
 
@@ -117,12 +124,12 @@ def read_images(paths: list[str]) -> list[np.ndarray]:
     return out
 
 
-def preprocess_list(frames: list[np.ndarray] | np.ndarray, resolution: int) -> np.ndarray:
-    """Resize each frame (DA3's upper-bound resize); frames of different sizes are centre-cropped to
-    the smallest processed size, as DA3's input processor does.  -> uint8 (S, H, W, 3)."""
+def preprocess_list(frames: list[np.ndarray] | np.ndarray, resolution: int, resize: str = "round") -> np.ndarray:
+    """Resize each frame (``preprocess.resize_frame``); frames of different sizes are centre-cropped
+    to the smallest processed size, as DA3's input processor does.  -> uint8 (S, H, W, 3)."""
     from .preprocess import resize_frame
 
-    resized = [resize_frame(np.ascontiguousarray(f), resolution) for f in frames]
+    resized = [resize_frame(np.ascontiguousarray(f), resolution, resize) for f in frames]
     H = min(r.shape[0] for r in resized)
     W = min(r.shape[1] for r in resized)
     out = []
@@ -149,15 +156,21 @@ def load_inputs(args) -> tuple[list[np.ndarray] | np.ndarray, np.ndarray, np.nda
     return frames, idx / float(args.fps), idx
 
 
-def predict(model, frames, timestamps, frame_indices, resolution: int, motion_source: int | None = None,
-            use_ray_pose: bool = False, ref_view_strategy: str = "saddle_balanced") -> dict[str, np.ndarray]:
-    """Run ``model`` on uint8 RGB frames -> the arrays of the npz (see the module docstring)."""
+def predict(model, frames, timestamps, frame_indices, resolution: int | None = None, motion_source: int | None = None,
+            use_ray_pose: bool = False, ref_view_strategy: str | None = None) -> dict[str, np.ndarray]:
+    """Run ``model`` on uint8 RGB frames -> the arrays of the npz (see the module docstring).
+    ``resolution`` None: the checkpoint's default."""
+    import json
+    from dataclasses import replace
+
     import torch
 
-    from .preprocess import normalize
+    from .preprocess import normalize, spec_for
 
-    images = preprocess_list(frames, resolution)
-    x = torch.from_numpy(normalize(images))
+    spec = spec_for(model.config)
+    spec = replace(spec, resolution=resolution or spec.resolution)
+    images = preprocess_list(frames, spec.resolution, spec.resize)
+    x = torch.from_numpy(normalize(images, spec.normalization))
     out = model(x, torch.as_tensor(timestamps, dtype=torch.float64), motion_source=motion_source,
                 use_ray_pose=use_ray_pose, ref_view_strategy=ref_view_strategy)
     result = {k: v.detach().float().cpu().numpy() for k, v in out.items() if k != "reference_view"}
@@ -165,6 +178,7 @@ def predict(model, frames, timestamps, frame_indices, resolution: int, motion_so
     result["timestamps"] = np.asarray(timestamps, dtype=np.float64)
     result["frame_indices"] = np.asarray(frame_indices, dtype=np.int64)
     result["images"] = images
+    result["preprocessing"] = np.asarray(json.dumps(spec.to_dict(), sort_keys=True))
     return result
 
 
@@ -190,7 +204,7 @@ def run(args: argparse.Namespace) -> int:
         out = out.with_name(out.name + ".npz")
     frames, ts, idx = load_inputs(args)  # a ValueError (no such file, ...): a one-line CLI error
     model, info = load_checkpoint(args.checkpoint, device=device) if args.checkpoint else load_default_model(device=device)
-    resolution = args.resolution or info.config.default_resolution or 504
+    resolution = args.resolution
     S = len(frames)
     if args.motion_source is not None and not 0 <= args.motion_source < S:
         raise ValueError(f"--motion-source {args.motion_source} is not a frame index (0..{S - 1})")

@@ -10,19 +10,22 @@ from .presets import Preset, get_preset
 
 @dataclass(frozen=True)
 class ModelConfig:
-    """``preset``: a name in ``PRESETS``.  ``time_token``: the encoder appends the 4RC time token
+    """``preset``: a name in ``PRESETS``.  ``time_token``: the encoder has the 4RC time token
     (False = DA3's encoder exactly).  ``motion_head``: build the motion head.  ``camera_encoder``:
-    build DA3's pose-conditioning camera encoder.  ``default_resolution``: long side the model was
-    trained at (None = the caller decides; 504 is DA3's default)."""
+    build DA3's pose-conditioning camera encoder (None: the design's default, True for fourrc's
+    first design, False for the released 4RC, which has none).  ``default_resolution``: long side
+    the model was trained at (None: the design's, ``preprocess.spec_for``)."""
 
     preset: str
     time_token: bool = True
     motion_head: bool = True
-    camera_encoder: bool = True
+    camera_encoder: bool | None = None
     default_resolution: int | None = None
 
     def __post_init__(self) -> None:
-        get_preset(self.preset)  # fail early on a typo
+        arch = get_preset(self.preset)  # fail early on a typo
+        if self.camera_encoder is None:
+            object.__setattr__(self, "camera_encoder", not arch.released_design)
         if self.motion_head and not self.time_token:
             # The motion head is conditioned on the target frame's time token.
             raise ValueError("motion_head=True needs time_token=True")

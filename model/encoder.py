@@ -19,14 +19,19 @@ Exactly DA3's ``DinoVisionTransformer._get_intermediate_layers_not_chunked`` +
   by the final LayerNorm (eps 1e-5)], token 0 removed; camera token = token 0 of the
   un-normalised concatenation.  Block LNs eps 1e-6, qk-norm eps 1e-5.
 
-**Time token (4RC, paper §3.2; our design, see ``time_embedding.py``).**  With ``time_token=True``
-the embedded normalised timestamp is *appended* as the last token of every view at block
-alt_start, at the same moment the camera token is written, with RoPE position (0, 0) like the
-camera token.  Blocks < alt_start are therefore exactly DINOv2/DA3 (DA3 weights initialise them
-unchanged, and reference-view selection sees the same cls tokens), and from alt_start on the
-token takes part in both frame-wise and global attention, aggregating the view's temporal context.
-The encoded time token is the last out layer's time token, [local ‖ global] un-normalised like the
-camera token (2C).  It is excluded from the patch features.
+**Time token (4RC, paper §3.2).**  With ``time_token=True`` every view gets a time token at block
+alt_start, at the same moment the camera token is written: it is *inserted* right after the camera
+token (token 1; the patches follow from token 2), with RoPE position (0, 0) like the camera token,
+and takes part in both frame-wise and global attention from there on.  What it is depends on the
+preset's design:
+
+- released 4RC (``design="4rc"``): one learned parameter ``time_token`` (1, 1, C), the same for
+  every frame (the official ``DinoVisionTransformer``; the frame's time is recovered by attention);
+- fourrc's first design: the embedded normalised timestamp (``time_embedding.py``).
+
+Blocks < alt_start are exactly DINOv2/DA3 either way.  The encoded time token of each out layer is
+token 1 of the un-normalised [local ‖ global] concatenation (2C), like the camera token; the
+released motion decoder reads the global half of all four, fourrc's the last one whole.
 """
 
 from __future__ import annotations
@@ -47,8 +52,8 @@ from .time_embedding import TimeEmbedding
 @dataclass
 class EncoderOutput:
     """``patch_tokens`` (B, S, 4, h, w, 2C); ``camera_token`` (B, S, 2C) of the last out layer;
-    ``time_token`` (B, S, 2C) or None; ``reference_view`` (B,) long, the view in input order that
-    got the reference camera token (the world frame)."""
+    ``time_token`` (B, S, 4, 2C) (one per out layer) or None; ``reference_view`` (B,) long, the view
+    in input order that got the reference camera token (the world frame)."""
 
     patch_tokens: torch.Tensor
     camera_token: torch.Tensor
@@ -58,10 +63,12 @@ class EncoderOutput:
 
 class AnyViewEncoder(nn.Module):
     """Parameter names equal DA3's ``backbone.pretrained.*`` (``cls_token``, ``camera_token``,
-    ``pos_embed``, ``patch_embed.proj``, ``blocks.{i}``, ``norm``) plus ``time_embed.*``.
+    ``pos_embed``, ``patch_embed.proj``, ``blocks.{i}``, ``norm``) plus ``time_token`` (released
+    design; the official ``backbone.pretrained.time_token``) or ``time_embed.*`` (fourrc's).
 
-    ``forward(images (B, S, 3, H, W) ImageNet-normalised, timestamps (B, S) seconds | None,
-    cam_tokens (B, S, C) | None, ref_view_strategy="saddle_balanced") -> EncoderOutput``.
+    ``forward(images (B, S, 3, H, W) normalised as the design wants, timestamps (B, S) seconds |
+    None (unused by the released design), cam_tokens (B, S, C) | None,
+    ref_view_strategy="saddle_balanced") -> EncoderOutput``.
     """
 
     def __init__(self, preset: str | Preset, time_token: bool = True) -> None:
@@ -96,13 +103,14 @@ class AnyViewEncoder(nn.Module):
             for i in range(p.depth)
         )
         self.norm = nn.LayerNorm(C)  # default eps 1e-5, as DA3 (DINOv2 uses 1e-6)
-        self.time_embed = TimeEmbedding(C) if time_token else None
+        self.time_embed = TimeEmbedding(C) if time_token and not p.released_design else None
+        self.time_token = nn.Parameter(torch.randn(1, 1, C)) if time_token and p.released_design else None
         nn.init.trunc_normal_(self.pos_embed, std=0.02)
         nn.init.normal_(self.cls_token, std=1e-6)
 
     @property
     def has_time_token(self) -> bool:
-        return self.time_embed is not None
+        return self.time_embed is not None or self.time_token is not None
 
     def is_global(self, i: int) -> bool:
         return i >= self.alt_start and i % 2 == 1
@@ -130,12 +138,12 @@ class AnyViewEncoder(nn.Module):
         return x.reshape(B, S, x.shape[1], -1)
 
     def positions(self, h: int, w: int, extra: int, device: torch.device) -> tuple[torch.Tensor, torch.Tensor]:
-        """RoPE positions for one view, ``(1, 1 + h*w + extra, 2)`` each: (frame-wise, global)."""
+        """RoPE positions for one view, ``(1, 1 + extra + h*w, 2)`` each: (frame-wise, global);
+        the camera token and the ``extra`` (time) token at (0, 0)."""
         patch = self.position_getter(1, h, w, device) + 1
-        zero = torch.zeros(1, 1, 2, dtype=patch.dtype, device=device)
-        tail = [zero.expand(1, extra, 2)] if extra else []
-        local = torch.cat([zero, patch, *tail], dim=1)
-        glob = torch.cat([zero, torch.ones_like(patch), *tail], dim=1)
+        special = torch.zeros(1, 1 + extra, 2, dtype=patch.dtype, device=device)
+        local = torch.cat([special, patch], dim=1)
+        glob = torch.cat([special, torch.ones_like(patch)], dim=1)
         return local, glob
 
     def forward(
@@ -151,7 +159,9 @@ class AnyViewEncoder(nn.Module):
         C = self.embed_dim
         device = images.device
         time_tok = None
-        if self.time_embed is not None:
+        if self.time_token is not None:
+            time_tok = self.time_token.expand(B, S, C)
+        elif self.time_embed is not None:
             if timestamps is None:
                 raise ValueError("this encoder has a time token: pass timestamps (B, S) in seconds")
             time_tok = self.time_embed(timestamps.reshape(B, S).to(device))  # (B, S, C) fp32
@@ -178,11 +188,11 @@ class AnyViewEncoder(nn.Module):
                     cam = torch.cat((self.camera_token[:, :1].expand(B, 1, C), self.camera_token[:, 1:].expand(B, S - 1, C)), dim=1)
                 else:
                     cam = cam_tokens
-                parts = [cam[:, :, None].to(x.dtype), x[:, :, 1:]]
+                parts = [cam[:, :, None].to(x.dtype)]
                 if time_tok is not None:
                     t = gather_views(time_tok, order) if order is not None else time_tok
                     parts.append(t[:, :, None].to(x.dtype))
-                x = torch.cat(parts, dim=2)
+                x = torch.cat([*parts, x[:, :, 1:]], dim=2)
             N = x.shape[2]
             if self.is_global(i):
                 pos = pos_global if i >= self.alt_start else None
@@ -199,13 +209,10 @@ class AnyViewEncoder(nn.Module):
         restore = inverse_index(order) if order is not None else None
         if restore is not None:
             outs = [gather_views(o, restore) for o in outs]
-        hw = h * w
-        feats = [
-            torch.cat((o[:, :, 1 : 1 + hw, :C], self.norm(o[:, :, 1 : 1 + hw, C:])), dim=-1)
-            for o in outs
-        ]
+        first = 1 + extra  # patches start after the camera (and time) token
+        feats = [torch.cat((o[:, :, first:, :C], self.norm(o[:, :, first:, C:])), dim=-1) for o in outs]
         patch_tokens = torch.stack(feats, dim=2).reshape(B, S, len(feats), h, w, 2 * C)
         camera_token = outs[-1][:, :, 0].contiguous()
-        time_out = outs[-1][:, :, -1].contiguous() if time_tok is not None else None
+        time_out = torch.stack([o[:, :, 1] for o in outs], dim=2) if time_tok is not None else None
         reference_view = order[:, 0].clone() if order is not None else torch.zeros(B, dtype=torch.long, device=device)
         return EncoderOutput(patch_tokens.contiguous(), camera_token, time_out, reference_view)

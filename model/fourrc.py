@@ -65,9 +65,11 @@ class FourRC(nn.Module):
         self.checkpoint_hash = ""
         self.motion_head = None
         if config.motion_head:
-            from .heads.motion import MotionHead
-
-            self.motion_head = MotionHead.from_preset(p)
+            if p.released_design:
+                from .heads.motion_decoder import MotionDecoderHead as Head
+            else:
+                from .heads.motion import MotionHead as Head
+            self.motion_head = Head.from_preset(p)
 
     # ------------------------------------------------------------------ helpers
     @property
@@ -77,6 +79,12 @@ class FourRC(nn.Module):
     @property
     def device(self) -> torch.device:
         return self.encoder.pos_embed.device
+
+    @property
+    def default_ref_view_strategy(self) -> str:
+        """The released 4RC takes the first view as reference (its camera is the world); fourrc's
+        first design selects one as DA3 does."""
+        return "first" if self.preset.released_design else "saddle_balanced"
 
     def _require_motion(self) -> None:
         if not self.has_motion:
@@ -95,14 +103,15 @@ class FourRC(nn.Module):
         extrinsics: torch.Tensor | None = None,
         intrinsics: torch.Tensor | None = None,
         *,
-        ref_view_strategy: str = "saddle_balanced",
+        ref_view_strategy: str | None = None,
         autocast_dtype: torch.dtype | None = None,
         frame_indices: Any = None,
     ) -> VideoLatent | list[VideoLatent]:
         """Encode a clip.
 
-        ``images`` (S, 3, H, W) or (B, S, 3, H, W), ImageNet-normalised, H and W multiples of 14
-        (``preprocess.preprocess_frames``).  ``timestamps`` (S,) or (B, S) seconds.
+        ``images`` (S, 3, H, W) or (B, S, 3, H, W), normalised as ``preprocess.spec_for(config)``
+        says (the released design: [0, 1]; fourrc's: ImageNet mean/std), H and W multiples of 14
+        (``preprocess.preprocess_frames``).  ``ref_view_strategy`` None: the design's default.  ``timestamps`` (S,) or (B, S) seconds.
         ``extrinsics`` (S|B,S, 3|4, 4) world-to-camera and ``intrinsics`` (S|B,S, 3, 3) pixels:
         optional pose conditioning through the camera encoder (both or neither).
         ``autocast_dtype`` (e.g. ``torch.bfloat16``) runs the encoder blocks under autocast on the
@@ -133,7 +142,9 @@ class FourRC(nn.Module):
             cam_tokens = self.camera_encoder(ext, ixt, (H, W))
         amp = torch.autocast(device_type=device.type, dtype=autocast_dtype) if autocast_dtype is not None else nullcontext()
         with amp:
-            out: EncoderOutput = self.encoder(x, ts.to(device), cam_tokens, ref_view_strategy=ref_view_strategy)
+            out: EncoderOutput = self.encoder(
+                x, ts.to(device), cam_tokens, ref_view_strategy=ref_view_strategy or self.default_ref_view_strategy
+            )
         idx = torch.arange(S) if frame_indices is None else torch.as_tensor(frame_indices, dtype=torch.long).reshape(S)
         latents = [self._latent(out, b, ts[b], idx, (H, W)) for b in range(B)]
         return latents if batched else latents[0]
@@ -218,7 +229,7 @@ class FourRC(nn.Module):
         extrinsics: torch.Tensor | None = None,
         intrinsics: torch.Tensor | None = None,
         use_ray_pose: bool = False,
-        ref_view_strategy: str = "saddle_balanced",
+        ref_view_strategy: str | None = None,
     ) -> dict[str, torch.Tensor]:
         """End to end on one clip ``images`` (S, 3, H, W): the geometry outputs of every frame,
         ``reference_view`` (0-d long) and, with ``motion_source=i``, ``motion`` /

@@ -4,7 +4,8 @@ This module imports **no torch** at module level (the API server and the latent 
 with numpy only); the few methods that build tensors import torch lazily.
 
 - :class:`FrameLatent` (numpy): one frame's ``patch_tokens`` (4, h, w, 2C), ``camera_token`` (2C,),
-  ``time_token`` (2C,) or None (DA3 checkpoints have no time token), plus metadata.  Serialised by
+  ``time_token`` (4, 2C), one per out layer, or None (DA3 checkpoints have no time token), plus
+  metadata.  Serialised by
   :meth:`FrameLatent.to_bytes` / :meth:`FrameLatent.from_bytes` in the format below.
 - :class:`VideoLatent` (torch): what ``FourRC.encode`` returns, S frames batched.
 
@@ -22,12 +23,12 @@ Byte format, version 1 (all integers little-endian)
     16      L     header: a msgpack map (below)
     16+L    pad   zero bytes up to the next multiple of 16 (payload alignment for frombuffer views)
     P       N     payload: the arrays back to back, C order, each of the header's dtype:
-                  patch_tokens (4, h, w, 2C), camera_token (2C,), then time_token (2C,) if present
+                  patch_tokens (4, h, w, 2C), camera_token (2C,), then time_token (4, 2C) if present
 
 with ``P = ceil((16 + L) / 16) · 16`` and the total length exactly ``P + N``.  Header map keys:
 
 - ``dtype``: numpy dtype string with byte order, ``"<f2"`` or ``"<f4"``;
-- ``shapes``: ``{"patch_tokens": [4, h, w, 2C], "camera_token": [2C], "time_token": [2C] | None}``;
+- ``shapes``: ``{"patch_tokens": [4, h, w, 2C], "camera_token": [2C], "time_token": [4, 2C] | None}``;
 - ``payload_nbytes``: N;  ``payload_crc32``: CRC32 (zlib) of the N payload bytes;
 - metadata: ``preset`` (str), ``index`` (int, frame number in the video), ``timestamp`` (float,
   seconds from the start of the video), ``patch_grid`` [h, w], ``image_size`` [H, W] (= 14h, 14w),
@@ -91,7 +92,8 @@ class FrameLatent:
 
     - ``patch_tokens`` (4, h, w, 2C): the 4 out-layer features [local ‖ global-normalised];
     - ``camera_token`` (2C,): token 0 of the last out layer (un-normalised);
-    - ``time_token`` (2C,) or None: the encoded time token (None for DA3 checkpoints);
+    - ``time_token`` (4, 2C) or None: the encoded time token of each out layer (None for DA3
+      checkpoints); the released motion head reads all four (their global halves);
     - ``preset``, ``index`` (frame number in the video), ``timestamp`` (s), ``patch_grid`` (h, w),
       ``image_size`` (H, W) = (14h, 14w), ``model_hash`` (checkpoint identity, "" if unknown).
 
@@ -124,8 +126,8 @@ class FrameLatent:
         dim = pt.shape[3]
         if ct.shape != (dim,):
             raise ValueError(f"camera_token must be ({dim},), got {ct.shape}")
-        if tt is not None and tt.shape != (dim,):
-            raise ValueError(f"time_token must be ({dim},), got {tt.shape}")
+        if tt is not None and tt.shape != (4, dim):
+            raise ValueError(f"time_token must be (4, {dim}), got {tt.shape}")
         dtypes = {a.dtype for a in (pt, ct, tt) if a is not None}
         if len(dtypes) != 1 or next(iter(dtypes)).kind != "f":
             raise ValueError(f"FrameLatent arrays must share one float dtype, got {sorted(map(str, dtypes))}")
@@ -269,7 +271,7 @@ class FrameLatent:
 class VideoLatent:
     """The latent of S frames, batched (torch; what ``FourRC.encode`` returns).
 
-    - ``patch_tokens`` (S, 4, h, w, 2C), ``camera_tokens`` (S, 2C), ``time_tokens`` (S, 2C) | None;
+    - ``patch_tokens`` (S, 4, h, w, 2C), ``camera_tokens`` (S, 2C), ``time_tokens`` (S, 4, 2C) | None;
     - ``timestamps`` (S,) seconds, ``indices`` (S,) frame numbers in the video;
     - ``reference_view``: position (0..S-1) of the view whose camera is the world frame, -1 if it
       is not among these frames (after :meth:`select`) or unknown;
@@ -295,8 +297,8 @@ class VideoLatent:
         dim = self.patch_tokens.shape[-1]
         if tuple(self.camera_tokens.shape) != (S, dim):
             raise ValueError(f"camera_tokens must be ({S}, {dim}), got {tuple(self.camera_tokens.shape)}")
-        if self.time_tokens is not None and tuple(self.time_tokens.shape) != (S, dim):
-            raise ValueError(f"time_tokens must be ({S}, {dim}), got {tuple(self.time_tokens.shape)}")
+        if self.time_tokens is not None and tuple(self.time_tokens.shape) != (S, 4, dim):
+            raise ValueError(f"time_tokens must be ({S}, 4, {dim}), got {tuple(self.time_tokens.shape)}")
         if tuple(self.timestamps.shape) != (S,) or tuple(self.indices.shape) != (S,):
             raise ValueError("timestamps and indices must be (S,)")
 

@@ -1,10 +1,20 @@
-"""Model presets: the four DA3 any-view sizes plus ``tiny`` (tests, shipped default).
+"""Model presets: architecture numbers, and which of the two 4RC designs a model follows.
 
-Numbers for small/base/large/giant are DA3's (``configs/da3-*.yaml``, spec §1).  ``giant`` is the
-paper's 4RC model (appendix A: ViT-G encoder, motion head of 4 alternating self/cross-attention
-layers, hidden 1536, 16 heads).  The motion head scales with the preset: hidden = embed dim and
-heads = embed_dim / 64 for tiny..large, 1536 / 16 for giant, always 4 layers (our choice where the
-paper only gives the giant).
+Two designs share every module (``design``):
+
+- ``"4rc"``: the released 4RC network (github.com/Luo-Yihang/4RC, class ``Arc``): one learned time
+  token inserted after the camera token at ``alt_start``, the official motion decoder (cross- then
+  AdaLN self-attention blocks over the global half of the features, ``heads/motion_decoder.py``)
+  and its track DPT, images in [0, 1], reference view "first".  ``4rc-giant`` is the released
+  model exactly (ViT-g, what ``Arc.from_pretrained("Luo-Yihang/4RC")`` builds); ``4rc-small`` is
+  the same design at ViT-S width; ``4rc-tiny`` at our tiny width (tests, training on a CPU).
+- ``"fourrc"``: fourrc's first design, written from the paper before the code was released: a
+  timestamp-embedding time token (``time_embedding.py``), our motion head (``heads/motion.py``),
+  ImageNet-normalised images and DA3's reference-view selection.  ``tiny`` (the shipped default
+  weights were trained on it) and the DA3 sizes ``small``/``base``/``large``/``giant``, whose
+  encoder and geometry head are DA3's (``configs/da3-*.yaml``): DA3 any-view checkpoints load into
+  them.  Its motion head scales with the preset: hidden = embed dim, heads = embed_dim / 64
+  (1536 / 16 for giant), 4 layers.
 
 This module imports no torch.
 """
@@ -24,7 +34,8 @@ class Preset:
     RoPE start; block i is global iff i >= alt_start and i odd).  Heads: DualDPT ``dpt_features``
     and ``dpt_out_channels``; camera encoder width C with ``cam_enc_heads`` heads; motion head
     ``motion_layers`` / ``motion_dim`` / ``motion_heads``.  ``da3_name`` is the DA3 preset of the
-    same architecture (None for ``tiny``).
+    same architecture (None for ``tiny``).  ``design``: "4rc" (the released network) or "fourrc"
+    (see the module docstring).
     """
 
     name: str
@@ -47,6 +58,12 @@ class Preset:
     img_size: int = 518  # the pos-embed table covers 37 x 37 patches + cls
     rope_freq: float = 100.0
     da3_name: str | None = None
+    design: str = "fourrc"
+
+    @property
+    def released_design(self) -> bool:
+        """True for the released 4RC design (learned time token, official motion decoder)."""
+        return self.design == "4rc"
 
     @property
     def feature_dim(self) -> int:
@@ -80,7 +97,13 @@ def _check(p: Preset) -> Preset:
     assert p.embed_dim % p.num_heads == 0 and p.head_dim % 4 == 0, p.name
     assert all(i in p.global_blocks for i in p.out_layers), p.name
     assert p.motion_dim % p.motion_heads == 0, p.name
+    assert p.design in DESIGNS, p.name
+    # The released motion decoder reads the encoder's global half directly (no projection).
+    assert not p.released_design or p.motion_dim == p.embed_dim, p.name
     return p
+
+
+DESIGNS = ("4rc", "fourrc")
 
 
 PRESETS: dict[str, Preset] = {
@@ -111,10 +134,31 @@ PRESETS: dict[str, Preset] = {
             alt_start=13, dpt_features=256, dpt_out_channels=(256, 512, 1024, 1024),
             motion_dim=1536, motion_heads=16, da3_name="da3-giant",
         ),
+        # The released design.  Numbers of 4rc-small / 4rc-giant are the official code's (``Arc``
+        # and its ViT-S variant); 4rc-tiny is our tiny width with 4 motion heads (head dim 48).
+        Preset(
+            name="4rc-tiny", embed_dim=192, depth=10, num_heads=3, ffn="mlp", out_layers=(3, 5, 7, 9),
+            alt_start=2, dpt_features=32, dpt_out_channels=(24, 48, 96, 192),
+            motion_dim=192, motion_heads=4, design="4rc",
+        ),
+        Preset(
+            name="4rc-small", embed_dim=384, depth=12, num_heads=6, ffn="mlp", out_layers=(5, 7, 9, 11),
+            alt_start=4, dpt_features=64, dpt_out_channels=(48, 96, 192, 384),
+            motion_dim=384, motion_heads=16, design="4rc",
+        ),
+        Preset(
+            name="4rc-giant", embed_dim=1536, depth=40, num_heads=24, ffn="swiglu", out_layers=(19, 27, 33, 39),
+            alt_start=13, dpt_features=256, dpt_out_channels=(256, 512, 1024, 1024),
+            motion_dim=1536, motion_heads=16, design="4rc",
+        ),
     )
 }
 
 DA3_NAMES: dict[str, str] = {p.da3_name: p.name for p in PRESETS.values() if p.da3_name}
+# (embed_dim, depth) of a released-layout checkpoint -> its preset.
+RELEASED_BY_SHAPE: dict[tuple[int, int], str] = {
+    (p.embed_dim, p.depth): p.name for p in PRESETS.values() if p.released_design
+}
 
 
 def get_preset(name: str | Preset) -> Preset:

@@ -1,4 +1,4 @@
-"""The 4RC time token (paper §3.2): what it encodes and where it enters the encoder.
+"""fourrc's timestamp time token (paper §3.2): what it encodes and where it enters the encoder.
 
 The paper appends "a dedicated time token T_i" to each view's tokens and uses the encoded token
 as the AdaLN condition of the motion head; it does not say how time is encoded.  Our documented
@@ -14,10 +14,13 @@ choices:
   ``pi * 2^(k * log2(max_freq) / (F - 1))``, k = 0..F-1 (F = 64, from pi to 1024 pi, so steps down
   to ~1/1000 of a clip remain distinguishable), [sin ‖ cos] -> 2F, then an MLP (Linear, SiLU,
   Linear) to C, added to a learned base token.  Computed in fp32.
-- **Placement** (see ``encoder.py``): appended as the *last* token of every view at block
+- **Placement** (see ``encoder.py``): inserted after the camera token of every view at block
   ``alt_start`` (when the camera token overwrites slot 0), with RoPE position (0, 0) like the
-  camera token, so blocks < alt_start are exactly DINOv2/DA3 and a DA3 checkpoint initialises
-  everything but this module.
+  camera token, as the released 4RC places its learned token; blocks < alt_start are exactly
+  DINOv2/DA3 and a DA3 checkpoint initialises everything but this module.
+
+This is fourrc's first design (``Preset.design == "fourrc"``).  The released 4RC uses one learned
+token instead, the same for every frame (``AnyViewEncoder.time_token``).
 """
 
 from __future__ import annotations

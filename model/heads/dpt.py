@@ -124,20 +124,24 @@ def image_aspect_ratio(h, w, device=None) -> torch.Tensor:
 
 
 class ResidualConvUnit(nn.Module):
-    """``x + conv2(relu(conv1(relu(x))))``; ``(B, F, h, w) -> (B, F, h, w)``.
+    """``skip + conv2(relu(conv1(relu(x))))``; ``(B, F, h, w) -> (B, F, h, w)``.
 
-    The ReLU is *not* in-place (DA3): the skip adds the raw input.
+    ``skip`` is the raw input ``x`` (DA3, whose ReLU is not in-place), or ``relu(x)`` with
+    ``skip_activated=True``: the VGGT-style DPT that the released 4RC uses as its track head builds
+    the unit with an in-place ReLU, which overwrites the input before the skip adds it.
     """
 
-    def __init__(self, features: int) -> None:
+    def __init__(self, features: int, skip_activated: bool = False) -> None:
         super().__init__()
         self.conv1 = nn.Conv2d(features, features, 3, 1, 1, bias=True)
         self.conv2 = nn.Conv2d(features, features, 3, 1, 1, bias=True)
         self.activation = nn.ReLU(inplace=False)
+        self.skip_activated = skip_activated
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
-        out = self.conv2(self.activation(self.conv1(self.activation(x))))
-        return out + x
+        a = self.activation(x)
+        out = self.conv2(self.activation(self.conv1(a)))
+        return out + (a if self.skip_activated else x)
 
 
 class FeatureFusionBlock(nn.Module):
@@ -148,12 +152,12 @@ class FeatureFusionBlock(nn.Module):
     ``y = resConfUnit2(y)``, bilinear resize to ``size`` (x2 when None), ``out_conv`` 1x1.
     """
 
-    def __init__(self, features: int, has_residual: bool = True) -> None:
+    def __init__(self, features: int, has_residual: bool = True, skip_activated: bool = False) -> None:
         super().__init__()
         self.has_residual = has_residual
         if has_residual:
-            self.resConfUnit1 = ResidualConvUnit(features)
-        self.resConfUnit2 = ResidualConvUnit(features)
+            self.resConfUnit1 = ResidualConvUnit(features, skip_activated)
+        self.resConfUnit2 = ResidualConvUnit(features, skip_activated)
         self.out_conv = nn.Conv2d(features, features, 1, 1, 0, bias=True)
 
     def forward(self, x: torch.Tensor, lateral: torch.Tensor | None = None, size=None) -> torch.Tensor:
@@ -193,10 +197,10 @@ def make_resize_layers(out_channels: Sequence[int]) -> nn.ModuleList:
     )
 
 
-def make_fusion_chain(scratch: nn.Module, features: int, suffix: str = "") -> None:
+def make_fusion_chain(scratch: nn.Module, features: int, suffix: str = "", skip_activated: bool = False) -> None:
     """Adds ``refinenet{1..4}{suffix}`` to ``scratch`` (``refinenet4`` without resConfUnit1)."""
     for k in (1, 2, 3, 4):
-        setattr(scratch, f"refinenet{k}{suffix}", FeatureFusionBlock(features, has_residual=k != 4))
+        setattr(scratch, f"refinenet{k}{suffix}", FeatureFusionBlock(features, k != 4, skip_activated))
 
 
 def run_fusion_chain(scratch: nn.Module, rn: Sequence[torch.Tensor], suffix: str = "") -> list[torch.Tensor]:
@@ -257,7 +261,8 @@ class DPT(nn.Module):
     ``forward(feats (B, 4, h, w, dim_in) | 4 x (B, h, w, dim_in)) -> (B, output_dim, 14h, 14w)``
     raw logits (the caller applies activations).  Names: ``norm``, ``projects``, ``resize_layers``,
     ``scratch.layer{1..4}_rn``, ``scratch.refinenet{1..4}``, ``scratch.output_conv1``,
-    ``scratch.output_conv2.{0,2}``.
+    ``scratch.output_conv2.{0,2}`` (also the names of the released 4RC's ``DPTHead``, whose
+    computation this is with ``skip_activated=True``, see :class:`ResidualConvUnit`).
     """
 
     def __init__(
@@ -267,6 +272,7 @@ class DPT(nn.Module):
         out_channels: Sequence[int],
         output_dim: int,
         patch_size: int = PATCH_SIZE,
+        skip_activated: bool = False,
     ) -> None:
         super().__init__()
         if len(out_channels) != 4:
@@ -276,7 +282,7 @@ class DPT(nn.Module):
         self.projects = make_projects(dim_in, out_channels)
         self.resize_layers = make_resize_layers(out_channels)
         self.scratch = make_scratch(out_channels, features)
-        make_fusion_chain(self.scratch, features)
+        make_fusion_chain(self.scratch, features, skip_activated=skip_activated)
         self.scratch.output_conv1 = nn.Conv2d(features, features // 2, 3, 1, 1)
         self.scratch.output_conv2 = nn.Sequential(
             nn.Conv2d(features // 2, 32, 3, 1, 1),

@@ -1,4 +1,7 @@
-"""Motion head D_m (paper §3.3 "Motion Head", appendix A): dense 3-D displacement ΔP_q^{t_q→τ}.
+"""fourrc's first motion head D_m (paper §3.3, appendix A): dense 3-D displacement ΔP_q^{t_q→τ}.
+
+This is the head of ``Preset.design == "fourrc"``, written from the paper before the 4RC code was
+released; the released design's head is ``motion_decoder.py``.
 
 ``ΔP = D_m(Ẑ_q, T̂_τ, Ẑ_τ)``: the source frame's patch tokens are the queries, the target frame's
 time token conditions the self-attention blocks through AdaLN, and cross-attention reads the
@@ -131,7 +134,8 @@ class MotionHead(nn.Module):
     :meth:`from_preset`).
 
     ``forward(source_tokens (B, 4, h, w, 2C), target_tokens (B, 4, h, w, 2C),
-    target_time_token (B, 2C)) -> dict(motion (B, H, W, 3), motion_conf (B, H, W))`` with
+    target_time_token (B, 4, 2C), the time token of each out layer, of which this head reads the
+    last) -> dict(motion (B, H, W, 3), motion_conf (B, H, W))`` with
     H = 14h, W = 14w; ``motion`` = ΔP (linear, world frame), ``motion_conf`` = exp(·) + 1.
     Pair b of the batch is (source b, target b).  See the module docstring for the design.
     """
@@ -195,7 +199,7 @@ class MotionHead(nn.Module):
         with torch.autocast(device_type=source_tokens.device.type, enabled=False):
             source_tokens = source_tokens.float()
             target_tokens = target_tokens.float()
-            target_time_token = target_time_token.float()
+            target_time_token = target_time_token[:, -1].float()
             B, _, h, w, _ = source_tokens.shape
             x = self._embed_levels(source_tokens, self.source_proj)
             memory = self._embed_levels(target_tokens, self.target_proj)

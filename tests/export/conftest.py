@@ -130,5 +130,5 @@ def latents(batch: int, h: int, w: int, feature_dim: int = 384, seed: int = 0) -
         "patch_tokens": f(batch, 4, h, w, feature_dim),
         "camera_token": f(batch, feature_dim),
         "target_tokens": f(batch, 4, h, w, feature_dim),
-        "target_time_token": f(batch, feature_dim),
+        "target_time_token": f(batch, 4, feature_dim),
     }

@@ -53,7 +53,7 @@ def test_manifest_contents(fp32_export, tiny_model):
     }
     assert cam["inputs"][1] == {"name": "image_size", "dtype": "int64", "shape": [2]}
     assert "image_size" in cam["notes"]
-    assert [i["shape"] for i in mot["inputs"]] == [["batch", 4, "h", "w", 384]] * 2 + [["batch", 384]]
+    assert [i["shape"] for i in mot["inputs"]] == [["batch", 4, "h", "w", 384]] * 2 + [["batch", 4, 384]]
     assert {o["name"]: o["shape"] for o in mot["outputs"]} == {
         "motion": ["batch", "14*h", "14*w", 3], "motion_conf": ["batch", "14*h", "14*w"]}
 

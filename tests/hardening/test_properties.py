@@ -35,7 +35,7 @@ def _frame(dtype: str) -> bytes:
     dim = 8
     frame = FrameLatent(
         patch_tokens=rng.standard_normal((4, 2, 3, dim)).astype(np.float32), camera_token=rng.standard_normal(dim).astype(np.float32),
-        time_token=rng.standard_normal(dim).astype(np.float32), preset="tiny", index=3, timestamp=0.25,
+        time_token=rng.standard_normal((4, dim)).astype(np.float32), preset="tiny", index=3, timestamp=0.25,
         patch_grid=(2, 3), image_size=(28, 42), model_hash="m",
     )
     return frame.to_bytes(dtype=dtype)

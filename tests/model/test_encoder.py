@@ -64,7 +64,7 @@ def test_output_shapes_and_determinism(enc):
     x = _images(3, B=2)
     o = _run(enc, x)
     assert tuple(o.patch_tokens.shape) == (2, 3, 4, 2, 3, 384)
-    assert tuple(o.camera_token.shape) == (2, 3, 384) and tuple(o.time_token.shape) == (2, 3, 384)
+    assert tuple(o.camera_token.shape) == (2, 3, 384) and tuple(o.time_token.shape) == (2, 3, 4, 384)
     assert o.reference_view.shape == (2,) and o.patch_tokens.is_contiguous()
     o2 = _run(enc, x)
     assert torch.equal(o.patch_tokens, o2.patch_tokens) and torch.equal(o.time_token, o2.time_token)
@@ -144,9 +144,9 @@ def test_rope_first_half_follows_y_second_half_x_and_is_relative():
 def test_rope_positions_local_and_global(enc):
     loc, glob = enc.positions(2, 3, 1, "cpu")
     assert loc[0, 0].tolist() == [0, 0] and glob[0, 0].tolist() == [0, 0]
-    assert loc[0, 1:7].tolist() == (PositionGetter()(1, 2, 3) + 1)[0].tolist()
-    assert glob[0, 1:7].tolist() == [[1, 1]] * 6
-    assert loc[0, 7].tolist() == [0, 0] and glob[0, 7].tolist() == [0, 0]  # the time token
+    assert loc[0, 1].tolist() == [0, 0] and glob[0, 1].tolist() == [0, 0]  # the time token, after the camera's
+    assert loc[0, 2:8].tolist() == (PositionGetter()(1, 2, 3) + 1)[0].tolist()
+    assert glob[0, 2:8].tolist() == [[1, 1]] * 6
 
 
 # ---------------------------------------------------------------------------------- schedule / DA3
@@ -322,6 +322,6 @@ def test_time_token_is_fps_and_offset_invariant_and_changes_with_time(enc, enc_d
     assert not torch.allclose(o_other.time_token, o.time_token, atol=1e-4)
     assert not torch.allclose(o_other.patch_tokens, o.patch_tokens, atol=1e-4)
     # the time token is not among the patch features and not the camera token
-    assert not torch.allclose(o.time_token, o.camera_token)
+    assert not torch.allclose(o.time_token[:, :, -1], o.camera_token)
     # a DA3 (time-token-free) encoder ignores time altogether
     assert _run(enc_da3, x).time_token is None

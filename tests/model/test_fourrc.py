@@ -62,7 +62,7 @@ def test_encode_returns_the_latent_contract(model, images):
     lat = model.encode(images, TS, frame_indices=[10, 11, 12])
     assert isinstance(lat, VideoLatent) and len(lat) == S
     assert tuple(lat.patch_tokens.shape) == (S, 4, 2, 3, 384)
-    assert tuple(lat.camera_tokens.shape) == (S, 384) and tuple(lat.time_tokens.shape) == (S, 384)
+    assert tuple(lat.camera_tokens.shape) == (S, 384) and tuple(lat.time_tokens.shape) == (S, 4, 384)
     assert lat.indices.tolist() == [10, 11, 12] and lat.timestamps.tolist() == TS.tolist()
     assert lat.image_size == (H, W) and lat.preset == "tiny" and 0 <= lat.reference_view < S
     assert not lat.patch_tokens.requires_grad and lat.patch_tokens.dtype == torch.float32

@@ -22,7 +22,7 @@ def _frame(seed: int = 0, time: bool = True, index: int = 7, dtype=np.float32) -
     return FrameLatent(
         patch_tokens=(rng.standard_normal((4, H_, W_, DIM)) * 3).astype(dtype),
         camera_token=rng.standard_normal(DIM).astype(dtype),
-        time_token=rng.standard_normal(DIM).astype(dtype) if time else None,
+        time_token=rng.standard_normal((4, DIM)).astype(dtype) if time else None,
         preset="tiny",
         index=index,
         timestamp=0.25 * index,
@@ -59,7 +59,7 @@ def test_float16_round_trip_is_fp16_rounding():
     np.testing.assert_array_equal(g.time_token, f.time_token.astype(np.float16))
     rel = np.abs(g.patch_tokens.astype(np.float32) - f.patch_tokens) / np.maximum(np.abs(f.patch_tokens), 1e-3)
     assert rel.max() <= 2.0**-11 + 1e-7
-    assert f.nbytes == (4 * H_ * W_ * DIM + 2 * DIM) * 4 and g.nbytes == f.nbytes // 2
+    assert f.nbytes == (4 * H_ * W_ * DIM + 5 * DIM) * 4 and g.nbytes == f.nbytes // 2
     _same_meta(f, g)
 
 
@@ -74,8 +74,8 @@ def test_header_layout_and_fields():
     start = -(-(16 + hlen) // 16) * 16
     payload = b[start:]
     assert hdr["dtype"] == "<f2"
-    assert hdr["shapes"] == {"patch_tokens": [4, H_, W_, DIM], "camera_token": [DIM], "time_token": [DIM]}
-    assert hdr["payload_nbytes"] == len(payload) == (4 * H_ * W_ * DIM + 2 * DIM) * 2
+    assert hdr["shapes"] == {"patch_tokens": [4, H_, W_, DIM], "camera_token": [DIM], "time_token": [4, DIM]}
+    assert hdr["payload_nbytes"] == len(payload) == (4 * H_ * W_ * DIM + 5 * DIM) * 2
     assert hdr["payload_crc32"] == zlib.crc32(payload)
     assert (hdr["preset"], hdr["index"], hdr["timestamp"], hdr["model_hash"]) == ("tiny", 7, 1.75, "sha256:abc123")
     assert hdr["patch_grid"] == [H_, W_] and hdr["image_size"] == [28, 42]
@@ -84,7 +84,7 @@ def test_header_layout_and_fields():
     n_pt = 4 * H_ * W_ * DIM * 2
     np.testing.assert_array_equal(np.frombuffer(payload[:n_pt], "<f2").reshape(4, H_, W_, DIM), f.patch_tokens.astype("<f2"))
     np.testing.assert_array_equal(np.frombuffer(payload[n_pt : n_pt + 2 * DIM], "<f2"), f.camera_token.astype("<f2"))
-    np.testing.assert_array_equal(np.frombuffer(payload[n_pt + 2 * DIM :], "<f2"), f.time_token.astype("<f2"))
+    np.testing.assert_array_equal(np.frombuffer(payload[n_pt + 2 * DIM :], "<f2").reshape(4, DIM), f.time_token.astype("<f2"))
 
 
 def test_decoding_is_zero_copy_and_accepts_buffers():
@@ -164,7 +164,7 @@ def _video(S: int = 3, time: bool = True):
     return VideoLatent(
         patch_tokens=torch.randn(S, 4, H_, W_, DIM, generator=g),
         camera_tokens=torch.randn(S, DIM, generator=g),
-        time_tokens=torch.randn(S, DIM, generator=g) if time else None,
+        time_tokens=torch.randn(S, 4, DIM, generator=g) if time else None,
         timestamps=torch.tensor([0.0, 0.2, 0.4, 0.6, 0.8][:S], dtype=torch.float64),
         indices=torch.tensor([0, 5, 10, 15, 20][:S]),
         reference_view=1,

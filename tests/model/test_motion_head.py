@@ -40,7 +40,7 @@ def _inputs(B: int, h: int, w: int, seed: int = 0):
     g = torch.Generator().manual_seed(seed)
     src = torch.randn(B, 4, h, w, DIM2C, generator=g)
     tgt = torch.randn(B, 4, h, w, DIM2C, generator=g)
-    tt = torch.randn(B, DIM2C, generator=g)
+    tt = torch.randn(B, 4, DIM2C, generator=g)
     return src, tgt, tt
 
 

@@ -47,7 +47,7 @@ def test_predict_images_writes_every_key_with_the_documented_shapes(image_files,
         "depth": (S, H, W), "depth_conf": (S, H, W), "rays": (S, 8 * h, 8 * w, 6), "ray_conf": (S, 8 * h, 8 * w),
         "extrinsics": (S, 3, 4), "intrinsics": (S, 3, 3), "points": (S, H, W, 3), "timestamps": (S,),
         "frame_indices": (S,), "reference_view": (), "images": (S, H, W, 3), "motion": (S, H, W, 3),
-        "motion_conf": (S, H, W),
+        "motion_conf": (S, H, W), "preprocessing": (),
     }
     assert {k: r[k].shape for k in r.files} == expected
     assert r["depth"].dtype == np.float32 and r["images"].dtype == np.uint8
