@@ -91,7 +91,7 @@ def main(argv=None) -> int:
         tok = rng.standard_normal((1, 4, h, w, C2)).astype(np.float32)
         tgt = rng.standard_normal((1, 4, h, w, C2)).astype(np.float32)
         cam = rng.standard_normal((1, C2)).astype(np.float32)
-        tt = rng.standard_normal((1, C2)).astype(np.float32)
+        tt = rng.standard_normal((1, 4, C2)).astype(np.float32)
         T = {k: torch.from_numpy(v) for k, v in dict(tok=tok, tgt=tgt, cam=cam, tt=tt).items()}
         for threads in args.threads:
             torch.set_num_threads(threads)

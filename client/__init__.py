@@ -20,8 +20,8 @@ from fourrc import __version__
 from ._client import AsyncClient, AsyncVideo, Client, Video
 from .errors import (
     APIConnectionError, APIStatusError, APITimeoutError, AuthenticationError, BadRequestError, FourRCError,
-    GoneError, InternalServerError, NotFoundError, NotReadyError, PermissionDeniedError, RateLimitedError,
-    ServerUnavailableError,
+    GoneError, InternalServerError, ModelMismatchError, NotFoundError, NotReadyError, PermissionDeniedError,
+    RateLimitedError, ServerUnavailableError,
     TooLargeError, UnsupportedMediaTypeError, VideoFailedError, WaitTimeoutError,
 )
 from .types import (
@@ -33,6 +33,6 @@ __all__ = [
     "VideoStatus", "ModelInfo", "Limits", "Readiness", "QueryResult", "Geometry", "Motion", "PointMap", "Tracks", "Cameras",
     "pixel_grid",
     "FourRCError", "APIStatusError", "BadRequestError", "AuthenticationError", "NotFoundError", "NotReadyError",
-    "GoneError", "PermissionDeniedError", "TooLargeError", "UnsupportedMediaTypeError", "RateLimitedError", "ServerUnavailableError",
+    "ModelMismatchError", "GoneError", "PermissionDeniedError", "TooLargeError", "UnsupportedMediaTypeError", "RateLimitedError", "ServerUnavailableError",
     "InternalServerError", "APIConnectionError", "APITimeoutError", "VideoFailedError", "WaitTimeoutError",
 ]

@@ -415,7 +415,7 @@ class _BaseClient:
         if not message:
             text = response.text.strip() if response.content else ""
             message = text[:500] or response.reason_phrase or f"HTTP {response.status_code}"
-        cls = error_class(response.status_code)
+        cls = error_class(response.status_code, body.get("error") if isinstance(body, dict) else None)
         if cls is GoneError and "upload" not in message:
             message += " (upload the video again to re-encode it)"
         return cls(str(message), response=response, body=body)

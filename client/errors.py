@@ -10,6 +10,7 @@ and message::
     │   ├── AuthenticationError        401
     │   ├── NotFoundError              404 (unknown video id)
     │   ├── NotReadyError              409 (queued / encoding, or code "encode_failed")
+    │   ├── ModelMismatchError         409 code "model_mismatch" (the video belongs to another model)
     │   ├── GoneError                  410 (evicted or expired: upload the video again)
     │   ├── TooLargeError              413
     │   ├── UnsupportedMediaTypeError  415
@@ -43,7 +44,7 @@ if TYPE_CHECKING:  # pragma: no cover
 
 __all__ = [
     "FourRCError", "APIStatusError", "BadRequestError", "AuthenticationError", "NotFoundError",
-    "NotReadyError", "GoneError", "TooLargeError", "UnsupportedMediaTypeError", "RateLimitedError",
+    "NotReadyError", "ModelMismatchError", "GoneError", "TooLargeError", "UnsupportedMediaTypeError", "RateLimitedError",
     "ServerUnavailableError", "InternalServerError", "APIConnectionError", "APITimeoutError",
     "VideoFailedError", "WaitTimeoutError",
 ]
@@ -109,6 +110,12 @@ class NotFoundError(APIStatusError):
 class NotReadyError(APIStatusError):
     """409: the video is still queued or encoding (``Video.wait()`` first), or its encode failed
     (``code == "encode_failed"``)."""
+
+
+class ModelMismatchError(APIStatusError):
+    """409 ``model_mismatch``: the video was encoded by (or queued for) another checkpoint than the
+    server's; ask a server of that model (``.body["video_model"]`` is its hash), or upload the video
+    again to this one."""
 
 
 class GoneError(APIStatusError):
@@ -181,8 +188,13 @@ _BY_STATUS: dict[int, type[APIStatusError]] = {
 }
 
 
-def error_class(status: int) -> type[APIStatusError]:
-    """The exception class for an HTTP status."""
+_BY_CODE: dict[str, type[APIStatusError]] = {"model_mismatch": ModelMismatchError}
+
+
+def error_class(status: int, code: str | None = None) -> type[APIStatusError]:
+    """The exception class for an HTTP status (and the server's error code, where it refines it)."""
+    if code in _BY_CODE:
+        return _BY_CODE[code]
     if status in _BY_STATUS:
         return _BY_STATUS[status]
     return InternalServerError if status >= 500 else APIStatusError

@@ -40,18 +40,23 @@ def _tuple(value: Any) -> tuple[int, ...] | None:
 @dataclass
 class ModelInfo:
     """The model a server answers with (``GET /model``); ``trained`` is False for the untrained
-    stand-in, whose answers have the right shapes but no meaning."""
+    stand-in, whose answers have the right shapes but no meaning.  ``format``: the checkpoint
+    layout ("4rc" for the released weights); ``preprocessing``: how its videos' frames are
+    processed (``name``, ``resize``, ``normalization``, ``resolution``, ``max_frames``)."""
 
     hash: str
     preset: str
     trained: bool
     motion: bool
+    format: str | None = None
+    preprocessing: dict | None = None
 
     @classmethod
     def from_dict(cls, d: dict | None) -> ModelInfo | None:
         if d is None:
             return None
-        return cls(hash=d["hash"], preset=d["preset"], trained=bool(d["trained"]), motion=bool(d["motion"]))
+        return cls(hash=d["hash"], preset=d["preset"], trained=bool(d["trained"]), motion=bool(d["motion"]),
+                   format=d.get("format"), preprocessing=d.get("preprocessing"))
 
 
 @dataclass

@@ -130,11 +130,11 @@ def predict_model(model, scene) -> Prediction:
     """Run the model on a scene's frames as served (see the module docstring)."""
     import torch
 
-    from fourrc.model.preprocess import normalize
+    from fourrc.model.preprocess import normalize, spec_for
 
     T = scene.num_frames
     mid = T // 2
-    images = torch.from_numpy(normalize(scene.rgb))
+    images = torch.from_numpy(normalize(scene.rgb, spec_for(model.config).normalization))
     latent = model.encode(images, torch.from_numpy(scene.times))
     geo = model.decode_geometry(latent)
     points = geo["points"]

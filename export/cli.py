@@ -27,7 +27,7 @@ MIN_OPSET = 18
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--checkpoint", type=Path, default=None,
-                        help="checkpoint directory (fourrc or DA3 format); default: the default model")
+                        help="checkpoint directory (fourrc, released 4RC or DA3 layout) or hf:OWNER/NAME; default: the default model")
     where = parser.add_mutually_exclusive_group(required=True)
     where.add_argument("--out", type=Path, help="output folder (created)")
     where.add_argument("--cache", type=Path,

@@ -30,7 +30,7 @@ def part_counts(preset: str) -> dict[str, int]:
         m = FourRC(ModelConfig(preset=preset))
     c = {
         "encoder": _numel(m.encoder),
-        "time_token": _numel(m.encoder.time_embed),
+        "time_token": _numel(m.encoder.time_embed) + (m.encoder.time_token.numel() if m.encoder.time_token is not None else 0),
         "dualdpt": _numel(m.geometry_head.dpt),
         "camera_decoder": _numel(m.geometry_head.camera),
         "geometry_head": _numel(m.geometry_head),
@@ -54,7 +54,7 @@ def run(args: argparse.Namespace) -> int:
         return 0
     M = 1e6
     head = (
-        f"{'preset':7s} {'dim':>5s} {'depth':>5s} {'heads':>5s} {'out_layers':>14s} "
+        f"{'preset':9s} {'dim':>5s} {'depth':>5s} {'heads':>5s} {'out_layers':>14s} "
         f"{'encoder':>9s} {'(time)':>7s} {'geometry':>9s} {'(dpt':>7s} {'cam_dec)':>8s} "
         f"{'cam_enc':>8s} {'motion':>8s} {'total':>9s}   DA3"
     )
@@ -62,7 +62,7 @@ def run(args: argparse.Namespace) -> int:
     for name, p in PRESETS.items():
         c = rows[name]
         print(
-            f"{name:7s} {p.embed_dim:5d} {p.depth:5d} {p.num_heads:5d} {','.join(map(str, p.out_layers)):>14s} "
+            f"{name:9s} {p.embed_dim:5d} {p.depth:5d} {p.num_heads:5d} {','.join(map(str, p.out_layers)):>14s} "
             f"{c['encoder'] / M:9.2f} {c['time_token'] / M:7.2f} {c['geometry_head'] / M:9.2f} "
             f"{c['dualdpt'] / M:7.2f} {c['camera_decoder'] / M:8.2f} {c['camera_encoder'] / M:8.2f} "
             f"{c['motion_head'] / M:8.2f} {c['total'] / M:9.2f}   {p.da3_name or '-'}"

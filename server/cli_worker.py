@@ -24,7 +24,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--grace", type=float, default=None,
                         help="seconds a running job gets to finish on shutdown (default: FOURRC_WORKER_GRACE_S, 30)")
     add_settings_arguments(parser, only={
-        "redis_url", "state_redis_url", "key_prefix", "checkpoint", "torch_threads", "latent_dtype",
+        "redis_url", "state_redis_url", "key_prefix", "checkpoint", "device", "torch_threads", "latent_dtype",
         "video_ttl_s", "record_keep_s", "redis_part_bytes", "job_max_attempts", "job_claim_idle_ms", "job_heartbeat_ms",
         "max_source_frames", "max_duration_s", "max_source_pixels", "upload_dir", "worker_grace_s", "job_timeout_s",
     })

@@ -48,6 +48,24 @@ class NotReady(APIError):
     status, code = 409, "not_ready"
 
 
+class ModelMismatch(APIError):
+    """The video was encoded (or queued) for another checkpoint than the one this process serves:
+    its latents must never be decoded with these heads, nor its upload encoded by this encoder."""
+
+    status, code = 409, "model_mismatch"
+
+
+def model_mismatch(video_id: str, video_model: str, served_model: str) -> ModelMismatch:
+    from fourrc.server.ingest.identity import public_id
+
+    video_id = public_id(video_id)
+    return ModelMismatch(
+        f"video {video_id} belongs to model {video_model[:12]}, this server runs {served_model[:12]}: "
+        "query a server of that model, or upload the video again here",
+        video_id=video_id, video_model=video_model, served_model=served_model,
+    )
+
+
 class Gone(APIError):
     status, code = 410, "gone"
 

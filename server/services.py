@@ -15,7 +15,8 @@ import time
 from pathlib import Path
 
 from fourrc.server import threads
-from fourrc.server.api.schemas import ModelInfo
+from fourrc.model.preprocess import spec_for
+from fourrc.server.api.schemas import ModelInfo, Preprocessing
 from fourrc.server.encode.jobs import ACTIVE, JobStore, MemoryJobStore, RedisJobStore
 from fourrc.server.encode.queue import JobQueue, MemoryJobQueue, RedisJobQueue
 from fourrc.server.encode.worker import ENCODER_RUNS, EncodeWorker
@@ -110,7 +111,7 @@ def build_worker(settings: Settings, model, info, jobs, queue, store, metrics=No
     from fourrc.server.encode.encoder import ModelEncoder
 
     return EncodeWorker(
-        ModelEncoder(model, info, threads=settings.torch_threads), jobs, queue, store,
+        ModelEncoder(model, info, device=settings.device, threads=settings.torch_threads), jobs, queue, store,
         latent_dtype=settings.latent_dtype, video_ttl_s=settings.video_ttl_s, record_keep_s=settings.record_keep_s,
         max_attempts=settings.job_max_attempts, heartbeat_ms=settings.job_heartbeat_ms,
         max_scan_frames=settings.max_source_frames, max_duration_s=settings.max_duration_s,
@@ -133,6 +134,8 @@ class Services:
         self.limits = build_limits(settings)
         self.model_info: ModelInfo | None = None
         self.default_resolution = settings.default_resolution or 0
+        self.default_max_frames = settings.default_max_frames or 0
+        self.preprocessing = None  # the model's PreprocessSpec, once loaded
         self.query: QueryService | None = None
         self.heads = None
         self.worker: EncodeWorker | None = None
@@ -184,11 +187,17 @@ class Services:
         try:
             self.init_state = "loading model"
             model, info = await threads.in_thread(load_model, self.settings, name="load-model")
+            spec = spec_for(model.config)
+            self.preprocessing = spec
+            self.default_resolution = self.settings.default_resolution or model.config.default_resolution or (
+                spec.resolution if model.preset.released_design else 252)  # 252: an untrained fourrc model's
+            self.default_max_frames = self.settings.default_max_frames or spec.max_frames or 32
             self.model_info = ModelInfo(hash=info.hash, preset=info.preset, trained=bool(getattr(info, "trained", True)),
-                                        motion=model.motion_head is not None)
+                                        motion=model.motion_head is not None, format=info.format,
+                                        preprocessing=Preprocessing(**{**spec.to_dict(), "resolution": self.default_resolution,
+                                                                       "max_frames": self.default_max_frames}))
             if not self.model_info.trained:
                 log.warning("serving an UNTRAINED model: answers have the right shapes but no meaning")
-            self.default_resolution = self.settings.default_resolution or model.config.default_resolution or 252
             self.init_state = "exporting heads"
             from fourrc.export import ensure_export, load_heads
 
@@ -204,7 +213,8 @@ class Services:
                              camera=DirectHead("camera", self.heads.camera.run, self.metrics),
                              motion=mk("motion", self.heads.motion) if self.heads.motion is not None else None)
             self.query = QueryService(self.store, self.jobs, batchers, self.hot_cache, self.metrics,
-                                      max_track_points=s.max_track_points, max_batch_pairs=s.max_batch_pairs)
+                                      max_track_points=s.max_track_points, max_batch_pairs=s.max_batch_pairs,
+                                      model_hash=info.hash)
             if s.runs_embedded_worker:
                 self.worker = build_worker(s, model, info, self.jobs, self.queue, self.store, self.metrics,
                                            name="embedded")

@@ -50,7 +50,14 @@ class Settings(BaseSettings):
     )
 
     # --- model ------------------------------------------------------------------------------
-    checkpoint: Path | None = Field(None, description="model checkpoint directory (default: the shipped model)")
+    checkpoint: str | None = Field(
+        None, description="model checkpoint: a directory (fourrc, released 4RC or DA3 layout) or `hf:OWNER/NAME` "
+        "(e.g. hf:Luo-Yihang/4RC: fetched once, then read from the huggingface_hub cache); default: the shipped model"
+    )
+    device: Literal["auto", "cpu", "cuda"] = Field(
+        "auto", description="where the encoder runs (auto = cuda when available; bf16 autocast on CUDA, as the "
+        "official bf16-mixed); the heads use ONNX Runtime's CUDA provider when onnxruntime-gpu is installed"
+    )
     onnx_cache_dir: Path = Field(
         Path.home() / ".cache" / "fourrc" / "onnx",
         description="where the ONNX heads are exported on first start, keyed by checkpoint hash",
@@ -79,7 +86,10 @@ class Settings(BaseSettings):
     max_source_pixels: int = Field(
         3840 * 2160, gt=0, description="most pixels per decoded video frame, checked before decoding (422 above)"
     )
-    default_max_frames: int = Field(32, gt=0, description="frames sampled from a video when the upload names none")
+    default_max_frames: int | None = Field(
+        None, gt=0, description="frames sampled from a video when the upload names none (default: the checkpoint's "
+        "rule, 30 for the released 4RC, else 32)"
+    )
     max_frames: int = Field(64, gt=0, description="most frames a video may be encoded with (422 above)")
     default_resolution: int | None = Field(
         None, description="long side of the processed frames (default: the checkpoint's training resolution)"

@@ -9,7 +9,8 @@ _ERROR_TEXT = {
     401: "missing or invalid API key",
     403: "this key's tenant may not read this (see FOURRC_METRICS_TENANTS)",
     404: "unknown video id",
-    409: "video not ready (queued, encoding) or failed to encode",
+    409: "video not ready (queued, encoding; not_ready), failed to encode (encode_failed), or encoded by another "
+         "model than this server's (model_mismatch)",
     410: "video no longer cached (evicted or expired): upload it again",
     413: "body too large (the upload, or a JSON body above the request limit)",
     415: "unsupported content type",

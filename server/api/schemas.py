@@ -22,11 +22,26 @@ class Error(BaseModel):
     model_config = ConfigDict(extra="allow")
 
 
+class Preprocessing(BaseModel):
+    """How a video's frames become network input: the checkpoint's own rules."""
+
+    name: Literal["4rc", "da3"] = Field(
+        description="4rc: the released 4RC's (Pillow LANCZOS/BICUBIC long-side resize, centre crop of each side to a "
+        "multiple of 14, pixels in [0, 1]); da3: DA3's (OpenCV long-side resize, sides rounded to multiples of 14, "
+        "ImageNet normalisation)")
+    resize: Literal["crop", "round"]
+    normalization: Literal["unit", "imagenet"]
+    resolution: int = Field(description="long side of the processed frames, px")
+    max_frames: int | None = Field(None, description="frames sampled from a video when the upload names none")
+
+
 class ModelInfo(BaseModel):
     hash: str = Field(description="checkpoint hash (part of every video id)")
     preset: str
     trained: bool = Field(description="false for the untrained stand-in model")
     motion: bool = Field(description="whether the model has a motion head")
+    format: str | None = Field(None, description="checkpoint layout: fourrc, 4rc (released), da3 or random")
+    preprocessing: Preprocessing | None = Field(None, description="the pre-processing this model's videos get")
 
 
 class VideoStatus(BaseModel):
@@ -51,6 +66,9 @@ class VideoStatus(BaseModel):
     source_size: list[int] | None = Field(None, description="decoded video frame size [H0, W0]")
     sampling: dict[str, Any]
     resolution: int
+    preprocessing: Preprocessing | None = Field(
+        None, description="how its frames were (or will be) processed; null when the video belongs to another model "
+        "than this server's (its queries answer 409 model_mismatch)")
     model: ModelInfo
     upload_bytes: int
     created_at: float

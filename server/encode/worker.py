@@ -39,7 +39,7 @@ import numpy as np
 from fourrc.server import threads
 from fourrc.server.encode.jobs import ACTIVE, JobRecord, JobStore
 from fourrc.server.encode.queue import Delivery, JobQueue
-from fourrc.server.errors import APIError
+from fourrc.server.errors import APIError, model_mismatch
 from fourrc.server.ingest.decode import Sampling, decode
 from fourrc.server.store.base import (
     AlreadyCommitted, IncompleteVideo, LatentStore, StoreFull, TakenOver, VideoMeta, job_of, same_job,
@@ -223,6 +223,8 @@ class EncodeWorker:
         heartbeat = asyncio.create_task(self._heartbeat(delivery))
         try:
             try:
+                if record.model_hash and record.model_hash != self.encoder.model_hash:
+                    raise model_mismatch(vid, record.model_hash, self.encoder.model_hash)  # never encode for another model
                 if published:  # no need to encode: answer with it (below)
                     raise AlreadyCommitted(f"video {vid} is published already")
                 await self._encode(delivery, record, run)

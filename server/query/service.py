@@ -20,7 +20,7 @@ import numpy as np
 from fourrc.model.latent import FrameLatent, LatentFormatError
 from fourrc.model.world_frame import rebase_extrinsics, rebase_outputs
 from fourrc.server.encode.jobs import ACTIVE, JobStore
-from fourrc.server.errors import NotReady, Unavailable, Unprocessable, unknown_video, video_gone
+from fourrc.server.errors import NotReady, Unavailable, Unprocessable, model_mismatch, unknown_video, video_gone
 from fourrc.server.ingest.identity import public_id
 from fourrc.server.heads.batcher import DirectHead, HeadBatcher, Overloaded
 from fourrc.server.query.fields import GEOMETRY_FIELDS, MOTION_FIELDS
@@ -50,8 +50,9 @@ class Heads:
 
 class QueryService:
     def __init__(self, store: LatentStore, jobs: JobStore, heads: Heads, hot_cache: HotFrameCache,
-                 metrics=None, max_track_points: int = 4096, max_batch_pairs: int = 256):
+                 metrics=None, max_track_points: int = 4096, max_batch_pairs: int = 256, model_hash: str = ""):
         self.store = store
+        self.model_hash = model_hash  # the heads' checkpoint: a video of another one answers 409
         self.jobs = jobs
         self.heads = heads
         self.hot = hot_cache
@@ -61,10 +62,13 @@ class QueryService:
 
     # -- the video and its frames ------------------------------------------------------------
     async def meta(self, video_id: str) -> VideoMeta:
-        """The committed video, or the documented miss: 404 unknown, 409 not ready, 410 gone."""
+        """The committed video, or the documented miss: 404 unknown, 409 not ready or encoded by
+        another model (``model_mismatch``), 410 gone."""
         try:
             meta = await self.store.get_meta(video_id)
             if meta is not None:
+                if self.model_hash and meta.model_hash != self.model_hash:
+                    raise model_mismatch(video_id, meta.model_hash, self.model_hash)
                 return meta
             record = await self.jobs.get(video_id)
         except StoreUnavailable as exc:

@@ -61,7 +61,7 @@ async def limits(services=Depends(get_services)):
         auth_required=services.auth is not None, max_upload_bytes=s.max_upload_bytes,
         max_request_bytes=s.max_request_bytes, max_duration_s=s.max_duration_s,
         max_source_frames=s.max_source_frames, max_source_pixels=s.max_source_pixels, max_frames=s.max_frames,
-        default_max_frames=s.default_max_frames, max_resolution=s.max_resolution, min_frame_side=MIN_FRAME_SIDE,
+        default_max_frames=services.default_max_frames, max_resolution=s.max_resolution, min_frame_side=MIN_FRAME_SIDE,
         default_resolution=services.default_resolution, max_encodes_per_tenant=s.max_encodes_per_tenant,
         query_rate_per_s=s.query_rate_per_s, query_burst=s.query_burst, max_track_points=s.max_track_points,
         max_batch_pairs=s.max_batch_pairs,

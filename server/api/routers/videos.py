@@ -75,6 +75,8 @@ def status_of(record: JobRecord, services) -> VideoStatus:
         error=record.error, error_code=record.error_code, attempts=record.attempts, frame_count=record.frame_count,
         timestamps=record.timestamps, image_size=record.image_size, patch_grid=record.patch_grid,
         source_size=record.source_size, sampling=record.sampling, resolution=record.resolution,
+        preprocessing=(info.preprocessing.model_copy(update={"resolution": record.resolution})
+                       if info is not None and info.preprocessing is not None and info.hash == record.model_hash else None),
         model=ModelInfo(hash=record.model_hash, preset=record.preset, trained=info.trained if info else True,
                         motion=info.motion if info else True),
         upload_bytes=record.upload_bytes, created_at=record.created_at, updated_at=record.updated_at,
@@ -124,7 +126,7 @@ async def upload_video(
     settings = services.settings
     if services.model_info is None:
         raise Unavailable(f"the server is starting ({services.init_state}); retry shortly", retry_after_s=2)
-    max_frames = max_frames or min(settings.default_max_frames, settings.max_frames)
+    max_frames = max_frames or min(services.default_max_frames, settings.max_frames)
     if max_frames > settings.max_frames:
         raise Unprocessable(f"max_frames {max_frames} exceeds the limit of {settings.max_frames}",
                             code="too_many_frames")
@@ -141,7 +143,7 @@ async def upload_video(
         except UndecodableVideo:
             services.metrics.uploads.labels(outcome="undecodable").inc()
             raise
-        check_processed_size(found.height, found.width, resolution)
+        check_processed_size(found.height, found.width, resolution, services.preprocessing.resize)
         info = services.model_info
         pid = derive_video_id(upload.sha256, info.hash, {"sampling": sampling.to_dict(), "resolution": resolution},
                               tenant_salt=services.tenant_salt(tenant))
@@ -196,10 +198,10 @@ async def upload_video(
             upload.discard()
 
 
-def check_processed_size(height: int, width: int, resolution: int) -> None:
-    """422 when the processed frames (long side = resolution, sides rounded to multiples of 14)
-    would be too small for the heads, e.g. a very elongated video at a low resolution."""
-    H, W = processed_size(height, width, resolution)
+def check_processed_size(height: int, width: int, resolution: int, resize: str = "round") -> None:
+    """422 when the processed frames (long side = resolution, sides rounded or cropped to multiples
+    of 14) would be too small for the heads, e.g. a very elongated video at a low resolution."""
+    H, W = processed_size(height, width, resolution, resize)
     if min(H, W) < MIN_FRAME_SIDE:
         raise Unprocessable(
             f"a {width}x{height} video at resolution {resolution} gives {W}x{H} processed frames; both sides "
