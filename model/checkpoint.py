@@ -284,22 +284,28 @@ def load_checkpoint(path: str | Path, device: str | torch.device = "cpu"):
     return model.to(device).eval(), info
 
 
-def convert_da3_state_dict(sd: dict[str, torch.Tensor]) -> tuple[dict[str, torch.Tensor], list[str]]:
-    """DA3 keys -> ours.  Returns (converted, skipped keys).  Unknown keys raise."""
+def rename_keys(sd: dict[str, torch.Tensor], prefixes, source: str, skip: tuple[str, ...] = ()):
+    """Another layout's keys -> ours by prefix (``prefixes``: (theirs, ours) pairs).  Returns
+    (converted, skipped keys); a key no prefix maps is an error naming it."""
     out, skipped, unknown = {}, [], []
     for k, v in sd.items():
-        if k.startswith(DA3_SKIPPED):
+        if k.startswith(skip):
             skipped.append(k)
             continue
-        for src, dst in DA3_PREFIXES:
+        for src, dst in prefixes:
             if k.startswith(src):
                 out[dst + k[len(src):]] = v
                 break
         else:
             unknown.append(k)
     if unknown:
-        raise CheckpointError(f"DA3 checkpoint has {len(unknown)} keys outside the any-view network: {_short(unknown)}")
+        raise CheckpointError(f"{source} checkpoint has {len(unknown)} keys outside the network fourrc builds: {_short(unknown)}")
     return out, skipped
+
+
+def convert_da3_state_dict(sd: dict[str, torch.Tensor]) -> tuple[dict[str, torch.Tensor], list[str]]:
+    """DA3 keys -> ours.  Returns (converted, skipped keys).  Unknown keys raise."""
+    return rename_keys(sd, DA3_PREFIXES, "DA3", DA3_SKIPPED)
 
 
 def _load_da3(root: Path, model_name: str, weights: Path):
@@ -361,17 +367,7 @@ def released_preset(keys: dict[str, tuple[int, ...]], where: str = "checkpoint")
 
 def convert_released_state_dict(sd: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
     """Released 4RC keys -> ours.  Unknown keys raise, naming them."""
-    out, unknown = {}, []
-    for k, v in sd.items():
-        for src, dst in RELEASED_PREFIXES:
-            if k.startswith(src):
-                out[dst + k[len(src):]] = v
-                break
-        else:
-            unknown.append(k)
-    if unknown:
-        raise CheckpointError(f"released 4RC checkpoint has {len(unknown)} keys outside the network: {_short(unknown)}")
-    return out
+    return rename_keys(sd, RELEASED_PREFIXES, "released 4RC")[0]
 
 
 def released_key(key: str) -> str:

@@ -161,7 +161,7 @@ def test_da3_loader_errors_and_skips(da3_small, tmp_path):
     # the giant's 3DGS head is skipped; anything else unknown is an error
     conv, skipped = convert_da3_state_dict({"model.gs_head.projects.0.weight": torch.zeros(1), **{k: sd[k] for k in list(sd)[:2]}})
     assert skipped == ["model.gs_head.projects.0.weight"] and len(conv) == 2
-    with pytest.raises(CheckpointError, match="outside the any-view network: model.da3_metric.x"):
+    with pytest.raises(CheckpointError, match="outside the network fourrc builds: model.da3_metric.x"):
         convert_da3_state_dict({"model.da3_metric.x": torch.zeros(1)})
     # a missing DA3 key
     bad = tmp_path / "bad"
