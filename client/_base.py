@@ -481,7 +481,7 @@ class _BaseClient:
 
     def _points_call(self, video_id: str, source: int, target: int | None, target_time: float | None) -> _Call:
         still = target_time is None and (target is None or target == source)
-        fields = ("points", "depth_conf") if still else ("points_target", "motion_conf")
+        fields = ("points", "depth_conf", "colors") if still else ("points_target", "motion_conf", "colors")
         call = self._query_get(video_id, source, target=target, target_time=target_time, fields=fields,
                                cls=QueryResult)
         parse = call.parse

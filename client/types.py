@@ -23,7 +23,8 @@ __all__ = ["ModelInfo", "VideoStatus", "Readiness", "QueryResult", "Geometry", "
 
 GEOMETRY_FIELDS = ("depth", "depth_conf", "rays", "ray_conf", "extrinsics", "intrinsics", "points")
 MOTION_FIELDS = ("motion", "motion_conf", "points_target")
-ALL_FIELDS = GEOMETRY_FIELDS + MOTION_FIELDS
+IMAGE_FIELDS = ("colors",)  # the source frame's RGB as the encoder saw it (uint8)
+ALL_FIELDS = GEOMETRY_FIELDS + MOTION_FIELDS + IMAGE_FIELDS
 
 
 def _array(value: Any, dtype: Any = np.float32) -> np.ndarray | None:
@@ -167,7 +168,8 @@ class Readiness:
 @dataclass
 class PointMap:
     """A dense world point map P_i(τ) of source frame ``source`` at the time of ``target``:
-    ``points`` (H, W, 3) float32 and ``confidence`` (H, W) (None when not asked for)."""
+    ``points`` (H, W, 3) float32, ``confidence`` (H, W) and ``colors`` (H, W, 3) uint8, the source
+    frame's pixels (None when not asked for)."""
 
     video_id: str
     source: int
@@ -175,6 +177,7 @@ class PointMap:
     target_time: float
     points: np.ndarray
     confidence: np.ndarray | None = None
+    colors: np.ndarray | None = None
 
     @property
     def valid(self) -> np.ndarray:
@@ -184,8 +187,8 @@ class PointMap:
     def to_ply(self, path: str | os.PathLike, colors: np.ndarray | None = None,
                min_confidence: float | None = None) -> Path:
         """Write the point cloud as a binary little-endian PLY: ``x y z`` float32, ``confidence``
-        float32 when known, ``red green blue`` uchar when ``colors`` ((H, W, 3) uint8, or floats
-        in [0, 1]) is given.  Non-finite points (and, with ``min_confidence``, points below it) are
+        float32 when known, ``red green blue`` uchar from ``colors`` ((H, W, 3) uint8, or floats
+        in [0, 1]; default: the point map's own ``colors``, the source frame's pixels).  Non-finite points (and, with ``min_confidence``, points below it) are
         skipped.  Returns the path.
 
         Example::
@@ -206,6 +209,7 @@ class PointMap:
         if conf is not None:
             descr.append(("confidence", "<f4"))
         rgb = None
+        colors = self.colors if colors is None else colors
         if colors is not None:
             rgb = colors_uint8(colors).reshape(-1, 3)
             if rgb.shape[0] != pts.shape[0]:
@@ -230,7 +234,8 @@ class QueryResult:
     geometry of the source frame (``depth`` (H, W), ``depth_conf`` (H, W), ``rays`` (8h, 8w, 6),
     ``ray_conf`` (8h, 8w), ``extrinsics`` (3, 4), ``intrinsics`` (3, 3), ``points`` (H, W, 3)) and
     motion to the target time (``motion`` (H, W, 3) = ΔP, ``motion_conf`` (H, W),
-    ``points_target`` (H, W, 3) = points + motion), all in world coordinates.
+    ``points_target`` (H, W, 3) = points + motion), all in world coordinates; ``colors``
+    (H, W, 3) uint8, the source frame's pixels (the colour of each point).
     """
 
     video_id: str
@@ -248,11 +253,12 @@ class QueryResult:
     motion: np.ndarray | None = None
     motion_conf: np.ndarray | None = None
     points_target: np.ndarray | None = None
+    colors: np.ndarray | None = None
 
     @classmethod
     def from_dict(cls, d: dict, video_id: str | None = None) -> QueryResult:
         fields = d.get("fields") or {}
-        arrays = {name: _array(fields.get(name)) for name in ALL_FIELDS}
+        arrays = {name: _array(fields.get(name), np.uint8 if name in IMAGE_FIELDS else np.float32) for name in ALL_FIELDS}
         return cls(video_id=d.get("video_id") or video_id or "", source=int(d["source"]), target=int(d["target"]),
                    target_time=float(d["target_time"]), requested_time=d.get("requested_time"), **arrays)
 
@@ -280,7 +286,7 @@ class QueryResult:
         if conf is None and not self.moving:
             conf = self.depth_conf
         return PointMap(video_id=self.video_id, source=self.source, target=self.target,
-                        target_time=self.target_time, points=pts, confidence=conf)
+                        target_time=self.target_time, points=pts, confidence=conf, colors=self.colors)
 
 
 @dataclass
@@ -308,7 +314,8 @@ class Tracks:
     """3D trajectories (world) of K pixels of frame ``source`` at T target frames.
 
     ``points`` (K, 2) the tracked pixels (processed-frame coordinates), ``tracks`` (T, K, 3),
-    ``confidence`` (T, K), ``targets`` (T,) frame indices, ``target_times`` (T,) seconds.
+    ``confidence`` (T, K), ``targets`` (T,) frame indices, ``target_times`` (T,) seconds,
+    ``colors`` (K, 3) uint8 of the source-frame pixel nearest each point.
     """
 
     video_id: str
@@ -318,17 +325,19 @@ class Tracks:
     points: np.ndarray
     tracks: np.ndarray
     confidence: np.ndarray
+    colors: np.ndarray | None = None
 
     @classmethod
     def from_dict(cls, d: dict, video_id: str | None = None) -> Tracks:
         return cls(video_id=d.get("video_id") or video_id or "", source=int(d["source"]),
                    targets=np.asarray(d["targets"], np.int64), target_times=np.asarray(d["target_times"], np.float64),
-                   points=_array(d["points"]), tracks=_array(d["tracks"]), confidence=_array(d["confidence"]))
+                   points=_array(d["points"]), tracks=_array(d["tracks"]), confidence=_array(d["confidence"]),
+                   colors=_array(d.get("colors"), np.uint8))
 
     def to_ply(self, path: str | os.PathLike) -> Path:
         """Write the trajectories as a binary little-endian PLY: one vertex per (t, k) sample with
         ``x y z confidence`` float32, ``t`` (the target frame index) and ``k`` (the point index)
-        int32; plus one ``edge`` (``vertex1 vertex2`` int32) between consecutive samples (in
+        int32, and ``red green blue`` uchar (the point's colour) when known; plus one ``edge`` (``vertex1 vertex2`` int32) between consecutive samples (in
         time) of each track.  Non-finite samples are skipped, and so are their edges.
 
         Example::
@@ -345,8 +354,13 @@ class Tracks:
         ok = np.isfinite(tracks).all(axis=-1) & np.isfinite(conf)  # (T, K)
         flat_ok = ok.reshape(-1)
         new_index = np.cumsum(flat_ok) - 1  # index among the kept vertices
-        vertex = np.empty(int(flat_ok.sum()), dtype=[("x", "<f4"), ("y", "<f4"), ("z", "<f4"),
-                                                     ("confidence", "<f4"), ("t", "<i4"), ("k", "<i4")])
+        descr = [("x", "<f4"), ("y", "<f4"), ("z", "<f4"), ("confidence", "<f4"), ("t", "<i4"), ("k", "<i4")]
+        if self.colors is not None:
+            descr += [("red", "u1"), ("green", "u1"), ("blue", "u1")]
+        vertex = np.empty(int(flat_ok.sum()), dtype=descr)
+        if self.colors is not None:  # each sample takes its point's colour
+            rgb = np.tile(colors_uint8(self.colors).reshape(K, 3), (T, 1))[flat_ok]
+            vertex["red"], vertex["green"], vertex["blue"] = rgb.T
         xyz = tracks.reshape(-1, 3)[flat_ok]
         vertex["x"], vertex["y"], vertex["z"] = xyz.T
         vertex["confidence"] = conf.reshape(-1)[flat_ok]

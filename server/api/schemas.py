@@ -118,6 +118,8 @@ class QueryFields(BaseModel):
     motion: Array | None = Field(None, description="(H, W, 3) displacement ΔP from t_source to t_target, world")
     motion_conf: Array | None = Field(None, description="(H, W) motion confidence (= depth_conf when target == source)")
     points_target: Array | None = Field(None, description="(H, W, 3) P_i(τ) = points + motion, world")
+    colors: Array | None = Field(None, description="(H, W, 3) uint8 RGB of the source frame as the encoder saw it: "
+                                 "the colour of each point of points / points_target")
 
 
 class QueryResult(BaseModel):
@@ -162,6 +164,7 @@ class TracksResult(BaseModel):
     points: Array = Field(description="(K, 2) the tracked pixels in processed-frame coordinates")
     tracks: Array = Field(description="(T, K, 3) world positions of each point at each target time")
     confidence: Array = Field(description="(T, K) confidence")
+    colors: Array = Field(description="(K, 3) uint8 RGB of the source-frame pixel nearest each point")
 
 
 class CamerasResult(BaseModel):

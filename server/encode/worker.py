@@ -40,6 +40,7 @@ from fourrc.server import threads
 from fourrc.server.encode.jobs import ACTIVE, JobRecord, JobStore
 from fourrc.server.encode.queue import Delivery, JobQueue
 from fourrc.server.errors import APIError, model_mismatch
+from fourrc.server.store.frame_images import encode_png, image_name
 from fourrc.server.ingest.decode import Sampling, decode
 from fourrc.server.store.base import (
     AlreadyCommitted, IncompleteVideo, LatentStore, StoreFull, TakenOver, VideoMeta, job_of, same_job,
@@ -76,6 +77,11 @@ STUCK_WAIT_S = 10.0
 
 class JobTimeout(Exception):
     """An attempt's decode and encode ran past ``job_timeout_s``."""
+
+
+def encode_pngs(frames) -> list[bytes]:
+    """The processed frames (S, H, W, 3) as the PNG extras kept beside the latents."""
+    return [encode_png(f) for f in frames]
 
 
 class EncodeWorker:
@@ -364,6 +370,7 @@ class EncodeWorker:
         try:
             encoded = await self._in_thread(deadline, self.encoder.encode, video.frames, video.timestamps,
                                             self.latent_dtype, on_progress)
+            images = await self._in_thread(deadline, encode_pngs, video.frames)
         except BaseException:  # JobTimeout, or cancelled (hand-back at shutdown): the thread goes on
             abandoned = True
             raise
@@ -387,6 +394,8 @@ class EncodeWorker:
         if batch:
             await self.store.write_frames(vid, batch, generation=generation)
         await self.store.write_extra(vid, "cams", encoded.camera_tokens, generation=generation)
+        for index, png in enumerate(images):
+            await self.store.write_extra(vid, image_name(index), png, generation=generation)
         meta = VideoMeta(
             video_id=vid, n_frames=len(encoded.frames), timestamps=video.timestamps.tolist(),
             image_size=tuple(encoded.image_size), patch_grid=tuple(encoded.patch_grid),
@@ -394,7 +403,7 @@ class EncodeWorker:
             model_hash=self.encoder.model_hash, preset=self.encoder.preset, dtype=self.latent_dtype,
             frame_nbytes=len(encoded.frames[0]), reference_view=int(encoded.reference_view),
             has_time_token=bool(encoded.has_time_token), created_at=time.time(), generation=generation,
-            sampling=record.sampling, tenant=record.tenant, extras=["cams"],
+            sampling=record.sampling, tenant=record.tenant, extras=["cams", *map(image_name, range(len(images)))],
         )
         await self.store.commit(meta, ttl_s=self.video_ttl_s)
         seconds = time.monotonic() - started

@@ -6,7 +6,9 @@ from fourrc.server.errors import Unprocessable
 
 GEOMETRY_FIELDS = ("depth", "depth_conf", "rays", "ray_conf", "extrinsics", "intrinsics", "points")
 MOTION_FIELDS = ("motion", "motion_conf", "points_target")
-ALL_FIELDS = GEOMETRY_FIELDS + MOTION_FIELDS
+# Not a head's output: the source frame's pixels as the encoder saw them (``store.frame_images``).
+IMAGE_FIELDS = ("colors",)
+ALL_FIELDS = GEOMETRY_FIELDS + MOTION_FIELDS + IMAGE_FIELDS
 ALIASES = {"camera": ("extrinsics", "intrinsics"), "geometry": GEOMETRY_FIELDS, "all": ALL_FIELDS}
 DEFAULT_GEOMETRY = ("depth", "depth_conf", "extrinsics", "intrinsics", "points")
 DEFAULT_MOTION = ("motion", "motion_conf", "points_target")
@@ -14,7 +16,8 @@ DEFAULT_MOTION = ("motion", "motion_conf", "points_target")
 FIELDS_DOC = (
     "comma-separated outputs: " + ", ".join(ALL_FIELDS) + "; aliases: camera (extrinsics,intrinsics), "
     "geometry, all. Default: depth,depth_conf,extrinsics,intrinsics,points, plus motion,motion_conf,"
-    "points_target when the target differs from the source"
+    "points_target when the target differs from the source. colors: the source frame's RGB (H, W, 3) uint8, "
+    "the colour of each point of points and points_target"
 )
 
 

@@ -26,6 +26,7 @@ from fourrc.server.heads.batcher import DirectHead, HeadBatcher, Overloaded
 from fourrc.server.query.fields import GEOMETRY_FIELDS, MOTION_FIELDS
 from fourrc.server.query.sampling import bilinear
 from fourrc.server.store import HotFrameCache, LatentStore, StoreUnavailable, VideoGone, VideoMeta
+from fourrc.server.store.frame_images import decode_png, image_name
 
 
 def pack_array(a: np.ndarray) -> bytes:
@@ -184,12 +185,15 @@ class QueryService:
         geo_task = self.geometry(meta, [frames[s] for s in sources]) if needed_geo else None
         mot_task = (self.motion(meta, [frames[pairs[k][0]] for k in moving], [frames[pairs[k][1]] for k in moving])
                     if want_motion and moving else None)
-        geo, mot = await gather_or_cancel(geo_task or _none(), mot_task or _none())
+        colors_task = gather_or_cancel(*(self.frame_rgb(meta, s) for s in sources)) if "colors" in fields else _none()
+        geo, mot, rgb = await gather_or_cancel(geo_task or _none(), mot_task or _none(), colors_task)
         row_of = {s: r for r, s in enumerate(sources)}
         motion_row = {k: r for r, k in enumerate(moving)}
         results = []
         for k, (s, t) in enumerate(pairs):
             out: dict[str, np.ndarray] = {}
+            if rgb is not None:
+                out["colors"] = rgb[row_of[s]]
             if geo is not None:
                 g = {name: v[row_of[s]] for name, v in geo.items()}
                 out.update({f: g[f] for f in fields if f in GEOMETRY_FIELDS})
@@ -220,7 +224,7 @@ class QueryService:
             raise Unprocessable(f"points must lie inside the processed frame: 0 <= x <= {W - 1}, 0 <= y <= {H - 1}",
                                 code="point_out_of_range")
         frames = await self.frames(meta, sorted({source, *targets}))
-        geo = await self.geometry(meta, [frames[source]])
+        geo, rgb = await gather_or_cancel(self.geometry(meta, [frames[source]]), self.frame_rgb(meta, source))
         base = bilinear(geo["points"], xy)[0]  # (K, 3)
         base_conf = bilinear(geo["depth_conf"], xy)[0]
         tracks = np.empty((len(targets), xy.shape[0], 3), np.float32)
@@ -242,8 +246,10 @@ class QueryService:
             conf[rows] = bilinear(out["motion_conf"], xy)
 
         await gather_or_cancel(*(sample(moving[c : c + chunk]) for c in range(0, len(moving), chunk)))
+        nearest = np.rint(xy).astype(np.int64)  # the colour of the pixel nearest each point
         return {"source": source, "targets": targets, "target_times": [meta.timestamps[t] for t in targets],
-                "points": xy.astype(np.float32), "tracks": tracks, "confidence": conf}
+                "points": xy.astype(np.float32), "tracks": tracks, "confidence": conf,
+                "colors": rgb[nearest[:, 1], nearest[:, 0]]}
 
     async def cameras(self, meta: VideoMeta) -> dict:
         """Every frame's extrinsics (in frame 0's camera) and intrinsics."""
@@ -260,12 +266,7 @@ class QueryService:
         """The camera head on every frame's camera token (the encoder's frame), hot-cached."""
         cached = self.hot.get(meta.video_id, meta.generation, -1)
         if cached is None:
-            try:
-                blob = await self.store.read_extra(meta, "cams")
-            except VideoGone as exc:
-                raise video_gone(meta.video_id) from exc
-            except StoreUnavailable as exc:
-                raise Unavailable(str(exc), retry_after_s=2) from exc
+            blob = await self._read_extra(meta, "cams")
             try:
                 tokens = unpack_array(blob).astype(np.float32)
                 if tokens.ndim != 2 or tokens.shape[0] != meta.n_frames:
@@ -277,6 +278,28 @@ class QueryService:
             cached = await self._call(self.heads.camera, {"camera_token": tokens, "image_size": size})
             self.hot.put(meta.video_id, meta.generation, -1, cached, sum(v.nbytes for v in cached.values()))
         return cached
+
+
+    async def _read_extra(self, meta: VideoMeta, name: str) -> bytes:
+        try:
+            return await self.store.read_extra(meta, name)
+        except VideoGone as exc:
+            raise video_gone(meta.video_id) from exc
+        except StoreUnavailable as exc:
+            raise Unavailable(str(exc), retry_after_s=2) from exc
+
+    async def frame_png(self, meta: VideoMeta, index: int) -> bytes:
+        """Frame ``index`` as the encoder saw it, PNG (``store.frame_images``)."""
+        return await self._read_extra(meta, image_name(self.frame_index(meta, index)))
+
+    async def frame_rgb(self, meta: VideoMeta, index: int) -> np.ndarray:
+        """Frame ``index`` as the encoder saw it, (H, W, 3) uint8 RGB."""
+        blob = await self.frame_png(meta, index)
+        try:
+            return decode_png(blob)
+        except ValueError as exc:  # corrupt in the store: a miss, never wrong colours
+            await self._drop_corrupt(meta)
+            raise video_gone(meta.video_id) from exc
 
 
 # /tracks: motion-head calls of one request in flight at once (chunks of 8 targets each).

@@ -280,3 +280,35 @@ def test_redis_worker_shutdown_hands_the_job_back(redis_deployment, synthetic_vi
         d.worker("staying").wait_started()
         status = wait_ready(a, vid, timeout=400)
         assert status["attempts"] == 1  # the interrupted run was given back, not failed
+
+
+def test_frames_are_the_pixels_the_model_saw_and_colour_the_points(deployment, synthetic_video):
+    """GET /videos/{id}/frames/{i}: PNG of exactly the processed frame (what the worker's decode
+    and resize gave the encoder); ``colors`` of points and tracks are those pixels."""
+    import cv2
+
+    from fourrc.model.preprocess import resize_frame
+    from fourrc.server.ingest.decode import Sampling, decode
+
+    upload_url, query_url = deployment
+    seen = decode(synthetic_video, Sampling(max_frames=FRAMES), lambda rgb: resize_frame(rgb, RESOLUTION)).frames
+    with httpx.Client(base_url=upload_url, timeout=120) as up, httpx.Client(base_url=query_url, timeout=120) as q:
+        vid = upload(up, synthetic_video, max_frames=FRAMES, resolution=RESOLUTION).json()["id"]
+        wait_ready(q, vid)
+        for i in (0, FRAMES - 1):
+            r = q.get(f"/videos/{vid}/frames/{i}")
+            assert r.status_code == 200 and r.headers["content-type"] == "image/png"
+            png = cv2.cvtColor(cv2.imdecode(np.frombuffer(r.content, np.uint8), cv2.IMREAD_COLOR), cv2.COLOR_BGR2RGB)
+            assert np.array_equal(png, seen[i])
+        jpeg = q.get(f"/videos/{vid}/frames/2", params={"format": "jpeg", "quality": 95})
+        assert jpeg.headers["content-type"] == "image/jpeg" and jpeg.content[:2] == b"\xff\xd8"
+        decoded = cv2.imdecode(np.frombuffer(jpeg.content, np.uint8), cv2.IMREAD_COLOR)[..., ::-1]
+        assert decoded.shape == seen[2].shape and np.abs(decoded.astype(int) - seen[2]).mean() < 4
+        assert_error(q.get(f"/videos/{vid}/frames/{FRAMES}"), 422, "frame_out_of_range")
+        assert_error(q.get(f"/videos/{vid}/frames/0", params={"format": "gif"}), 422)
+        assert_error(q.get("/videos/nope/frames/0"), 404, "not_found")
+
+        f = get_mp(q, "/query", params={"video_id": vid, "source": 3, "target": 5, "fields": "points_target,colors"})["fields"]
+        assert f["colors"].dtype == np.uint8 and np.array_equal(f["colors"], seen[3])
+        tracks = post_mp(q, f"/videos/{vid}/tracks", {"source": 3, "points": [[10, 20], [100.4, 70.6]]})
+        assert np.array_equal(tracks["colors"], np.stack([seen[3][20, 10], seen[3][71, 100]]))

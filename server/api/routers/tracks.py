@@ -1,15 +1,18 @@
-"""``/videos/{id}/tracks`` and ``/videos/{id}/cameras``: trajectories of pixels and all cameras."""
+"""``/videos/{id}/tracks``, ``/videos/{id}/cameras`` and ``/videos/{id}/frames/{i}``: trajectories
+of pixels, all cameras, and the frames as the encoder saw them."""
 
 from __future__ import annotations
 
 import numpy as np
-from fastapi import APIRouter, Depends, Request
+from fastapi import APIRouter, Depends, Query, Request
+from fastapi.responses import Response
 
 from fourrc.server.api.deps import QueryCaller, get_tenant, query_caller, reject_unknown_query
 from fourrc.server.api.docs import errors, with_msgpack
 from fourrc.server.api.schemas import CamerasResult, TracksRequest, TracksResult
 from fourrc.server.api.wire import array_response
 from fourrc.server.errors import Unprocessable
+from fourrc.server.store.frame_images import to_jpeg
 
 
 def source_to_processed(xy: np.ndarray, source_size: tuple[int, int], image_size: tuple[int, int]) -> np.ndarray:
@@ -67,3 +70,26 @@ async def cameras(video_id: str, request: Request, caller: QueryCaller = Depends
         result = await caller.query.cameras(meta)
         result.update(video_id=video_id, image_size=list(meta.image_size))
         return array_response(request, result)
+
+
+@router.get(
+    "/videos/{video_id}/frames/{index}",
+    summary="Frame `index` as the encoder saw it (processed size, exact pixels), PNG or JPEG",
+    response_class=Response,
+    responses={200: {"content": {"image/png": {}, "image/jpeg": {}},
+                     "description": "the (H, W) = image_size frame; PNG is lossless (the pixels the model saw)"},
+               **errors(401, 404, 409, 410, 422, 429, 503)},
+)
+async def frame(
+    video_id: str,
+    index: int,
+    format: str = Query("png", pattern="^(png|jpeg)$", description="png (lossless) or jpeg"),
+    quality: int = Query(90, ge=1, le=100, description="JPEG quality"),
+    caller: QueryCaller = Depends(query_caller),
+):
+    with caller.timer("frames"):
+        meta = await caller.video(video_id)
+        if format == "png":
+            return Response(await caller.query.frame_png(meta, index), media_type="image/png")
+        rgb = await caller.query.frame_rgb(meta, index)
+        return Response(to_jpeg(rgb, quality), media_type="image/jpeg")
