@@ -26,6 +26,9 @@ USER_ERRORS = (ValueError, OSError)
 # name -> (module, one-line help).  Modules are imported lazily.
 COMMANDS: dict[str, tuple[str, str]] = {
     "serve": ("fourrc.server.cli_serve", "run the API server (embedded store and worker unless FOURRC_REDIS_URL is set)"),
+    "upload": ("fourrc.client.cli_upload", "upload a video to a server, print its id (--wait: until it is encoded)"),
+    "status": ("fourrc.client.cli_status", "print a video's status (JSON)"),
+    "query": ("fourrc.client.cli_query", "write one query's arrays (depth, points, motion, ...) to an .npz"),
     "worker": ("fourrc.server.cli_worker", "run an encode worker on the Redis job stream"),
     "keys": ("fourrc.server.cli_keys", "make an API key for a tenant (and the hash line the server needs)"),
     "export": ("fourrc.export.cli", "export the geometry and motion heads to ONNX"),

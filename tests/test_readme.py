@@ -53,6 +53,24 @@ def test_curl_quickstart(server, tmp_path):
     assert np.asarray(cameras["extrinsics"]).shape == (16, 3, 4)
 
 
+def test_shell_quickstart(server, tmp_path):
+    import os
+    from pathlib import Path
+
+    code = localise(snippet("shell"), server)
+    env = {k: v for k, v in os.environ.items() if not k.startswith("FOURRC_")}
+    env.update(FOURRC_URL=server.url, PATH=f"{Path(sys.executable).parent}{os.pathsep}{env.get('PATH', '')}")
+    proc = subprocess.run(["bash", "-euo", "pipefail", "-c", code], cwd=tmp_path, capture_output=True, text=True,
+                          timeout=900, env=env)
+    assert proc.returncode == 0, proc.stderr
+    assert "100% done" in proc.stderr
+    assert json.loads((tmp_path / "status.json").read_text())["status"] == "ready"
+    with np.load(tmp_path / "p3_at_10.npz") as z:
+        assert int(z["source"]) == 3 and int(z["target"]) == 10 and {"points_target", "motion"} <= set(z.files)
+    with np.load(tmp_path / "frame3.npz") as z:
+        assert z["colors"].dtype == np.uint8 and z["colors"].shape == z["points"].shape
+
+
 def test_sdk_quickstart(server, tmp_path):
     code = localise(snippet("sdk"), server)
     proc = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=900)

@@ -261,9 +261,9 @@ def decode(
         raise UndecodableVideo("the upload has no decodable video frame")
     keep = select_frames(stamps, sampling)
     if keep.size == 0:
+        end = "the end" if sampling.end is None else f"end={sampling.end}s"
         raise Unprocessable(
-            f"no frame between start={sampling.start}s and end={sampling.end}s "
-            f"(the video spans {stamps[0]:.3f}-{stamps[-1]:.3f}s)",
+            f"no frame between start={sampling.start}s and {end} (the video spans {stamps[0]:.3f}-{stamps[-1]:.3f}s)",
             code="empty_sampling",
         )
     wanted = set(keep.tolist())
