@@ -44,6 +44,10 @@ class Settings(BaseSettings):
     api_keys_file: Path | None = Field(
         None, description="file of `TENANT:sha256:HEX` lines (`fourrc keys new TENANT` prints one); # comments"
     )
+    cors_origins: str | None = Field(
+        None, description="comma-separated origins browsers may call the API from (CORS), e.g. https://app.example.com; "
+        "`*` for any; unset = no cross-origin access"
+    )
     metrics_tenants: str | None = Field(
         None, description="comma-separated tenants whose keys may read /metrics (deployment-wide figures); "
         "unset = any valid key (403 for other tenants when set)"

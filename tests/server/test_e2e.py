@@ -312,3 +312,28 @@ def test_frames_are_the_pixels_the_model_saw_and_colour_the_points(deployment, s
         assert f["colors"].dtype == np.uint8 and np.array_equal(f["colors"], seen[3])
         tracks = post_mp(q, f"/videos/{vid}/tracks", {"source": 3, "points": [[10, 20], [100.4, 70.6]]})
         assert np.array_equal(tracks["colors"], np.stack([seen[3][20, 10], seen[3][71, 100]]))
+
+
+def test_root_redirects_to_the_docs_and_the_query_has_a_video_path(embedded_server, synthetic_video):
+    with httpx.Client(base_url=embedded_server.url, timeout=120) as http:
+        root = http.get("/", follow_redirects=False)
+        assert root.status_code in (302, 307) and root.headers["location"] == "/docs"
+        vid = upload(http, synthetic_video, max_frames=FRAMES, resolution=RESOLUTION).json()["id"]
+        wait_ready(http, vid)
+        a = get_mp(http, "/query", params={"video_id": vid, "source": 1, "target": 4})
+        b = get_mp(http, f"/videos/{vid}/query", params={"source": 1, "target": 4})
+        assert b["video_id"] == vid and set(a["fields"]) == set(b["fields"])
+        assert all(np.array_equal(a["fields"][k], b["fields"][k]) for k in a["fields"])
+        assert_error(http.get(f"/videos/{vid}/query", params={"source": 1, "trget": 4}), 422, "unknown_parameter")
+        # CORS is off unless FOURRC_CORS_ORIGINS is set: no cross-origin grant
+        pre = http.options("/limits", headers={"Origin": "https://app.example", "Access-Control-Request-Method": "GET"})
+        assert "access-control-allow-origin" not in pre.headers
+
+
+def test_cors_origins_setting(tmp_path):
+    env = {"FOURRC_CORS_ORIGINS": "https://app.example"}
+    with LiveServer(tmp_path, env=env) as server, httpx.Client(base_url=server.url, timeout=60) as http:
+        ok = http.get("/limits", headers={"Origin": "https://app.example"})
+        assert ok.headers["access-control-allow-origin"] == "https://app.example"
+        other = http.get("/limits", headers={"Origin": "https://evil.example"})
+        assert "access-control-allow-origin" not in other.headers

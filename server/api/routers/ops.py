@@ -4,7 +4,7 @@ and the server's limits (these need an API key when the server has keys)."""
 from __future__ import annotations
 
 from fastapi import APIRouter, Depends
-from fastapi.responses import JSONResponse, Response
+from fastapi.responses import JSONResponse, RedirectResponse, Response
 from prometheus_client import CONTENT_TYPE_LATEST, generate_latest
 
 from fourrc.export.manifest import MIN_FRAME_SIDE
@@ -17,6 +17,12 @@ from fourrc.server.errors import Forbidden
 # and probes and scrapers add their own (Prometheus' `params:`, cache-busting).
 router = APIRouter(tags=["operations"])
 authed = APIRouter(tags=["operations"], dependencies=[Depends(get_tenant)])
+
+
+@router.get("/", include_in_schema=False)
+async def root():
+    """A person opening the server's address lands on its API documentation."""
+    return RedirectResponse("/docs")
 
 
 @router.get("/healthz", response_model=Health, summary="The process is alive")

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from fastapi import APIRouter, Depends, Query, Request
 
 from fourrc.server.api.deps import QueryCaller, get_tenant, query_caller, reject_unknown_query
@@ -22,29 +24,46 @@ def resolve_target(query, meta, source: int, target: int | None, target_time: fl
     return source if target is None else query.frame_index(meta, target, "target")
 
 
+@dataclass
+class PairParams:
+    """The query parameters of one (source, target) pair, shared by both GET routes."""
+
+    source: int = Query(ge=0, description="source frame index i")
+    target: int | None = Query(None, ge=0, description="target frame index (default: the source)")
+    target_time: float | None = Query(None, ge=0, le=1e7, description="target time in seconds, snapped to the nearest frame")
+    fields: str | None = Query(None, description=FIELDS_DOC)
+
+
+async def _answer_pair(request: Request, video_id: str, p: PairParams, caller: QueryCaller):
+    with caller.timer("query"):
+        query = caller.query
+        meta = await caller.video(video_id)
+        query.frame_index(meta, p.source, "source")
+        tgt = resolve_target(query, meta, p.source, p.target, p.target_time)
+        selected = parse_fields(p.fields, moving=tgt != p.source)
+        (result,) = await query.query_pairs(meta, [(p.source, tgt)], selected)
+        result.update(video_id=video_id, requested_time=p.target_time)
+        return array_response(request, result)
+
+
 @router.get(
     "/query",
     summary="Geometry of frame `source` and, when the target differs, its motion to the target time",
     responses={200: with_msgpack(QueryResult), **errors(401, 404, 409, 410, 422, 429, 503)},
 )
-async def get_query(
-    request: Request,
-    video_id: str = Query(description="id from POST /videos"),
-    source: int = Query(ge=0, description="source frame index i"),
-    target: int | None = Query(None, ge=0, description="target frame index (default: the source)"),
-    target_time: float | None = Query(None, ge=0, le=1e7, description="target time in seconds, snapped to the nearest frame"),
-    fields: str | None = Query(None, description=FIELDS_DOC),
-    caller: QueryCaller = Depends(query_caller),
-):
-    with caller.timer("query"):
-        query = caller.query
-        meta = await caller.video(video_id)
-        query.frame_index(meta, source, "source")
-        tgt = resolve_target(query, meta, source, target, target_time)
-        selected = parse_fields(fields, moving=tgt != source)
-        (result,) = await query.query_pairs(meta, [(source, tgt)], selected)
-        result.update(video_id=video_id, requested_time=target_time)
-        return array_response(request, result)
+async def get_query(request: Request, video_id: str = Query(description="id from POST /videos"),
+                    p: PairParams = Depends(), caller: QueryCaller = Depends(query_caller)):
+    return await _answer_pair(request, video_id, p, caller)
+
+
+@router.get(
+    "/videos/{video_id}/query",
+    summary="GET /query with the video in the path",
+    responses={200: with_msgpack(QueryResult), **errors(401, 404, 409, 410, 422, 429, 503)},
+)
+async def get_video_query(request: Request, video_id: str, p: PairParams = Depends(),
+                          caller: QueryCaller = Depends(query_caller)):
+    return await _answer_pair(request, video_id, p, caller)
 
 
 @router.post(
