@@ -443,8 +443,11 @@ class _BaseClient:
         return _Call("GET", _video_path(video_id), parse=self._parse_video)
 
     def _list_call(self, limit: int, offset: int) -> _Call:
-        def parse(r: httpx.Response) -> list[Any]:
-            return [self._video(d) for d in r.json()["videos"]]
+        """One page of ``GET /videos``: parses to (videos, total)."""
+
+        def parse(r: httpx.Response) -> tuple[list[Any], int]:
+            doc = r.json()
+            return [self._video(d) for d in doc["videos"]], int(doc["total"])
 
         return _Call("GET", "/videos", params={"limit": _int(limit, "limit"), "offset": _int(offset, "offset")},
                      parse=parse)

@@ -26,6 +26,7 @@ except ImportError:  # pragma: no cover
     from asyncio import sleep as _async_sleep
 
 DEFAULT_POLL_INTERVAL_S = 0.5
+LIST_PAGE = 1000  # the server's largest GET /videos page
 
 __all__ = ["Client", "AsyncClient", "Video", "AsyncVideo"]
 
@@ -282,15 +283,24 @@ class Client(_BaseClient):
         """
         self._run(self._delete_call(video_id))
 
-    def list_videos(self, limit: int = 100, offset: int = 0) -> list[Video]:
-        """Your videos (this API key's tenant), newest first, ``limit`` at a time.
+    def list_videos(self, limit: int | None = None, offset: int = 0) -> list[Video]:
+        """Your videos (this API key's tenant), newest first: ``limit`` of them from ``offset``, or
+        with ``limit=None`` all of them (fetched a page of :data:`LIST_PAGE` at a time, up to the
+        ``total`` the server reports).
 
         Example::
 
             for video in client.list_videos():
                 print(video.id, video.status)
         """
-        return self._run(self._list_call(limit, offset))
+        out: list[Video] = []
+        while limit is None or len(out) < limit:
+            want = LIST_PAGE if limit is None else min(LIST_PAGE, limit - len(out))
+            page, total = self._run(self._list_call(want, offset + len(out)))
+            out += page
+            if not page or offset + len(out) >= total:
+                break
+        return out
 
     def limits(self) -> Limits:
         """The server's limits (``GET /limits``): upload bytes, frames, resolution, batch sizes, rates.
@@ -501,9 +511,16 @@ class AsyncClient(_BaseClient):
         """See :meth:`Client.delete_video`.  Example: ``await client.delete_video(video_id)``."""
         await self._run(self._delete_call(video_id))
 
-    async def list_videos(self, limit: int = 100, offset: int = 0) -> list[AsyncVideo]:
+    async def list_videos(self, limit: int | None = None, offset: int = 0) -> list[AsyncVideo]:
         """Your videos, newest first (see :meth:`Client.list_videos`)."""
-        return await self._run(self._list_call(limit, offset))
+        out: list[AsyncVideo] = []
+        while limit is None or len(out) < limit:
+            want = LIST_PAGE if limit is None else min(LIST_PAGE, limit - len(out))
+            page, total = await self._run(self._list_call(want, offset + len(out)))
+            out += page
+            if not page or offset + len(out) >= total:
+                break
+        return out
 
     async def limits(self) -> Limits:
         """The server's limits (see :meth:`Client.limits`)."""

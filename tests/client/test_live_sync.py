@@ -297,3 +297,20 @@ def test_api_key_against_a_server_with_keys(tmp_path, sample_video):
             video = acme.upload(sample_video, max_frames=FRAMES, resolution=RESOLUTION).wait(timeout=120)
             assert [v.id for v in acme.list_videos()] == [video.id]
             assert video.geometry(0, fields="depth").depth.shape == tuple(video.image_size)
+
+
+def test_list_videos_pages_through_the_total(client, sample_video):
+    """list_videos() with no limit returns every video, fetched page by page up to ``total``."""
+    import fourrc.client._client as sdk
+
+    videos = [client.upload(sample_video, max_frames=k, resolution=RESOLUTION) for k in (1, 2, 3)]
+    ids = {v.wait(timeout=120).id for v in videos}  # encoded: they hold no encode slot of later tests
+    everything = client.list_videos()
+    page = sdk.LIST_PAGE
+    try:
+        sdk.LIST_PAGE = 2  # force several pages
+        paged = client.list_videos()
+        assert [v.id for v in paged] == [v.id for v in everything] and ids <= {v.id for v in paged}
+        assert [v.id for v in client.list_videos(limit=3, offset=1)] == [v.id for v in everything[1:4]]
+    finally:
+        sdk.LIST_PAGE = page
