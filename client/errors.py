@@ -66,7 +66,9 @@ class APIStatusError(FourRCError):
     Attributes: ``status_code``, ``code`` (the server's machine-readable ``error``, e.g.
     ``"not_found"``), ``message`` (the server's text), ``body`` (the decoded error document, with
     any extra keys such as ``video_id``), ``response`` (the ``httpx.Response``), ``retry_after``
-    (seconds from ``Retry-After``, or None) and ``video_id`` (when the server names one).
+    (seconds from ``Retry-After``, or None), ``video_id`` (when the server names one) and
+    ``request_id`` (the server's ``X-Request-ID`` of the request: quote it in a report; the
+    server's log lines carry it).
     """
 
     status_code: int
@@ -80,13 +82,15 @@ class APIStatusError(FourRCError):
         self.code = code or (body.get("error") if isinstance(body, dict) else None) or "http_error"
         self.retry_after: float | None = parse_retry_after(response.headers.get("retry-after"))
         self.video_id: str | None = body.get("video_id") if isinstance(body, dict) else None
+        self.request_id: str | None = response.headers.get("x-request-id")
 
     @property
     def request(self) -> httpx.Request:
         return self.response.request
 
     def __str__(self) -> str:
-        return f"{self.status_code} {self.code}: {self.message}"
+        where = f" (request {self.request_id})" if self.request_id else ""
+        return f"{self.status_code} {self.code}: {self.message}{where}"
 
 
 class BadRequestError(APIStatusError):

@@ -13,6 +13,7 @@ from fastapi import FastAPI
 import fourrc
 from fourrc.server.api import error_handlers
 from fourrc.server.api.body_limit import RequestBodyLimit
+from fourrc.server.api.request_id import RequestID
 from fourrc.server.api.routers import ops, query, tracks, videos
 from fourrc.server.log import configure as configure_logging
 from fourrc.server.services import Services
@@ -55,6 +56,7 @@ def create_app(settings: Settings | None = None, *, start_services: bool = True)
         app.include_router(router)
     # JSON bodies are bounded (the upload has its own streaming limit)
     app.add_middleware(RequestBodyLimit, max_bytes=settings.max_request_bytes, exempt={("POST", "/videos")})
+    app.add_middleware(RequestID)  # outermost but CORS: every response, errors of the body limit included
     if settings.cors_origins:  # off unless configured: browsers on other origins get no access
         from fastapi.middleware.cors import CORSMiddleware
 

@@ -1,4 +1,5 @@
-"""Structured logs: one JSON object per line, with the video id when a record carries one."""
+"""Structured logs: one JSON object per line, with the video id when a record carries one and the
+request id (``X-Request-ID``) of the HTTP request it was logged in."""
 
 from __future__ import annotations
 
@@ -6,6 +7,10 @@ import json
 import logging
 import sys
 import time
+from contextvars import ContextVar
+
+# The id of the HTTP request being served (set by ``api.request_id.RequestID``), None elsewhere.
+REQUEST_ID: ContextVar[str | None] = ContextVar("fourrc_request_id", default=None)
 
 
 class JSONFormatter(logging.Formatter):
@@ -20,6 +25,9 @@ class JSONFormatter(logging.Formatter):
             value = getattr(record, key, None)
             if value is not None:
                 doc[key] = value
+        request_id = REQUEST_ID.get()
+        if request_id is not None:
+            doc["request_id"] = request_id
         if record.exc_info:
             doc["exc"] = self.formatException(record.exc_info)
         return json.dumps(doc, default=str)

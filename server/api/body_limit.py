@@ -9,6 +9,8 @@ import json
 from starlette.exceptions import HTTPException
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
+from fourrc.server.log import REQUEST_ID
+
 
 class RequestBodyLimit:
     def __init__(self, app: ASGIApp, max_bytes: int, exempt: set[tuple[str, str]] = frozenset()):
@@ -26,7 +28,7 @@ class RequestBodyLimit:
         for name, value in scope.get("headers", ()):
             if name == b"content-length" and value.isdigit() and int(value) > self.max_bytes:
                 body = json.dumps({"error": "too_large", "message": self._message(),
-                                   "limit_bytes": self.max_bytes}).encode()
+                                   "limit_bytes": self.max_bytes, "request_id": REQUEST_ID.get()}).encode()
                 await send({"type": "http.response.start", "status": 413,
                             "headers": [(b"content-type", b"application/json"),
                                         (b"content-length", str(len(body)).encode()), (b"connection", b"close")]})

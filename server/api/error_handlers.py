@@ -12,12 +12,18 @@ from starlette.responses import JSONResponse
 from starlette.routing import Match
 
 from fourrc.server.errors import APIError, BadRequest, Unavailable, UnsupportedMediaType
+from fourrc.server.log import REQUEST_ID
 from fourrc.server.store import StoreUnavailable
 
 log = logging.getLogger("fourrc.api")
 
 _HTTP_CODES = {404: "not_found", 405: "method_not_allowed", 406: "not_acceptable", 413: "too_large",
                415: "unsupported_media_type", 401: "unauthorized"}
+
+
+def error_response(body: dict, status: int, headers: dict | None = None) -> JSONResponse:
+    """An error document, with the request's id (``X-Request-ID``) in it."""
+    return JSONResponse({**body, "request_id": REQUEST_ID.get()}, status_code=status, headers=headers)
 
 
 def _count(request: Request, status: int) -> None:
@@ -56,7 +62,7 @@ def install(app: FastAPI) -> None:
     @app.exception_handler(APIError)
     async def api_error(request: Request, exc: APIError):
         _count(request, exc.status)
-        return JSONResponse(exc.body(), status_code=exc.status, headers=exc.headers)
+        return error_response(exc.body(), exc.status, exc.headers)
 
     @app.exception_handler(StoreUnavailable)
     async def store_unavailable(request: Request, exc: StoreUnavailable):
@@ -75,8 +81,8 @@ def install(app: FastAPI) -> None:
             where = ".".join(str(x) for x in e.get("loc", ()) if x not in ("body", "query", "path"))
             parts.append(f"{where}: {e.get('msg')}" if where else str(e.get("msg")))
         detail = [{"loc": list(e.get("loc", ())), "msg": str(e.get("msg")), "type": e.get("type")} for e in errors]
-        return JSONResponse({"error": "invalid_request", "message": "; ".join(parts) or "invalid request",
-                             "detail": detail}, status_code=422)
+        return error_response({"error": "invalid_request", "message": "; ".join(parts) or "invalid request",
+                               "detail": detail}, 422)
 
     @app.exception_handler(StarletteHTTPException)
     async def http_error(request: Request, exc: StarletteHTTPException):
@@ -87,11 +93,10 @@ def install(app: FastAPI) -> None:
         headers = dict(getattr(exc, "headers", None) or {})
         if exc.status_code == 405:  # Starlette names the methods of one route; a path may have several
             headers["Allow"] = ", ".join(_allowed_methods(request))
-        return JSONResponse({"error": code, "message": str(exc.detail)}, status_code=exc.status_code,
-                            headers=headers)
+        return error_response({"error": code, "message": str(exc.detail)}, exc.status_code, headers)
 
     @app.exception_handler(Exception)
     async def unexpected(request: Request, exc: Exception):
         _count(request, 500)
         log.exception("unhandled error on %s %s", request.method, request.url.path)
-        return JSONResponse({"error": "internal_error", "message": "internal server error"}, status_code=500)
+        return error_response({"error": "internal_error", "message": "internal server error"}, 500)

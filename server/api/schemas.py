@@ -19,6 +19,7 @@ StrictNumber = Annotated[float, Field(strict=True, allow_inf_nan=False)]
 class Error(BaseModel):
     error: str = Field(description="machine-readable error code, e.g. not_found, gone, too_large")
     message: str = Field(description="what went wrong and what to do about it")
+    request_id: str | None = Field(None, description="the request's X-Request-ID (also in the server's log lines)")
     model_config = ConfigDict(extra="allow")
 
 

@@ -8,6 +8,7 @@ exactly once however many queries followed.
 
 from __future__ import annotations
 
+import json
 import time
 
 import httpx
@@ -325,6 +326,26 @@ def test_root_redirects_to_the_docs_and_the_query_has_a_video_path(embedded_serv
         assert b["video_id"] == vid and set(a["fields"]) == set(b["fields"])
         assert all(np.array_equal(a["fields"][k], b["fields"][k]) for k in a["fields"])
         assert_error(http.get(f"/videos/{vid}/query", params={"source": 1, "trget": 4}), 422, "unknown_parameter")
+        # every response carries an X-Request-ID; an error body and the server's log name it too
+        ok = http.get("/healthz")
+        assert len(ok.headers["x-request-id"]) == 32
+        missing = http.get("/videos/0123456789abcdef0123456789abcdef", headers={"X-Request-ID": "trace-42.a"})
+        body = assert_error(missing, 404, "not_found")
+        assert missing.headers["x-request-id"] == body["request_id"] == "trace-42.a"
+        odd = http.get("/videos/nope", headers={"X-Request-ID": "not sane id; " + "x" * 80})
+        assert len(odd.headers["x-request-id"]) == 32 and odd.json()["request_id"] == odd.headers["x-request-id"]
+        from fourrc.client import Client, NotFoundError
+
+        with Client(embedded_server.url) as sdk:
+            with pytest.raises(NotFoundError) as err:
+                sdk.get_video("0123456789abcdef0123456789abcdef")
+        assert err.value.request_id and err.value.request_id in str(err.value)
+        r = http.post("/videos", params={"max_frames": FRAMES - 2, "resolution": RESOLUTION},
+                      content=synthetic_video.read_bytes(), headers={"Content-Type": "video/mp4", "X-Request-ID": "upload-7"})
+        assert r.status_code == 202 and r.headers["x-request-id"] == "upload-7"
+        accepted = [json.loads(line) for line in embedded_server.log_tail(400).splitlines()
+                    if line.startswith("{") and "upload accepted" in line]
+        assert any(doc.get("request_id") == "upload-7" for doc in accepted), accepted
         # CORS is off unless FOURRC_CORS_ORIGINS is set: no cross-origin grant
         pre = http.options("/limits", headers={"Origin": "https://app.example", "Access-Control-Request-Method": "GET"})
         assert "access-control-allow-origin" not in pre.headers

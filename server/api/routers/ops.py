@@ -11,7 +11,7 @@ from fourrc.export.manifest import MIN_FRAME_SIDE
 from fourrc.server.api.deps import get_services, get_tenant
 from fourrc.server.api.docs import errors
 from fourrc.server.api.schemas import Health, Limits, ModelInfo, Readiness
-from fourrc.server.errors import Forbidden
+from fourrc.server.errors import Forbidden, Unavailable
 
 # No reject_unknown_query here: these endpoints take no parameters, so there is no typo to catch,
 # and probes and scrapers add their own (Prometheus' `params:`, cache-busting).
@@ -55,8 +55,7 @@ async def metrics(services=Depends(get_services), tenant: str = Depends(get_tena
             responses=errors(401, 503))
 async def model(services=Depends(get_services)):
     if services.model_info is None:
-        return JSONResponse({"error": "unavailable", "message": f"starting ({services.init_state})"},
-                            status_code=503, headers={"Retry-After": "2"})
+        raise Unavailable(f"starting ({services.init_state})", retry_after_s=2)
     return services.model_info
 
 
