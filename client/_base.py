@@ -519,6 +519,10 @@ class _BaseClient:
         return _Call("POST", _video_path(video_id, "/tracks"), json=body, accept=ARRAY_ACCEPT,
                      parse=lambda r: Tracks.from_dict(read_document(r), video_id))
 
+    def _frame_call(self, video_id: str, index: int, fmt: str = "png") -> _Call:
+        return _Call("GET", _video_path(video_id, f"/frames/{_int(index, 'index')}"), params={"format": fmt},
+                     parse=lambda r: r.content)
+
     def _cameras_call(self, video_id: str) -> _Call:
         return _Call("GET", _video_path(video_id, "/cameras"), accept=ARRAY_ACCEPT,
                      parse=lambda r: Cameras.from_dict(read_document(r), video_id))

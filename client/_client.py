@@ -144,6 +144,39 @@ class Video(VideoStatus):
         """
         return self._client._run(self._client._tracks_call(self.id, source, xy, targets, coords))
 
+    def frame_image(self, index: int, format: str = "png") -> bytes:
+        """Frame ``index`` as the encoder saw it: PNG (exact) or JPEG bytes.
+
+        Example::
+
+            open("frame0.png", "wb").write(video.frame_image(0))
+        """
+        return self._client._run(self._client._frame_call(self.id, index, format))
+
+    def export(self, path: str, format: str = "glb", *, target: int | None = None, stride: int = 1,
+               min_confidence: float | None = None):
+        """The whole video's coloured points and cameras in another tool's format:
+
+        - ``glb``: every frame's points at the time of frame ``target`` (each at its own time when
+          None), coloured, with the camera frustums (needs trimesh: ``fourrc[export]``);
+        - ``ply``: the same points, coloured, with their confidence;
+        - ``colmap``: folder ``path`` with a COLMAP text model (``cameras.txt``, ``images.txt``,
+          ``points3D.txt``) and ``images/``;
+        - ``nerfstudio``: folder ``path`` with ``transforms.json`` and ``images/``.
+
+        ``stride`` keeps every stride-th pixel of each point map; ``min_confidence`` drops points
+        below it.  World = frame 0's camera (GLB: in glTF's y-up axes).  Returns the path.
+
+        Example::
+
+            video.export("scene.glb", target=0, stride=2)
+        """
+        from .exports import export_pairs, write_export
+
+        results = self.query(export_pairs(self.frame_count, target), fields="points,points_target,depth_conf,motion_conf,colors")
+        images = [self.frame_image(i) for i in range(self.frame_count)] if format in ("colmap", "nerfstudio") else []
+        return write_export(format, path, results, self.cameras(), images, stride, min_confidence)
+
     def cameras(self) -> Cameras:
         """Every frame's extrinsics (world-to-camera) and intrinsics.
 
@@ -407,6 +440,20 @@ class AsyncVideo(VideoStatus):
                      coords: str = "processed") -> Tracks:
         """See :meth:`Video.tracks`.  Example: ``await video.tracks(0, [(10, 12)])``."""
         return await self._client._run(self._client._tracks_call(self.id, source, xy, targets, coords))
+
+    async def frame_image(self, index: int, format: str = "png") -> bytes:
+        """See :meth:`Video.frame_image`.  Example: ``png = await video.frame_image(0)``."""
+        return await self._client._run(self._client._frame_call(self.id, index, format))
+
+    async def export(self, path: str, format: str = "glb", *, target: int | None = None, stride: int = 1,
+                     min_confidence: float | None = None):
+        """See :meth:`Video.export`.  Example: ``await video.export("scene.glb", target=0)``."""
+        from .exports import export_pairs, write_export
+
+        results = await self.query(export_pairs(self.frame_count, target),
+                                   fields="points,points_target,depth_conf,motion_conf,colors")
+        images = [await self.frame_image(i) for i in range(self.frame_count)] if format in ("colmap", "nerfstudio") else []
+        return write_export(format, path, results, await self.cameras(), images, stride, min_confidence)
 
     async def cameras(self) -> Cameras:
         """See :meth:`Video.cameras`.  Example: ``(await video.cameras()).extrinsics``."""
