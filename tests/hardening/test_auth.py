@@ -115,8 +115,9 @@ def test_tenants_never_see_each_others_videos(tenants, tmp_path):
             never = b.request(method, upath, json=ubody)
             assert theirs.status_code == never.status_code == 404, (method, path, theirs.text)
             assert theirs.headers.keys() == never.headers.keys()
-            # byte for byte the same answer once the id asked for is swapped
-            assert json.loads(theirs.text.replace(vid_a, unknown)) == never.json(), (theirs.text, never.text)
+            # the same answer once the id asked for is swapped (but the request's own random id)
+            same = {k: v for k, v in json.loads(theirs.text.replace(vid_a, unknown)).items() if k != "request_id"}
+            assert same == {k: v for k, v in never.json().items() if k != "request_id"}, (theirs.text, never.text)
         # nothing of A's changed: still listed, still answering, same numbers as before B's tries
         q = msgpack_arrays(a.get("/query", params={"video_id": vid_a, "source": 1, "target": 2, "fields": "motion"},
                                  headers={"Accept": "application/msgpack"}))

@@ -221,7 +221,9 @@ def test_full_latent_redis_evicts_whole_videos_only(faulty):
     with client(d.url) as http, faulty.latents() as r:
         first = upload(http, faulty.clips[5]).json()["id"]
         wait_status(http, first)
-        video_bytes = r.memory_usage(f"{d.prefix}:lat:{first}")
+        # samples=0: every field (the default samples 5 of a hash whose frame parts, PNG frames
+        # and camera tokens differ in size by orders of magnitude)
+        video_bytes = r.memory_usage(f"{d.prefix}:lat:{first}", samples=0)
         r.config_set("maxmemory", r.info("memory")["used_memory"] + int(2.5 * video_bytes))
         ids = [first]
         for clip in faulty.clips[6:8]:
@@ -238,7 +240,8 @@ def test_full_latent_redis_evicts_whole_videos_only(faulty):
                 assert q.status_code == 200 and len(q.json()["fields"]["motion"]) == 84
         assert gone >= 1 and http.get(f"/videos/{ids[-1]}").status_code == 200
         for key in faulty.lat_keys():  # no torn video: every cached key is a committed whole
-            assert r.hget(key, "meta") is not None and r.hlen(key) == 1 + 1 + 3 + 1  # gen, meta, 3 frames, cams
+            # gen, meta, 3 frames, cams, 3 frame images
+            assert r.hget(key, "meta") is not None and r.hlen(key) == 1 + 1 + 3 + 1 + 3
         assert http.get("/videos").json()["total"] >= len(ids)  # job state is on the other Redis
 
         # a Redis that refuses writes (noeviction at maxmemory): the encode fails cleanly
