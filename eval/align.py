@@ -1,4 +1,4 @@
-"""Alignments used by the evaluation protocols (``shared/spec/metrics.md``), numpy only.
+"""Alignments used by the evaluation protocols of the 4RC paper's experiments (§4; stated in ``eval/metrics.py``), numpy only.
 
 - :func:`umeyama` — Umeyama (1991) Sim(3)/SE(3) least squares exactly as evo 1.38.1's
   ``geometry.umeyama_alignment`` (camera-pose protocol B.3): covariance Σ_xy = 1/n Σ (y-μy)(x-μx)ᵀ

@@ -1,4 +1,4 @@
-"""The evaluation metrics of the 4RC paper, following ``shared/spec/metrics.md`` exactly.
+"""The evaluation metrics of the 4RC paper's experiments (§4), each protocol stated below.
 
 One import for training and evaluation code::
 

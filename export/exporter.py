@@ -4,7 +4,7 @@
 ``motion.onnx`` (when the model has a motion head) and ``manifest.json``; ``ensure_export``
 does it once per checkpoint into a cache folder, atomically.
 
-How (serving-notes §3):
+How:
 
 - Each head is wrapped in a small module with positional tensor inputs and a tuple of outputs in
   the manifest's order, traced with ``torch.export.export(strict=False)`` with ``Dim``-typed

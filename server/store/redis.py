@@ -1,6 +1,6 @@
 """The Redis latent store: one hash per video, frames as fields, published by an atomic commit.
 
-Layout of key ``{prefix}:lat:{video_id}`` (see docs/serving-notes in shared/spec, §2):
+Layout of key ``{prefix}:lat:{video_id}``:
 
 - ``gen``: the encode generation that wrote the fields (a new generation wipes the hash first);
 - ``f{index}.{part}``: raw bytes of serialised frame ``index``; a frame larger than
