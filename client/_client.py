@@ -171,10 +171,10 @@ class Video(VideoStatus):
 
             video.export("scene.glb", target=0, stride=2)
         """
-        from .exports import export_pairs, write_export
+        from .exports import EXPORT_FIELDS, FOLDER_FORMATS, export_pairs, write_export
 
-        results = self.query(export_pairs(self.frame_count, target), fields="points,points_target,depth_conf,motion_conf,colors")
-        images = [self.frame_image(i) for i in range(self.frame_count)] if format in ("colmap", "nerfstudio") else []
+        results = self.query(export_pairs(self.frame_count, target), fields=EXPORT_FIELDS)
+        images = [self.frame_image(i) for i in range(self.frame_count)] if format in FOLDER_FORMATS else []
         return write_export(format, path, results, self.cameras(), images, stride, min_confidence)
 
     def cameras(self) -> Cameras:
@@ -448,11 +448,10 @@ class AsyncVideo(VideoStatus):
     async def export(self, path: str, format: str = "glb", *, target: int | None = None, stride: int = 1,
                      min_confidence: float | None = None):
         """See :meth:`Video.export`.  Example: ``await video.export("scene.glb", target=0)``."""
-        from .exports import export_pairs, write_export
+        from .exports import EXPORT_FIELDS, FOLDER_FORMATS, export_pairs, write_export
 
-        results = await self.query(export_pairs(self.frame_count, target),
-                                   fields="points,points_target,depth_conf,motion_conf,colors")
-        images = [await self.frame_image(i) for i in range(self.frame_count)] if format in ("colmap", "nerfstudio") else []
+        results = await self.query(export_pairs(self.frame_count, target), fields=EXPORT_FIELDS)
+        images = [await self.frame_image(i) for i in range(self.frame_count)] if format in FOLDER_FORMATS else []
         return write_export(format, path, results, await self.cameras(), images, stride, min_confidence)
 
     async def cameras(self) -> Cameras:

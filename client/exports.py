@@ -20,6 +20,10 @@ from pathlib import Path
 import numpy as np
 
 FORMATS = ("glb", "ply", "colmap", "nerfstudio")
+FOLDER_FORMATS = ("colmap", "nerfstudio")  # a folder with the frames as images/, not one file
+# What an export asks of GET/POST /query per (source, target) pair: the point map (either kind),
+# its confidence and the colours.
+EXPORT_FIELDS = "points,points_target,depth_conf,motion_conf,colors"
 # OpenCV camera axes (x right, y down, z forward) -> OpenGL's (x right, y up, z backward).
 OPENCV_TO_OPENGL = np.diag([1.0, -1.0, -1.0, 1.0])
 

@@ -180,8 +180,9 @@ class QueryService:
         sources = sorted({s for s, _ in pairs})
         needed_geo = any(f in GEOMETRY_FIELDS for f in fields) or "points_target" in fields or (
             want_motion and len(moving) < len(pairs))  # motion_conf at tau = t_i is depth_conf
+        heads_run = needed_geo or (want_motion and bool(moving))  # else only colours: no latent is read
         needed = set(sources) | ({t for k, (_, t) in enumerate(pairs) if k in moving} if want_motion else set())
-        frames = await self.frames(meta, sorted(needed))
+        frames = await self.frames(meta, sorted(needed)) if heads_run else {}
         geo_task = self.geometry(meta, [frames[s] for s in sources]) if needed_geo else None
         mot_task = (self.motion(meta, [frames[pairs[k][0]] for k in moving], [frames[pairs[k][1]] for k in moving])
                     if want_motion and moving else None)

@@ -12,7 +12,7 @@ from pathlib import Path
 from fastapi import APIRouter, Depends, Query
 from fastapi.responses import Response
 
-from fourrc.client.exports import FORMATS, export_pairs, write_export
+from fourrc.client.exports import EXPORT_FIELDS, FOLDER_FORMATS, FORMATS, export_pairs, write_export
 from fourrc.client.types import Cameras, QueryResult
 from fourrc.server.api.deps import QueryCaller, get_tenant, query_caller, reject_unknown_query
 from fourrc.server.api.docs import errors
@@ -20,7 +20,6 @@ from fourrc.server.query.fields import parse_fields
 
 router = APIRouter(tags=["exports"], dependencies=[Depends(get_tenant), Depends(reject_unknown_query)])
 
-EXPORT_FIELDS = "points,points_target,depth_conf,motion_conf,colors"
 MEDIA = {"glb": "model/gltf-binary", "ply": "application/octet-stream", "colmap": "application/zip",
          "nerfstudio": "application/zip"}
 SUFFIX = {"glb": ".glb", "ply": ".ply", "colmap": ".zip", "nerfstudio": ".zip"}
@@ -29,7 +28,7 @@ SUFFIX = {"glb": ".glb", "ply": ".ply", "colmap": ".zip", "nerfstudio": ".zip"}
 def _build(fmt: str, results: list[dict], cams: dict, images: list[bytes], stride: int,
            min_confidence: float | None) -> bytes:
     with tempfile.TemporaryDirectory(prefix="fourrc-export-") as tmp:
-        out = write_export(fmt, Path(tmp) / f"export{SUFFIX[fmt] if fmt in ('glb', 'ply') else ''}",
+        out = write_export(fmt, Path(tmp) / ("export" if fmt in FOLDER_FORMATS else f"export{SUFFIX[fmt]}"),
                            [QueryResult.from_dict(r) for r in results], Cameras.from_dict(cams), images,
                            stride, min_confidence)
         if out.is_file():
@@ -67,7 +66,7 @@ async def export(
         cams = await query.cameras(meta)
         cams.update(video_id=video_id, image_size=list(meta.image_size))
         images = ([await query.frame_png(meta, i) for i in range(meta.n_frames)]
-                  if format in ("colmap", "nerfstudio") else [])
+                  if format in FOLDER_FORMATS else [])
         body = await asyncio.to_thread(_build, format, results, cams, images, stride, min_confidence)
         name = f"{video_id}{SUFFIX[format]}"
         return Response(body, media_type=MEDIA[format], headers={"Content-Disposition": f'attachment; filename="{name}"'})
