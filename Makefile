@@ -14,7 +14,7 @@ EXTRAS ?= server,dev
 TESTDATA := tests/data
 ONNX_CACHE_DIR ?= $(HOME)/.cache/fourrc/onnx
 
-.PHONY: setup serve test testdata heads openapi clean
+.PHONY: setup serve test lint format testdata heads openapi clean
 
 setup: $(VENV)/.installed
 
@@ -42,7 +42,17 @@ $(TESTDATA)/.done: | setup
 # One ONNX export of the default model's heads, shared by every live server the tests start.
 export FOURRC_TEST_ONNX_CACHE_DIR ?= $(CURDIR)/.cache/test-onnx
 
-test: setup testdata
+# Lint and format check (ruff, configured in pyproject.toml); `make test` runs it first.
+lint: setup
+	$(VENV)/bin/ruff check .
+	$(VENV)/bin/ruff format --check .
+
+# Apply ruff's fixes and formatting.
+format: setup
+	$(VENV)/bin/ruff check --fix .
+	$(VENV)/bin/ruff format .
+
+test: lint testdata
 	$(PY) -m pytest $(PYTEST_ARGS)
 
 serve: setup

@@ -67,13 +67,35 @@ def write_video(path: Path, seed: int, frames: int, height: int = 96, width: int
 def start_server(tmp: Path, threads: int) -> tuple[subprocess.Popen, str]:
     port = free_port()
     env = {k: v for k, v in os.environ.items() if not k.startswith("FOURRC_")}
-    env.update({"FOURRC_UPLOAD_DIR": str(tmp / "uploads"), "FOURRC_QUERY_RATE_PER_S": "0",
-                "FOURRC_ONNX_CACHE_DIR": os.environ.get("FOURRC_ONNX_CACHE_DIR", str(ROOT / ".cache" / "test-onnx")),
-                "FOURRC_ORT_THREADS": str(threads), "FOURRC_TORCH_THREADS": str(threads)})
+    env.update(
+        {
+            "FOURRC_UPLOAD_DIR": str(tmp / "uploads"),
+            "FOURRC_QUERY_RATE_PER_S": "0",
+            "FOURRC_ONNX_CACHE_DIR": os.environ.get("FOURRC_ONNX_CACHE_DIR", str(ROOT / ".cache" / "test-onnx")),
+            "FOURRC_ORT_THREADS": str(threads),
+            "FOURRC_TORCH_THREADS": str(threads),
+        }
+    )
     log = open(tmp / "server.log", "wb")
-    proc = subprocess.Popen([sys.executable, "-m", "uvicorn", "--factory", "fourrc.server.app:create_app",
-                             "--host", "127.0.0.1", "--port", str(port), "--log-level", "warning"],
-                            cwd=ROOT, env=env, stdout=log, stderr=subprocess.STDOUT)
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "uvicorn",
+            "--factory",
+            "fourrc.server.app:create_app",
+            "--host",
+            "127.0.0.1",
+            "--port",
+            str(port),
+            "--log-level",
+            "warning",
+        ],
+        cwd=ROOT,
+        env=env,
+        stdout=log,
+        stderr=subprocess.STDOUT,
+    )
     url = f"http://127.0.0.1:{port}"
     deadline = time.monotonic() + 900
     while time.monotonic() < deadline:
@@ -122,8 +144,10 @@ def batch_report(before: str, after: str) -> list[str]:
             if cum - prev > 0:
                 dist.append(f"<={le}: {int(cum - prev)}")
             prev = cum
-        lines.append(f"  {head:8s} {int(calls):5d} calls, {int(items):6d} items, mean batch {items / calls:.2f}  "
-                     f"[{', '.join(dist)}]")
+        lines.append(
+            f"  {head:8s} {int(calls):5d} calls, {int(items):6d} items, mean batch {items / calls:.2f}  "
+            f"[{', '.join(dist)}]"
+        )
     return lines
 
 
@@ -151,8 +175,12 @@ async def main(args) -> None:
             vids = []
             for seed in range(args.videos):
                 path = write_video(tmp / f"v{seed}.mp4", seed + 1, FRAMES)
-                r = await http.post("/videos", params={"max_frames": FRAMES, "resolution": RESOLUTION},
-                                    content=path.read_bytes(), headers={"Content-Type": "video/mp4"})
+                r = await http.post(
+                    "/videos",
+                    params={"max_frames": FRAMES, "resolution": RESOLUTION},
+                    content=path.read_bytes(),
+                    headers={"Content-Type": "video/mp4"},
+                )
                 r.raise_for_status()
                 vids.append(r.json()["id"])
             for vid in vids:
@@ -160,8 +188,12 @@ async def main(args) -> None:
             # the encode that runs during the load
             bikes = ROOT / "tests" / "data" / "bikes.mp4"
             long_path = bikes if bikes.exists() else write_video(tmp / "long.mp4", 99, 120)
-            r = await http.post("/videos", params={"max_frames": 32, "resolution": 252, "start": random.random()},
-                                content=long_path.read_bytes(), headers={"Content-Type": "video/mp4"})
+            r = await http.post(
+                "/videos",
+                params={"max_frames": 32, "resolution": 252, "start": random.random()},
+                content=long_path.read_bytes(),
+                headers={"Content-Type": "video/mp4"},
+            )
             r.raise_for_status()
             encoding = r.json()["id"]
             metrics_before = (await http.get("/metrics")).text
@@ -181,8 +213,9 @@ async def main(args) -> None:
                     return kind, http.get("/query", params={"video_id": vid, "source": s, "fields": "depth,points"})
                 if kind == "motion":
                     t = (s + rng.randrange(1, FRAMES)) % FRAMES
-                    return kind, http.get("/query", params={"video_id": vid, "source": s, "target": t,
-                                                            "fields": "motion,points_target"})
+                    return kind, http.get(
+                        "/query", params={"video_id": vid, "source": s, "target": t, "fields": "motion,points_target"}
+                    )
                 targets = rng.sample(range(FRAMES), 4)
                 return kind, http.post(f"/videos/{vid}/tracks", json={"source": s, "points": xy, "targets": targets})
 
@@ -216,11 +249,14 @@ async def main(args) -> None:
 
     every = [x for v in latencies.values() for x in v]
     ok = len(every)
-    print(f"fourrc load: {url}  cores: {os.cpu_count()}  clients: {args.clients}  videos: {args.videos} "
-          f"x {FRAMES} frames at {RESOLUTION}  ORT/torch threads: {args.threads if proc else 'server default'}")
+    print(
+        f"fourrc load: {url}  cores: {os.cpu_count()}  clients: {args.clients}  videos: {args.videos} "
+        f"x {FRAMES} frames at {RESOLUTION}  ORT/torch threads: {args.threads if proc else 'server default'}"
+    )
     print(f"encode during the load: {status_during} at the start, {status_after} at the end")
-    print(f"requests: {sent} sent in {elapsed:.1f} s, {ok} ok, {sum(errors.values())} errors "
-          f"-> {ok / elapsed:.1f} ok/s")
+    print(
+        f"requests: {sent} sent in {elapsed:.1f} s, {ok} ok, {sum(errors.values())} errors -> {ok / elapsed:.1f} ok/s"
+    )
 
     def pct(xs):
         a = np.asarray(xs) * 1000

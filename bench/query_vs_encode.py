@@ -54,8 +54,19 @@ class Server:
         self.log = open(tmp / f"server-{self.port}.log", "wb")
 
     def __enter__(self):
-        cmd = [sys.executable, "-m", "uvicorn", "--factory", "fourrc.server.app:create_app", "--host",
-               "127.0.0.1", "--port", str(self.port), "--log-level", "warning"]
+        cmd = [
+            sys.executable,
+            "-m",
+            "uvicorn",
+            "--factory",
+            "fourrc.server.app:create_app",
+            "--host",
+            "127.0.0.1",
+            "--port",
+            str(self.port),
+            "--log-level",
+            "warning",
+        ]
         self.proc = subprocess.Popen(cmd, cwd=ROOT, env=self.env, stdout=self.log, stderr=subprocess.STDOUT)
         deadline = time.monotonic() + 1200
         while time.monotonic() < deadline:
@@ -75,8 +86,12 @@ class Server:
 
 
 def upload_and_wait(http: httpx.Client, path: Path, frames: int, resolution: int) -> dict:
-    r = http.post("/videos", params={"max_frames": frames, "resolution": resolution}, content=path.read_bytes(),
-                  headers={"Content-Type": "video/mp4"})
+    r = http.post(
+        "/videos",
+        params={"max_frames": frames, "resolution": resolution},
+        content=path.read_bytes(),
+        headers={"Content-Type": "video/mp4"},
+    )
     r.raise_for_status()
     vid = r.json()["id"]
     while True:
@@ -94,13 +109,18 @@ def pct(values: list[float], q: float) -> float:
 
 
 def run_preset(preset: str, frame_counts: list[int], resolution: int, repeats: int, threads: int, tmp: Path) -> None:
-    env = {"FOURRC_ORT_THREADS": str(threads), "FOURRC_TORCH_THREADS": str(threads),
-           "FOURRC_ONNX_CACHE_DIR": str(ROOT / ".cache" / "bench-query" / "onnx")}
+    env = {
+        "FOURRC_ORT_THREADS": str(threads),
+        "FOURRC_TORCH_THREADS": str(threads),
+        "FOURRC_ONNX_CACHE_DIR": str(ROOT / ".cache" / "bench-query" / "onnx"),
+    }
     if preset != "tiny":
         env["FOURRC_CHECKPOINT"] = str(small_checkpoint(ROOT / ".cache" / "bench-query"))
     videos = {}
-    with Server(env, tmp) as server, httpx.Client(base_url=server.url, timeout=300,
-                                                   headers={"Accept": "application/msgpack"}) as http:
+    with (
+        Server(env, tmp) as server,
+        httpx.Client(base_url=server.url, timeout=300, headers={"Accept": "application/msgpack"}) as http,
+    ):
         model = httpx.get(server.url + "/model").json()
         for n in frame_counts:
             path = write_synthetic_video(tmp / f"scene-{n}.mp4", seed=11, frames=n, height=192, width=256)
@@ -111,8 +131,10 @@ def run_preset(preset: str, frame_counts: list[int], resolution: int, repeats: i
             for n in frame_counts:
                 vid = videos[n]["id"]
                 src = i % n
-                for kind, params in (("geometry", {"fields": "depth,points"}),
-                                     ("motion", {"target": (src + n // 2) % n, "fields": "motion,points_target"})):
+                for kind, params in (
+                    ("geometry", {"fields": "depth,points"}),
+                    ("motion", {"target": (src + n // 2) % n, "fields": "motion,points_target"}),
+                ):
                     t0 = time.perf_counter()
                     r = http.get("/query", params={"video_id": vid, "source": src, **params})
                     r.raise_for_status()
@@ -120,19 +142,25 @@ def run_preset(preset: str, frame_counts: list[int], resolution: int, repeats: i
                         lat[(n, kind)].append(time.perf_counter() - t0)
     H, W = videos[frame_counts[0]]["image_size"]
     weights = "seeded random weights" if preset != "tiny" else ("trained" if model["trained"] else "untrained")
-    print(f"\n## preset {preset} ({model['hash'][:10]}, {weights}), frames {H}x{W} "
-          f"(patch grid {H // 14}x{W // 14}), {threads} thread(s), {repeats} queries each")
+    print(
+        f"\n## preset {preset} ({model['hash'][:10]}, {weights}), frames {H}x{W} "
+        f"(patch grid {H // 14}x{W // 14}), {threads} thread(s), {repeats} queries each"
+    )
     print("| N frames | encode s | geometry p50 / p95 ms | motion p50 / p95 ms | encode / motion p50 |")
     print("|---|---|---|---|---|")
     for n in frame_counts:
         enc = videos[n]["encode_seconds"]
         g, m = lat[(n, "geometry")], lat[(n, "motion")]
-        print(f"| {n} | {enc:.2f} | {pct(g, .5) * 1e3:.1f} / {pct(g, .95) * 1e3:.1f} | "
-              f"{pct(m, .5) * 1e3:.1f} / {pct(m, .95) * 1e3:.1f} | {enc / pct(m, .5):.0f}x |")
+        print(
+            f"| {n} | {enc:.2f} | {pct(g, 0.5) * 1e3:.1f} / {pct(g, 0.95) * 1e3:.1f} | "
+            f"{pct(m, 0.5) * 1e3:.1f} / {pct(m, 0.95) * 1e3:.1f} | {enc / pct(m, 0.5):.0f}x |"
+        )
     if len(frame_counts) >= 2:
         a, b = frame_counts[0], frame_counts[-1]
         ratio = statistics.median(lat[(b, "motion")]) / statistics.median(lat[(a, "motion")])
-        print(f"motion query p50 at N={b} / N={a}: {ratio:.2f}  (encode grows {videos[b]['encode_seconds'] / videos[a]['encode_seconds']:.1f}x)")
+        print(
+            f"motion query p50 at N={b} / N={a}: {ratio:.2f}  (encode grows {videos[b]['encode_seconds'] / videos[a]['encode_seconds']:.1f}x)"
+        )
 
 
 def main() -> None:

@@ -41,8 +41,14 @@ def build(args):
     torch.manual_seed(0)
     config = ModelConfig(preset=args.preset)
     model = FourRC(config).eval()
-    info = CheckpointInfo(hash=state_hash(model, config), format="random", preset=args.preset, config=config,
-                          missing_parts=missing_parts(config), trained=False)
+    info = CheckpointInfo(
+        hash=state_hash(model, config),
+        format="random",
+        preset=args.preset,
+        config=config,
+        missing_parts=missing_parts(config),
+        trained=False,
+    )
     model.checkpoint_hash = info.hash
     return model, info
 
@@ -93,11 +99,20 @@ def main(argv=None) -> int:
     records = latent.split()
     frame_bytes = len(records[0].to_bytes("float16"))
     result = {
-        "preset": info.preset, "format": info.format, "params_M": round(params / 1e6, 1), "device": args.device,
-        "threads": torch.get_num_threads(), "frames": args.frames, "image_size": [H, W],
-        "patch_grid": [H // 14, W // 14], "load_s": round(load_s, 1), "encode_s": round(encode_s, 2),
-        "encode_s_per_frame": round(encode_s / args.frames, 2), "peak_rss_GiB": round(peak_rss_gib(), 2),
-        "latent_bytes_per_frame": frame_bytes, "latent_MiB_per_frame": round(frame_bytes / 2**20, 2),
+        "preset": info.preset,
+        "format": info.format,
+        "params_M": round(params / 1e6, 1),
+        "device": args.device,
+        "threads": torch.get_num_threads(),
+        "frames": args.frames,
+        "image_size": [H, W],
+        "patch_grid": [H // 14, W // 14],
+        "load_s": round(load_s, 1),
+        "encode_s": round(encode_s, 2),
+        "encode_s_per_frame": round(encode_s / args.frames, 2),
+        "peak_rss_GiB": round(peak_rss_gib(), 2),
+        "latent_bytes_per_frame": frame_bytes,
+        "latent_MiB_per_frame": round(frame_bytes / 2**20, 2),
     }
     if args.device.startswith("cuda"):
         result["cuda_peak_GiB"] = round(torch.cuda.max_memory_allocated() / 2**30, 2)
@@ -116,8 +131,9 @@ def main(argv=None) -> int:
         calls = {
             "geometry": lambda: heads.geometry.run({"patch_tokens": pt(f0), "camera_token": f0.camera_token[None]}),
             "camera": lambda: heads.camera.run({"camera_token": f0.camera_token[None], "image_size": np.array([H, W])}),
-            "motion": lambda: heads.motion.run({"source_tokens": pt(f0), "target_tokens": pt(f1),
-                                                "target_time_token": f1.time_token[None]}),
+            "motion": lambda: heads.motion.run(
+                {"source_tokens": pt(f0), "target_tokens": pt(f1), "target_time_token": f1.time_token[None]}
+            ),
         }
         for name, call in calls.items():
             call()  # warm-up

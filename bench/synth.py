@@ -16,11 +16,11 @@ import os
 os.environ.setdefault("OMP_NUM_THREADS", "1")  # one BLAS thread per process: workers scale by process
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
-import argparse  # noqa: E402
-import time  # noqa: E402
-from concurrent.futures import ProcessPoolExecutor  # noqa: E402
+import argparse
+import time
+from concurrent.futures import ProcessPoolExecutor
 
-from fourrc.synth import generate_scene  # noqa: E402
+from fourrc.synth import generate_scene
 
 RESOLUTIONS = ((128, 160), (256, 320))
 
@@ -39,8 +39,10 @@ def main() -> None:
     ap.add_argument("--frames", type=int, default=24)
     ap.add_argument("--workers", type=int, default=2)
     a = ap.parse_args()
-    print(f"fourrc.synth: {a.frames}-frame clips, {a.clips} clips per measurement, cpu_count={os.cpu_count()}, "
-          f"load average before: {os.getloadavg()[0]:.2f}")
+    print(
+        f"fourrc.synth: {a.frames}-frame clips, {a.clips} clips per measurement, cpu_count={os.cpu_count()}, "
+        f"load average before: {os.getloadavg()[0]:.2f}"
+    )
     generate_scene(0, 2, 32, 32)  # warm-up (imports, caches)
     for h, w in RESOLUTIONS:
         jobs = [(1000 + i, a.frames, h, w) for i in range(a.clips)]

@@ -28,7 +28,10 @@ DENSE_AND_MOTION = ("depth", "depth_grad", "ray", "motion", "motion_grad")
 def clips_per_second(cfg: TrainConfig, model, steps: int, first_step: int) -> float:
     model = copy.deepcopy(model)
     opt, sched = build_optimizer(model, cfg)
-    batches = [sample_batch(cfg.data, cfg.augment, cfg.seed, k, cfg.batch_size) for k in range(first_step, first_step + steps + 1)]
+    batches = [
+        sample_batch(cfg.data, cfg.augment, cfg.seed, k, cfg.batch_size)
+        for k in range(first_step, first_step + steps + 1)
+    ]
     train_step(model, opt, sched, cfg, first_step, batches[0])  # warm-up (allocations, kernels)
     if model.encoder.patch_embed.proj.weight.is_cuda:
         torch.cuda.synchronize()

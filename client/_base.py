@@ -15,9 +15,10 @@ import mimetypes
 import os
 import random
 import time
+from collections.abc import AsyncIterable, AsyncIterator, Callable, Generator, Iterable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, AsyncIterable, AsyncIterator, Callable, Generator, Iterable, Iterator
+from typing import Any
 from urllib.parse import quote
 
 import httpx
@@ -27,8 +28,15 @@ import numpy as np
 from fourrc import __version__
 
 from .errors import (
-    APIConnectionError, APITimeoutError, FourRCError, GoneError, NotFoundError, VideoFailedError,
-    WaitTimeoutError, error_class, parse_retry_after,
+    APIConnectionError,
+    APITimeoutError,
+    FourRCError,
+    GoneError,
+    NotFoundError,
+    VideoFailedError,
+    WaitTimeoutError,
+    error_class,
+    parse_retry_after,
 )
 from .types import Cameras, Geometry, Limits, ModelInfo, Motion, QueryResult, Readiness, Tracks, VideoStatus
 
@@ -44,8 +52,14 @@ MSGPACK = "application/msgpack"
 ARRAY_ACCEPT = f"{MSGPACK}, application/json;q=0.5"
 JSON = "application/json"
 MOTION_DEFAULT_FIELDS = ("motion", "motion_conf", "points_target")
-EXTRA_VIDEO_TYPES = {".mkv": "video/x-matroska", ".webm": "video/webm", ".m4v": "video/x-m4v",
-                     ".mov": "video/quicktime", ".mp4": "video/mp4", ".avi": "video/x-msvideo"}
+EXTRA_VIDEO_TYPES = {
+    ".mkv": "video/x-matroska",
+    ".webm": "video/webm",
+    ".m4v": "video/x-m4v",
+    ".mov": "video/quicktime",
+    ".mp4": "video/mp4",
+    ".avi": "video/x-msvideo",
+}
 
 ProgressFn = Callable[[int, "int | None"], Any]
 
@@ -109,8 +123,14 @@ class _UploadBody:
     (a pipe, an iterator of bytes).  ``on_progress(bytes_sent, total)`` is called after each chunk
     is handed to the transport; ``total`` is None when the size is unknown."""
 
-    def __init__(self, source: Any, *, chunk_size: int = UPLOAD_CHUNK, on_progress: ProgressFn | None = None,
-                 content_type: str | None = None):
+    def __init__(
+        self,
+        source: Any,
+        *,
+        chunk_size: int = UPLOAD_CHUNK,
+        on_progress: ProgressFn | None = None,
+        content_type: str | None = None,
+    ):
         if chunk_size < 1:
             raise ValueError("chunk_size must be >= 1")
         self.chunk_size = chunk_size
@@ -155,8 +175,10 @@ class _UploadBody:
             self.total = None
             self.replayable = False
         else:
-            raise TypeError(f"upload() takes a path, bytes, a binary file object or an iterable of bytes, "
-                            f"not {type(source).__name__}")
+            raise TypeError(
+                f"upload() takes a path, bytes, a binary file object or an iterable of bytes, "
+                f"not {type(source).__name__}"
+            )
         self.content_type = content_type or content_type_for(name)
 
     def headers(self) -> dict[str, str]:
@@ -176,7 +198,7 @@ class _UploadBody:
         n = self.chunk_size
         if self._bytes is not None:
             for i in range(0, self._bytes.nbytes, n):
-                yield bytes(self._bytes[i:i + n])
+                yield bytes(self._bytes[i : i + n])
         elif self._path is not None:
             with open(self._path, "rb") as fh:
                 while chunk := fh.read(n):
@@ -290,8 +312,9 @@ def _pair(p: Any) -> dict:
         out = {"source": _int(s, "source")}
         if t is not None:
             if isinstance(t, (float, np.floating)):
-                raise TypeError("a (source, target) pair takes frame indices; for a time use "
-                                "{'source': s, 'target_time': seconds}")
+                raise TypeError(
+                    "a (source, target) pair takes frame indices; for a time use {'source': s, 'target_time': seconds}"
+                )
             out["target"] = _int(t, "target")
         return out
     raise TypeError(f"a pair is (source, target), a source index or a dict, not {p!r}")
@@ -302,9 +325,16 @@ class _BaseClient:
     _is_async = False
     _video_cls: type = VideoStatus
 
-    def __init__(self, base_url: str | None = None, *, api_key: str | None = None, timeout: Any = NOT_GIVEN,
-                 max_retries: int = DEFAULT_MAX_RETRIES, http_client: Any = None,
-                 headers: dict[str, str] | None = None):
+    def __init__(
+        self,
+        base_url: str | None = None,
+        *,
+        api_key: str | None = None,
+        timeout: Any = NOT_GIVEN,
+        max_retries: int = DEFAULT_MAX_RETRIES,
+        http_client: Any = None,
+        headers: dict[str, str] | None = None,
+    ):
         base_url = base_url or os.environ.get("FOURRC_BASE_URL") or DEFAULT_BASE_URL
         self.base_url = str(base_url).rstrip("/")
         if not self.base_url.startswith(("http://", "https://")):
@@ -327,10 +357,14 @@ class _BaseClient:
         return f"{type(self).__name__}(base_url={self.base_url!r})"
 
     def _copy_kwargs(self, timeout: Any, max_retries: int | None) -> dict:
-        return dict(base_url=self.base_url, api_key=self.api_key,
-                    timeout=self.timeout if timeout is NOT_GIVEN else timeout,
-                    max_retries=self.max_retries if max_retries is None else max_retries,
-                    http_client=self._http, headers=self.default_headers)
+        return dict(
+            base_url=self.base_url,
+            api_key=self.api_key,
+            timeout=self.timeout if timeout is NOT_GIVEN else timeout,
+            max_retries=self.max_retries if max_retries is None else max_retries,
+            http_client=self._http,
+            headers=self.default_headers,
+        )
 
     # -- request building --------------------------------------------------------------------
     def _headers(self, call: _Call) -> dict[str, str]:
@@ -347,8 +381,14 @@ class _BaseClient:
         if call.upload is not None:
             content = call.upload.async_stream() if self._is_async else call.upload.sync_stream()
         return self._http.build_request(
-            call.method, self.base_url + call.path, params=params or None, json=call.json, content=content,
-            headers=self._headers(call), timeout=call.timeout or self.timeout)
+            call.method,
+            self.base_url + call.path,
+            params=params or None,
+            json=call.json,
+            content=content,
+            headers=self._headers(call),
+            timeout=call.timeout or self.timeout,
+        )
 
     # -- the retry policy --------------------------------------------------------------------
     def _replayable(self, call: _Call) -> bool:
@@ -361,7 +401,7 @@ class _BaseClient:
             if retry_after > MAX_RETRY_AFTER_S:
                 return None
             return retry_after * (1.0 + 0.1 * random.random())
-        backoff = min(INITIAL_BACKOFF_S * (2.0 ** attempt), MAX_BACKOFF_S)
+        backoff = min(INITIAL_BACKOFF_S * (2.0**attempt), MAX_BACKOFF_S)
         return backoff * (1.0 - 0.25 * random.random())
 
     @staticmethod
@@ -378,15 +418,18 @@ class _BaseClient:
             request = self._build_request(call)
             response, exc = yield _Send(request, call.stream)
             if exc is not None:
-                if (attempt < retries and self._replayable(call) and (call.idempotent or self._unsent(exc))):
+                if attempt < retries and self._replayable(call) and (call.idempotent or self._unsent(exc)):
                     maybe_delivered = maybe_delivered or not self._unsent(exc)
                     yield _Sleep(self._retry_delay(attempt, None))
                     attempt += 1
                     continue
                 raise self._connection_error(exc, request) from exc
             status = response.status_code
-            if (response.is_success or status in call.ok_statuses
-                    or (maybe_delivered and status in call.ok_after_replay)):
+            if (
+                response.is_success
+                or status in call.ok_statuses
+                or (maybe_delivered and status in call.ok_after_replay)
+            ):
                 return response if call.parse is None else call.parse(response)
             if attempt < retries and status in RETRY_STATUSES and self._replayable(call):
                 delay = self._retry_delay(attempt, parse_retry_after(response.headers.get("retry-after")))
@@ -430,12 +473,29 @@ class _BaseClient:
         return self._video(response.json())
 
     # -- calls (shared by both clients) ------------------------------------------------------
-    def _upload_call(self, source: Any, *, max_frames: int | None, stride: int | None, fps: float | None,
-                     start: float | None, end: float | None, resolution: int | None,
-                     on_progress: ProgressFn | None, content_type: str | None, chunk_size: int) -> _Call:
+    def _upload_call(
+        self,
+        source: Any,
+        *,
+        max_frames: int | None,
+        stride: int | None,
+        fps: float | None,
+        start: float | None,
+        end: float | None,
+        resolution: int | None,
+        on_progress: ProgressFn | None,
+        content_type: str | None,
+        chunk_size: int,
+    ) -> _Call:
         body = _UploadBody(source, chunk_size=chunk_size, on_progress=on_progress, content_type=content_type)
-        params = {"max_frames": max_frames, "stride": stride, "fps": fps, "start": start, "end": end,
-                  "resolution": resolution}
+        params = {
+            "max_frames": max_frames,
+            "stride": stride,
+            "fps": fps,
+            "start": start,
+            "end": end,
+            "resolution": resolution,
+        }
         # Uploads are content-addressed (same file + settings = same id), so a replay is safe.
         return _Call("POST", "/videos", params=params, upload=body, parse=self._parse_video)
 
@@ -449,8 +509,9 @@ class _BaseClient:
             doc = r.json()
             return [self._video(d) for d in doc["videos"]], int(doc["total"])
 
-        return _Call("GET", "/videos", params={"limit": _int(limit, "limit"), "offset": _int(offset, "offset")},
-                     parse=parse)
+        return _Call(
+            "GET", "/videos", params={"limit": _int(limit, "limit"), "offset": _int(offset, "offset")}, parse=parse
+        )
 
     def _limits_call(self) -> _Call:
         return _Call("GET", "/limits", parse=lambda r: Limits.from_dict(r.json()))
@@ -461,32 +522,54 @@ class _BaseClient:
     def _delete_call(self, video_id: str) -> _Call:
         return _Call("DELETE", _video_path(video_id), parse=lambda r: None, ok_after_replay=frozenset({404}))
 
-    def _query_get(self, video_id: str, source: int, *, target: int | None, target_time: float | None,
-                   fields: Any, cls: type[QueryResult]) -> _Call:
+    def _query_get(
+        self,
+        video_id: str,
+        source: int,
+        *,
+        target: int | None,
+        target_time: float | None,
+        fields: Any,
+        cls: type[QueryResult],
+    ) -> _Call:
         if target is not None and target_time is not None:
             raise ValueError("give target or target_time, not both")
-        params = {"video_id": video_id, "source": _int(source, "source"),
-                  "target": None if target is None else _int(target, "target"),
-                  "target_time": None if target_time is None else float(target_time),
-                  "fields": _fields_param(fields)}
-        return _Call("GET", "/query", params=params, accept=ARRAY_ACCEPT,
-                     parse=lambda r: cls.from_dict(read_document(r), video_id))
+        params = {
+            "video_id": video_id,
+            "source": _int(source, "source"),
+            "target": None if target is None else _int(target, "target"),
+            "target_time": None if target_time is None else float(target_time),
+            "fields": _fields_param(fields),
+        }
+        return _Call(
+            "GET",
+            "/query",
+            params=params,
+            accept=ARRAY_ACCEPT,
+            parse=lambda r: cls.from_dict(read_document(r), video_id),
+        )
 
     def _geometry_call(self, video_id: str, frame: int, fields: Any) -> _Call:
         return self._query_get(video_id, frame, target=None, target_time=None, fields=fields, cls=Geometry)
 
-    def _motion_call(self, video_id: str, source: int, target: int | None, target_time: float | None,
-                     fields: Any) -> _Call:
+    def _motion_call(
+        self, video_id: str, source: int, target: int | None, target_time: float | None, fields: Any
+    ) -> _Call:
         if target is None and target_time is None:
             raise ValueError("motion() needs a target frame or a target_time")
-        return self._query_get(video_id, source, target=target, target_time=target_time,
-                               fields=MOTION_DEFAULT_FIELDS if fields is None else fields, cls=Motion)
+        return self._query_get(
+            video_id,
+            source,
+            target=target,
+            target_time=target_time,
+            fields=MOTION_DEFAULT_FIELDS if fields is None else fields,
+            cls=Motion,
+        )
 
     def _points_call(self, video_id: str, source: int, target: int | None, target_time: float | None) -> _Call:
         still = target_time is None and (target is None or target == source)
         fields = ("points", "depth_conf", "colors") if still else ("points_target", "motion_conf", "colors")
-        call = self._query_get(video_id, source, target=target, target_time=target_time, fields=fields,
-                               cls=QueryResult)
+        call = self._query_get(video_id, source, target=target, target_time=target_time, fields=fields, cls=QueryResult)
         parse = call.parse
         call.parse = lambda r: parse(r).point_map()
         return call
@@ -516,16 +599,29 @@ class _BaseClient:
         body: dict[str, Any] = {"source": _int(source, "source"), "points": pts.tolist(), "coords": coords}
         if targets is not None:
             body["targets"] = [_int(t, "target") for t in targets]
-        return _Call("POST", _video_path(video_id, "/tracks"), json=body, accept=ARRAY_ACCEPT,
-                     parse=lambda r: Tracks.from_dict(read_document(r), video_id))
+        return _Call(
+            "POST",
+            _video_path(video_id, "/tracks"),
+            json=body,
+            accept=ARRAY_ACCEPT,
+            parse=lambda r: Tracks.from_dict(read_document(r), video_id),
+        )
 
     def _frame_call(self, video_id: str, index: int, fmt: str = "png") -> _Call:
-        return _Call("GET", _video_path(video_id, f"/frames/{_int(index, 'index')}"), params={"format": fmt},
-                     parse=lambda r: r.content)
+        return _Call(
+            "GET",
+            _video_path(video_id, f"/frames/{_int(index, 'index')}"),
+            params={"format": fmt},
+            parse=lambda r: r.content,
+        )
 
     def _cameras_call(self, video_id: str) -> _Call:
-        return _Call("GET", _video_path(video_id, "/cameras"), accept=ARRAY_ACCEPT,
-                     parse=lambda r: Cameras.from_dict(read_document(r), video_id))
+        return _Call(
+            "GET",
+            _video_path(video_id, "/cameras"),
+            accept=ARRAY_ACCEPT,
+            parse=lambda r: Cameras.from_dict(read_document(r), video_id),
+        )
 
     def _model_call(self) -> _Call:
         return _Call("GET", "/model", parse=lambda r: ModelInfo.from_dict(r.json()))
@@ -541,8 +637,14 @@ class _BaseClient:
 
     def _events_call(self, video_id: str, read_timeout: float) -> _Call:
         t = self.timeout
-        return _Call("GET", _video_path(video_id, "/events"), accept="text/event-stream", stream=True,
-                     max_retries=0, timeout=httpx.Timeout(t.connect, read=read_timeout, write=t.write, pool=t.pool))
+        return _Call(
+            "GET",
+            _video_path(video_id, "/events"),
+            accept="text/event-stream",
+            stream=True,
+            max_retries=0,
+            timeout=httpx.Timeout(t.connect, read=read_timeout, write=t.write, pool=t.pool),
+        )
 
 
 # -- waiting (shared state of Video.wait) ----------------------------------------------------
@@ -608,19 +710,22 @@ class _Waiter:
         # "expired" (a listed video whose latents are gone) is not terminal here: the next poll of
         # GET /videos/{id} answers 410 and raises GoneError with the server's message.
         if self.video.status == "failed":
-            raise VideoFailedError(f"video {self.video.id} failed to encode: {self.video.error or 'unknown error'}",
-                                   video=self.video)
+            raise VideoFailedError(
+                f"video {self.video.id} failed to encode: {self.video.error or 'unknown error'}", video=self.video
+            )
         return self.video.status == "ready"
 
     def timeout_error(self) -> WaitTimeoutError:
         v = self.video
-        return WaitTimeoutError(f"video {v.id} is still {v.status} ({v.progress:.0%}) after {self.timeout} s",
-                                video=v)
+        return WaitTimeoutError(f"video {v.id} is still {v.status} ({v.progress:.0%}) after {self.timeout} s", video=v)
 
     def deleted_error(self, response: httpx.Response) -> NotFoundError:
-        return NotFoundError(f"video {self.video.id} was deleted while waiting", response=response,
-                             body={"error": "not_found", "message": "deleted", "video_id": self.video.id},
-                             status_code=404)
+        return NotFoundError(
+            f"video {self.video.id} was deleted while waiting",
+            response=response,
+            body={"error": "not_found", "message": "deleted", "video_id": self.video.id},
+            status_code=404,
+        )
 
     def poll_sleep(self, interval: float) -> float:
         r = self.remaining()
@@ -636,4 +741,3 @@ class _Waiter:
 
 def _is_event_stream(response: httpx.Response) -> bool:
     return response.headers.get("content-type", "").split(";")[0].strip().lower() == "text/event-stream"
-

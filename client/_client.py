@@ -7,17 +7,35 @@ parsing, error mapping and retries live there; this module only performs the sen
 from __future__ import annotations
 
 import time
-from typing import Any, Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
+from typing import Any
 
 import httpx
 
 from ._base import (
-    NOT_GIVEN, UPLOAD_CHUNK, ProgressFn, _BaseClient, _Call, _is_event_stream, _Send, _Sleep, _SSEDecoder,
+    NOT_GIVEN,
+    UPLOAD_CHUNK,
+    ProgressFn,
+    _BaseClient,
+    _Call,
+    _is_event_stream,
+    _Send,
+    _Sleep,
+    _SSEDecoder,
     _Waiter,
 )
 from .errors import APIConnectionError, APIStatusError
 from .types import (
-    Cameras, Geometry, Limits, ModelInfo, Motion, PointMap, QueryResult, Readiness, Tracks, VideoStatus,
+    Cameras,
+    Geometry,
+    Limits,
+    ModelInfo,
+    Motion,
+    PointMap,
+    QueryResult,
+    Readiness,
+    Tracks,
+    VideoStatus,
 )
 
 try:  # anyio comes with httpx; it makes the async client work under trio as well
@@ -57,8 +75,14 @@ class Video(VideoStatus):
         self._update(self._client._run(self._client._refresh_call(self.id)))
         return self
 
-    def wait(self, timeout: float | None = None, on_progress: Callable[[Video], Any] | None = None,
-             poll_interval: float = DEFAULT_POLL_INTERVAL_S, *, use_events: bool = True) -> Video:
+    def wait(
+        self,
+        timeout: float | None = None,
+        on_progress: Callable[[Video], Any] | None = None,
+        poll_interval: float = DEFAULT_POLL_INTERVAL_S,
+        *,
+        use_events: bool = True,
+    ) -> Video:
         """Block until the video is ready; returns self (updated).
 
         Follows the server-sent event stream ``GET /videos/{id}/events`` and falls back to
@@ -95,8 +119,14 @@ class Video(VideoStatus):
         """
         return self._client._run(self._client._geometry_call(self.id, frame, fields))
 
-    def motion(self, source: int, target: int | None = None, *, target_time: float | None = None,
-               fields: str | Sequence[str] | None = None) -> Motion:
+    def motion(
+        self,
+        source: int,
+        target: int | None = None,
+        *,
+        target_time: float | None = None,
+        fields: str | Sequence[str] | None = None,
+    ) -> Motion:
         """Motion of ``source``'s pixels to frame ``target`` (or to ``target_time`` seconds,
         snapped to the nearest frame): ``motion`` ΔP (H, W, 3), ``motion_conf`` and
         ``points_target`` unless ``fields`` says otherwise.
@@ -130,8 +160,7 @@ class Video(VideoStatus):
         """
         return self._client._run(self._client._batch_call(self.id, pairs, fields))
 
-    def tracks(self, source: int, xy: Any, targets: Iterable[int] | None = None,
-               coords: str = "processed") -> Tracks:
+    def tracks(self, source: int, xy: Any, targets: Iterable[int] | None = None, coords: str = "processed") -> Tracks:
         """3D trajectories of pixels ``xy`` (K, 2) = (x, y) of frame ``source`` at ``targets``
         (default: every frame).  ``coords="source"`` takes decoded-video pixels instead of
         processed-frame pixels.
@@ -153,8 +182,15 @@ class Video(VideoStatus):
         """
         return self._client._run(self._client._frame_call(self.id, index, format))
 
-    def export(self, path: str, format: str = "glb", *, target: int | None = None, stride: int = 1,
-               min_confidence: float | None = None):
+    def export(
+        self,
+        path: str,
+        format: str = "glb",
+        *,
+        target: int | None = None,
+        stride: int = 1,
+        min_confidence: float | None = None,
+    ):
         """The whole video's coloured points and cameras in another tool's format:
 
         - ``glb``: every frame's points at the time of frame ``target`` (each at its own time when
@@ -274,10 +310,20 @@ class Client(_BaseClient):
             response.close()
 
     # -- public API --------------------------------------------------------------------------
-    def upload(self, video: Any, *, max_frames: int | None = None, stride: int | None = None,
-               fps: float | None = None, start: float | None = None, end: float | None = None,
-               resolution: int | None = None, on_progress: ProgressFn | None = None,
-               content_type: str | None = None, chunk_size: int = UPLOAD_CHUNK) -> Video:
+    def upload(
+        self,
+        video: Any,
+        *,
+        max_frames: int | None = None,
+        stride: int | None = None,
+        fps: float | None = None,
+        start: float | None = None,
+        end: float | None = None,
+        resolution: int | None = None,
+        on_progress: ProgressFn | None = None,
+        content_type: str | None = None,
+        chunk_size: int = UPLOAD_CHUNK,
+    ) -> Video:
         """Upload a video (a path, bytes, or a binary file object) and queue its encode; returns
         the :class:`Video` at once (``.wait()`` for it to be ready).  The file is streamed as the
         raw body (Content-Type from the suffix, else application/octet-stream);
@@ -291,9 +337,20 @@ class Client(_BaseClient):
             video = client.upload("clip.mp4", max_frames=8,
                                   on_progress=lambda sent, total: print(sent, "/", total))
         """
-        return self._run(self._upload_call(video, max_frames=max_frames, stride=stride, fps=fps, start=start,
-                                           end=end, resolution=resolution, on_progress=on_progress,
-                                           content_type=content_type, chunk_size=chunk_size))
+        return self._run(
+            self._upload_call(
+                video,
+                max_frames=max_frames,
+                stride=stride,
+                fps=fps,
+                start=start,
+                end=end,
+                resolution=resolution,
+                on_progress=on_progress,
+                content_type=content_type,
+                chunk_size=chunk_size,
+            )
+        )
 
     def get_video(self, video_id: str) -> Video:
         """The video with this id (its status).  Raises NotFoundError, or GoneError when its
@@ -403,8 +460,14 @@ class AsyncVideo(VideoStatus):
         self._update(await self._client._run(self._client._refresh_call(self.id)))
         return self
 
-    async def wait(self, timeout: float | None = None, on_progress: Callable[[AsyncVideo], Any] | None = None,
-                   poll_interval: float = DEFAULT_POLL_INTERVAL_S, *, use_events: bool = True) -> AsyncVideo:
+    async def wait(
+        self,
+        timeout: float | None = None,
+        on_progress: Callable[[AsyncVideo], Any] | None = None,
+        poll_interval: float = DEFAULT_POLL_INTERVAL_S,
+        *,
+        use_events: bool = True,
+    ) -> AsyncVideo:
         """See :meth:`Video.wait`.  Example: ``await video.wait(timeout=600)``."""
         w = _Waiter(self, timeout, on_progress)
         if self.is_terminal and w.update(self.raw):
@@ -422,13 +485,18 @@ class AsyncVideo(VideoStatus):
         """See :meth:`Video.geometry`.  Example: ``(await video.geometry(0)).depth``."""
         return await self._client._run(self._client._geometry_call(self.id, frame, fields))
 
-    async def motion(self, source: int, target: int | None = None, *, target_time: float | None = None,
-                     fields: str | Sequence[str] | None = None) -> Motion:
+    async def motion(
+        self,
+        source: int,
+        target: int | None = None,
+        *,
+        target_time: float | None = None,
+        fields: str | Sequence[str] | None = None,
+    ) -> Motion:
         """See :meth:`Video.motion`.  Example: ``await video.motion(0, target_time=0.5)``."""
         return await self._client._run(self._client._motion_call(self.id, source, target, target_time, fields))
 
-    async def points(self, source: int, target: int | None = None, *,
-                     target_time: float | None = None) -> PointMap:
+    async def points(self, source: int, target: int | None = None, *, target_time: float | None = None) -> PointMap:
         """See :meth:`Video.points`.  Example: ``(await video.points(0, 3)).to_ply("p.ply")``."""
         return await self._client._run(self._client._points_call(self.id, source, target, target_time))
 
@@ -436,8 +504,9 @@ class AsyncVideo(VideoStatus):
         """See :meth:`Video.query`.  Example: ``await video.query([(0, 1), (0, 2)])``."""
         return await self._client._run(self._client._batch_call(self.id, pairs, fields))
 
-    async def tracks(self, source: int, xy: Any, targets: Iterable[int] | None = None,
-                     coords: str = "processed") -> Tracks:
+    async def tracks(
+        self, source: int, xy: Any, targets: Iterable[int] | None = None, coords: str = "processed"
+    ) -> Tracks:
         """See :meth:`Video.tracks`.  Example: ``await video.tracks(0, [(10, 12)])``."""
         return await self._client._run(self._client._tracks_call(self.id, source, xy, targets, coords))
 
@@ -445,8 +514,15 @@ class AsyncVideo(VideoStatus):
         """See :meth:`Video.frame_image`.  Example: ``png = await video.frame_image(0)``."""
         return await self._client._run(self._client._frame_call(self.id, index, format))
 
-    async def export(self, path: str, format: str = "glb", *, target: int | None = None, stride: int = 1,
-                     min_confidence: float | None = None):
+    async def export(
+        self,
+        path: str,
+        format: str = "glb",
+        *,
+        target: int | None = None,
+        stride: int = 1,
+        min_confidence: float | None = None,
+    ):
         """See :meth:`Video.export`.  Example: ``await video.export("scene.glb", target=0)``."""
         from .exports import EXPORT_FIELDS, FOLDER_FORMATS, export_pairs, write_export
 
@@ -540,14 +616,35 @@ class AsyncClient(_BaseClient):
             await response.aclose()
 
     # -- public API --------------------------------------------------------------------------
-    async def upload(self, video: Any, *, max_frames: int | None = None, stride: int | None = None,
-                     fps: float | None = None, start: float | None = None, end: float | None = None,
-                     resolution: int | None = None, on_progress: ProgressFn | None = None,
-                     content_type: str | None = None, chunk_size: int = UPLOAD_CHUNK) -> AsyncVideo:
+    async def upload(
+        self,
+        video: Any,
+        *,
+        max_frames: int | None = None,
+        stride: int | None = None,
+        fps: float | None = None,
+        start: float | None = None,
+        end: float | None = None,
+        resolution: int | None = None,
+        on_progress: ProgressFn | None = None,
+        content_type: str | None = None,
+        chunk_size: int = UPLOAD_CHUNK,
+    ) -> AsyncVideo:
         """See :meth:`Client.upload`.  Example: ``video = await client.upload("clip.mp4")``."""
-        return await self._run(self._upload_call(video, max_frames=max_frames, stride=stride, fps=fps, start=start,
-                                                 end=end, resolution=resolution, on_progress=on_progress,
-                                                 content_type=content_type, chunk_size=chunk_size))
+        return await self._run(
+            self._upload_call(
+                video,
+                max_frames=max_frames,
+                stride=stride,
+                fps=fps,
+                start=start,
+                end=end,
+                resolution=resolution,
+                on_progress=on_progress,
+                content_type=content_type,
+                chunk_size=chunk_size,
+            )
+        )
 
     async def get_video(self, video_id: str) -> AsyncVideo:
         """See :meth:`Client.get_video`.  Example: ``await client.get_video(video_id)``."""

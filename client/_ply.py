@@ -7,8 +7,16 @@ from pathlib import Path
 
 import numpy as np
 
-_PLY_TYPES = {"f4": "float", "f8": "double", "i4": "int", "u4": "uint", "i2": "short", "u2": "ushort",
-              "i1": "char", "u1": "uchar"}
+_PLY_TYPES = {
+    "f4": "float",
+    "f8": "double",
+    "i4": "int",
+    "u4": "uint",
+    "i2": "short",
+    "u2": "ushort",
+    "i1": "char",
+    "u1": "uchar",
+}
 
 
 def _ply_type(dt: np.dtype) -> str:
@@ -24,8 +32,9 @@ def _le_struct(arr: np.ndarray) -> np.ndarray:
     return arr.astype(np.dtype(descr), copy=False)
 
 
-def write_ply(path: str | os.PathLike, vertex: np.ndarray, edge: np.ndarray | None = None,
-              comments: tuple[str, ...] = ()) -> Path:
+def write_ply(
+    path: str | os.PathLike, vertex: np.ndarray, edge: np.ndarray | None = None, comments: tuple[str, ...] = ()
+) -> Path:
     """Write ``vertex`` (and optionally ``edge``) structured arrays as a binary little-endian PLY.
 
     Each field of a structured array becomes a scalar property, in field order.

@@ -21,8 +21,11 @@ ERRORS = (APIStatusError, APIConnectionError, VideoFailedError, WaitTimeoutError
 
 
 def add_connection_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--url", default=None,
-                        help="the server (default: $FOURRC_URL, else $FOURRC_BASE_URL, else http://127.0.0.1:8000)")
+    parser.add_argument(
+        "--url",
+        default=None,
+        help="the server (default: $FOURRC_URL, else $FOURRC_BASE_URL, else http://127.0.0.1:8000)",
+    )
     parser.add_argument("--api-key", default=None, help="API key (default: $FOURRC_API_KEY)")
 
 

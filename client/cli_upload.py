@@ -35,9 +35,16 @@ def run(args: argparse.Namespace) -> int:
         raise ValueError(f"{path}: no such file")
     bar = ProgressBar()
     with api_errors("upload"), connect(args) as client:
-        video = client.upload(path, max_frames=args.max_frames, stride=args.stride, fps=args.fps, start=args.start,
-                              end=args.end, resolution=args.resolution,
-                              on_progress=lambda sent, total: bar.show(sent / total if total else 0.0, "uploading"))
+        video = client.upload(
+            path,
+            max_frames=args.max_frames,
+            stride=args.stride,
+            fps=args.fps,
+            start=args.start,
+            end=args.end,
+            resolution=args.resolution,
+            on_progress=lambda sent, total: bar.show(sent / total if total else 0.0, "uploading"),
+        )
         print(video.id, flush=True)
         if args.wait:
             bar.show(video.progress, video.stage)
@@ -45,8 +52,10 @@ def run(args: argparse.Namespace) -> int:
                 video.wait(timeout=args.timeout, on_progress=lambda v: bar.show(v.progress, v.stage))
             finally:
                 bar.done()
-            print(f"{video.id}: ready, {video.frame_count} frames of {video.image_size[1]}x{video.image_size[0]}",
-                  file=bar.stream)
+            print(
+                f"{video.id}: ready, {video.frame_count} frames of {video.image_size[1]}x{video.image_size[0]}",
+                file=bar.stream,
+            )
         else:
             bar.done()
     return 0

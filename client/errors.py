@@ -43,10 +43,23 @@ if TYPE_CHECKING:  # pragma: no cover
     from .types import VideoStatus
 
 __all__ = [
-    "FourRCError", "APIStatusError", "BadRequestError", "AuthenticationError", "NotFoundError",
-    "NotReadyError", "ModelMismatchError", "GoneError", "TooLargeError", "UnsupportedMediaTypeError", "RateLimitedError",
-    "ServerUnavailableError", "InternalServerError", "APIConnectionError", "APITimeoutError",
-    "VideoFailedError", "WaitTimeoutError",
+    "FourRCError",
+    "APIStatusError",
+    "BadRequestError",
+    "AuthenticationError",
+    "NotFoundError",
+    "NotReadyError",
+    "ModelMismatchError",
+    "GoneError",
+    "TooLargeError",
+    "UnsupportedMediaTypeError",
+    "RateLimitedError",
+    "ServerUnavailableError",
+    "InternalServerError",
+    "APIConnectionError",
+    "APITimeoutError",
+    "VideoFailedError",
+    "WaitTimeoutError",
 ]
 
 
@@ -73,8 +86,15 @@ class APIStatusError(FourRCError):
 
     status_code: int
 
-    def __init__(self, message: str, *, response: httpx.Response, body: Any = None,
-                 code: str | None = None, status_code: int | None = None):
+    def __init__(
+        self,
+        message: str,
+        *,
+        response: httpx.Response,
+        body: Any = None,
+        code: str | None = None,
+        status_code: int | None = None,
+    ):
         super().__init__(message)
         self.response = response
         self.status_code = response.status_code if status_code is None else status_code
@@ -185,10 +205,17 @@ class WaitTimeoutError(FourRCError, TimeoutError):
 
 
 _BY_STATUS: dict[int, type[APIStatusError]] = {
-    400: BadRequestError, 422: BadRequestError, 401: AuthenticationError, 403: PermissionDeniedError,
+    400: BadRequestError,
+    422: BadRequestError,
+    401: AuthenticationError,
+    403: PermissionDeniedError,
     404: NotFoundError,
-    409: NotReadyError, 410: GoneError, 413: TooLargeError, 415: UnsupportedMediaTypeError,
-    429: RateLimitedError, 503: ServerUnavailableError,
+    409: NotReadyError,
+    410: GoneError,
+    413: TooLargeError,
+    415: UnsupportedMediaTypeError,
+    429: RateLimitedError,
+    503: ServerUnavailableError,
 }
 
 

@@ -37,8 +37,9 @@ def camera_to_world(extrinsics: np.ndarray) -> np.ndarray:
     return out
 
 
-def frustum_lines(extrinsics: np.ndarray, intrinsics: np.ndarray, image_size: tuple[int, int],
-                  depth: float) -> np.ndarray:
+def frustum_lines(
+    extrinsics: np.ndarray, intrinsics: np.ndarray, image_size: tuple[int, int], depth: float
+) -> np.ndarray:
     """(S·8, 2, 3) world segments of each camera's frustum: centre to the 4 image corners at
     ``depth`` along the optical axis, and the rectangle joining them."""
     H, W = image_size
@@ -53,8 +54,15 @@ def frustum_lines(extrinsics: np.ndarray, intrinsics: np.ndarray, image_size: tu
     return np.asarray(segs, float).reshape(-1, 2, 3)
 
 
-def write_glb(path: str | os.PathLike, points: np.ndarray, colors: np.ndarray, extrinsics: np.ndarray,
-              intrinsics: np.ndarray, image_size: tuple[int, int], frustum_depth: float | None = None) -> Path:
+def write_glb(
+    path: str | os.PathLike,
+    points: np.ndarray,
+    colors: np.ndarray,
+    extrinsics: np.ndarray,
+    intrinsics: np.ndarray,
+    image_size: tuple[int, int],
+    frustum_depth: float | None = None,
+) -> Path:
     """Coloured points (a glTF POINTS primitive) and the cameras' frustums (LINES) in one GLB.
     ``frustum_depth`` defaults to 5 % of the points' extent.  glTF is y-up: the scene is written
     in OpenGL axes (y and z of frame 0's camera flipped), as viewers expect."""
@@ -79,8 +87,15 @@ def write_glb(path: str | os.PathLike, points: np.ndarray, colors: np.ndarray, e
     return path
 
 
-def write_colmap(directory: str | os.PathLike, points: np.ndarray, colors: np.ndarray, extrinsics: np.ndarray,
-                 intrinsics: np.ndarray, image_size: tuple[int, int], image_names: list[str] | None = None) -> Path:
+def write_colmap(
+    directory: str | os.PathLike,
+    points: np.ndarray,
+    colors: np.ndarray,
+    extrinsics: np.ndarray,
+    intrinsics: np.ndarray,
+    image_size: tuple[int, int],
+    image_names: list[str] | None = None,
+) -> Path:
     """A COLMAP text model (``cameras.txt``, ``images.txt``, ``points3D.txt``): one PINHOLE camera
     per frame, each image's world-to-camera pose as (qw, qx, qy, qz, tx, ty, tz), the points with
     their colours and no 2D observations (fourrc's points are dense per-pixel maps, not tracks)."""
@@ -93,7 +108,9 @@ def write_colmap(directory: str | os.PathLike, points: np.ndarray, colors: np.nd
     imgs = ["# image_id qw qx qy qz tx ty tz camera_id name", "# (a second line per image: its 2D points, none here)"]
     for k in range(S):
         K = intrinsics[k]
-        cams.append(f"{k + 1} PINHOLE {W} {H} " + " ".join(repr(float(v)) for v in (K[0, 0], K[1, 1], K[0, 2], K[1, 2])))
+        cams.append(
+            f"{k + 1} PINHOLE {W} {H} " + " ".join(repr(float(v)) for v in (K[0, 0], K[1, 1], K[0, 2], K[1, 2]))
+        )
         q = _quaternion(np.asarray(extrinsics[k][:3, :3], float))
         t = np.asarray(extrinsics[k][:3, 3], float)
         imgs.append(f"{k + 1} " + " ".join(repr(float(v)) for v in (*q, *t)) + f" {k + 1} {names[k]}")
@@ -109,8 +126,13 @@ def write_colmap(directory: str | os.PathLike, points: np.ndarray, colors: np.nd
     return directory
 
 
-def write_nerfstudio(path: str | os.PathLike, extrinsics: np.ndarray, intrinsics: np.ndarray,
-                     image_size: tuple[int, int], image_paths: list[str]) -> Path:
+def write_nerfstudio(
+    path: str | os.PathLike,
+    extrinsics: np.ndarray,
+    intrinsics: np.ndarray,
+    image_size: tuple[int, int],
+    image_paths: list[str],
+) -> Path:
     """nerfstudio's ``transforms.json``: per frame its image path, camera-to-world in OpenGL axes
     (nerfstudio's convention) and pinhole intrinsics (``camera_model`` OPENCV, no distortion)."""
     H, W = image_size
@@ -118,8 +140,18 @@ def write_nerfstudio(path: str | os.PathLike, extrinsics: np.ndarray, intrinsics
     frames = []
     for k, name in enumerate(image_paths):
         K = intrinsics[k]
-        frames.append({"file_path": name, "transform_matrix": c2w[k].tolist(), "fl_x": float(K[0, 0]),
-                       "fl_y": float(K[1, 1]), "cx": float(K[0, 2]), "cy": float(K[1, 2]), "w": int(W), "h": int(H)})
+        frames.append(
+            {
+                "file_path": name,
+                "transform_matrix": c2w[k].tolist(),
+                "fl_x": float(K[0, 0]),
+                "fl_y": float(K[1, 1]),
+                "cx": float(K[0, 2]),
+                "cy": float(K[1, 2]),
+                "w": int(W),
+                "h": int(H),
+            }
+        )
     doc = {"camera_model": "OPENCV", "w": int(W), "h": int(H), "frames": frames}
     path = Path(path)
     path.write_text(json.dumps(doc, indent=2) + "\n")
@@ -152,8 +184,15 @@ def export_pairs(frame_count: int, target: int | None) -> list[tuple[int, int]]:
     return [(i, i if target is None else target) for i in range(frame_count)]
 
 
-def write_export(fmt: str, path: str | os.PathLike, results: list, cameras, images: list[bytes],
-                 stride: int = 1, min_confidence: float | None = None) -> Path:
+def write_export(
+    fmt: str,
+    path: str | os.PathLike,
+    results: list,
+    cameras,
+    images: list[bytes],
+    stride: int = 1,
+    min_confidence: float | None = None,
+) -> Path:
     """Write ``results`` (QueryResult per source frame, with colours), ``cameras`` (Cameras) and
     ``images`` (each frame's PNG) in format ``fmt``; see :meth:`fourrc.client.Video.export`."""
     from .types import PointMap
@@ -175,8 +214,15 @@ def write_export(fmt: str, path: str | os.PathLike, results: list, cameras, imag
     size = tuple(cameras.image_size)
     path = Path(path)
     if fmt == "ply":
-        return PointMap(video_id=cameras.video_id, source=-1, target=results[0].target, target_time=results[0].target_time,
-                        points=points, confidence=np.concatenate(conf), colors=colors).to_ply(path)
+        return PointMap(
+            video_id=cameras.video_id,
+            source=-1,
+            target=results[0].target,
+            target_time=results[0].target_time,
+            points=points,
+            confidence=np.concatenate(conf),
+            colors=colors,
+        ).to_ply(path)
     if fmt == "glb":
         return write_glb(path, points, colors, cameras.extrinsics, cameras.intrinsics, size)
     names = [f"images/frame_{k:05d}.png" for k in range(len(images))]
@@ -185,7 +231,8 @@ def write_export(fmt: str, path: str | os.PathLike, results: list, cameras, imag
     for name, png in zip(names, images):
         (path / name).write_bytes(png)
     if fmt == "colmap":
-        return write_colmap(path, points, colors, cameras.extrinsics, cameras.intrinsics, size,
-                            [n.split("/", 1)[1] for n in names])
+        return write_colmap(
+            path, points, colors, cameras.extrinsics, cameras.intrinsics, size, [n.split("/", 1)[1] for n in names]
+        )
     write_nerfstudio(path / "transforms.json", cameras.extrinsics, cameras.intrinsics, size, names)
     return path

@@ -18,8 +18,21 @@ import numpy as np
 
 from ._ply import colors_uint8, write_ply
 
-__all__ = ["ModelInfo", "VideoStatus", "Readiness", "QueryResult", "Geometry", "Motion", "PointMap",
-           "Tracks", "Cameras", "pixel_grid", "GEOMETRY_FIELDS", "MOTION_FIELDS", "ALL_FIELDS"]
+__all__ = [
+    "ModelInfo",
+    "VideoStatus",
+    "Readiness",
+    "QueryResult",
+    "Geometry",
+    "Motion",
+    "PointMap",
+    "Tracks",
+    "Cameras",
+    "pixel_grid",
+    "GEOMETRY_FIELDS",
+    "MOTION_FIELDS",
+    "ALL_FIELDS",
+]
 
 GEOMETRY_FIELDS = ("depth", "depth_conf", "rays", "ray_conf", "extrinsics", "intrinsics", "points")
 MOTION_FIELDS = ("motion", "motion_conf", "points_target")
@@ -56,8 +69,14 @@ class ModelInfo:
     def from_dict(cls, d: dict | None) -> ModelInfo | None:
         if d is None:
             return None
-        return cls(hash=d["hash"], preset=d["preset"], trained=bool(d["trained"]), motion=bool(d["motion"]),
-                   format=d.get("format"), preprocessing=d.get("preprocessing"))
+        return cls(
+            hash=d["hash"],
+            preset=d["preset"],
+            trained=bool(d["trained"]),
+            motion=bool(d["motion"]),
+            format=d.get("format"),
+            preprocessing=d.get("preprocessing"),
+        )
 
 
 @dataclass
@@ -95,14 +114,26 @@ class VideoStatus:
     @staticmethod
     def _fields_from(d: dict) -> dict:
         return dict(
-            id=d["id"], status=d["status"], stage=d.get("stage", d["status"]), progress=float(d.get("progress", 0.0)),
-            error=d.get("error"), attempts=int(d.get("attempts", 0)), frame_count=d.get("frame_count"),
-            timestamps=d.get("timestamps"), image_size=_tuple(d.get("image_size")),
-            patch_grid=_tuple(d.get("patch_grid")), source_size=_tuple(d.get("source_size")),
-            sampling=d.get("sampling") or {}, resolution=int(d.get("resolution") or 0),
-            model=ModelInfo.from_dict(d.get("model")), upload_bytes=int(d.get("upload_bytes", 0)),
-            created_at=float(d.get("created_at", 0.0)), updated_at=float(d.get("updated_at", 0.0)),
-            expires_at=d.get("expires_at"), encode_seconds=d.get("encode_seconds"), error_code=d.get("error_code"),
+            id=d["id"],
+            status=d["status"],
+            stage=d.get("stage", d["status"]),
+            progress=float(d.get("progress", 0.0)),
+            error=d.get("error"),
+            attempts=int(d.get("attempts", 0)),
+            frame_count=d.get("frame_count"),
+            timestamps=d.get("timestamps"),
+            image_size=_tuple(d.get("image_size")),
+            patch_grid=_tuple(d.get("patch_grid")),
+            source_size=_tuple(d.get("source_size")),
+            sampling=d.get("sampling") or {},
+            resolution=int(d.get("resolution") or 0),
+            model=ModelInfo.from_dict(d.get("model")),
+            upload_bytes=int(d.get("upload_bytes", 0)),
+            created_at=float(d.get("created_at", 0.0)),
+            updated_at=float(d.get("updated_at", 0.0)),
+            expires_at=d.get("expires_at"),
+            encode_seconds=d.get("encode_seconds"),
+            error_code=d.get("error_code"),
             raw=d,
         )
 
@@ -161,8 +192,12 @@ class Readiness:
 
     @classmethod
     def from_dict(cls, d: dict) -> Readiness:
-        return cls(ready=bool(d["ready"]), checks=dict(d.get("checks") or {}),
-                   model=ModelInfo.from_dict(d.get("model")), mode=d.get("mode", ""))
+        return cls(
+            ready=bool(d["ready"]),
+            checks=dict(d.get("checks") or {}),
+            model=ModelInfo.from_dict(d.get("model")),
+            mode=d.get("mode", ""),
+        )
 
 
 @dataclass
@@ -184,8 +219,9 @@ class PointMap:
         """(H, W) bool: the points with finite coordinates."""
         return np.isfinite(self.points).all(axis=-1)
 
-    def to_ply(self, path: str | os.PathLike, colors: np.ndarray | None = None,
-               min_confidence: float | None = None) -> Path:
+    def to_ply(
+        self, path: str | os.PathLike, colors: np.ndarray | None = None, min_confidence: float | None = None
+    ) -> Path:
         """Write the point cloud as a binary little-endian PLY: ``x y z`` float32, ``confidence``
         float32 when known, ``red green blue`` uchar from ``colors`` ((H, W, 3) uint8, or floats
         in [0, 1]; default: the point map's own ``colors``, the source frame's pixels).  Non-finite points (and, with ``min_confidence``, points below it) are
@@ -221,8 +257,14 @@ class PointMap:
             vertex["confidence"] = conf[keep]
         if rgb is not None:
             vertex["red"], vertex["green"], vertex["blue"] = rgb[keep].T
-        return write_ply(path, vertex, comments=(f"fourrc point map video {self.video_id} source {self.source} "
-                                                 f"target {self.target} time {self.target_time:.6f}",))
+        return write_ply(
+            path,
+            vertex,
+            comments=(
+                f"fourrc point map video {self.video_id} source {self.source} "
+                f"target {self.target} time {self.target_time:.6f}",
+            ),
+        )
 
 
 @dataclass
@@ -258,9 +300,17 @@ class QueryResult:
     @classmethod
     def from_dict(cls, d: dict, video_id: str | None = None) -> QueryResult:
         fields = d.get("fields") or {}
-        arrays = {name: _array(fields.get(name), np.uint8 if name in IMAGE_FIELDS else np.float32) for name in ALL_FIELDS}
-        return cls(video_id=d.get("video_id") or video_id or "", source=int(d["source"]), target=int(d["target"]),
-                   target_time=float(d["target_time"]), requested_time=d.get("requested_time"), **arrays)
+        arrays = {
+            name: _array(fields.get(name), np.uint8 if name in IMAGE_FIELDS else np.float32) for name in ALL_FIELDS
+        }
+        return cls(
+            video_id=d.get("video_id") or video_id or "",
+            source=int(d["source"]),
+            target=int(d["target"]),
+            target_time=float(d["target_time"]),
+            requested_time=d.get("requested_time"),
+            **arrays,
+        )
 
     @property
     def fields(self) -> dict[str, np.ndarray]:
@@ -285,8 +335,15 @@ class QueryResult:
             raise ValueError("this result has no point map: query with fields 'points' (or 'points_target')")
         if conf is None and not self.moving:
             conf = self.depth_conf
-        return PointMap(video_id=self.video_id, source=self.source, target=self.target,
-                        target_time=self.target_time, points=pts, confidence=conf, colors=self.colors)
+        return PointMap(
+            video_id=self.video_id,
+            source=self.source,
+            target=self.target,
+            target_time=self.target_time,
+            points=pts,
+            confidence=conf,
+            colors=self.colors,
+        )
 
 
 @dataclass
@@ -297,8 +354,9 @@ class Geometry(QueryResult):
     def frame(self) -> int:
         return self.source
 
-    def to_ply(self, path: str | os.PathLike, colors: np.ndarray | None = None,
-               min_confidence: float | None = None) -> Path:
+    def to_ply(
+        self, path: str | os.PathLike, colors: np.ndarray | None = None, min_confidence: float | None = None
+    ) -> Path:
         """The frame's point cloud as PLY (see :meth:`PointMap.to_ply`)."""
         return self.point_map().to_ply(path, colors=colors, min_confidence=min_confidence)
 
@@ -329,10 +387,16 @@ class Tracks:
 
     @classmethod
     def from_dict(cls, d: dict, video_id: str | None = None) -> Tracks:
-        return cls(video_id=d.get("video_id") or video_id or "", source=int(d["source"]),
-                   targets=np.asarray(d["targets"], np.int64), target_times=np.asarray(d["target_times"], np.float64),
-                   points=_array(d["points"]), tracks=_array(d["tracks"]), confidence=_array(d["confidence"]),
-                   colors=_array(d.get("colors"), np.uint8))
+        return cls(
+            video_id=d.get("video_id") or video_id or "",
+            source=int(d["source"]),
+            targets=np.asarray(d["targets"], np.int64),
+            target_times=np.asarray(d["target_times"], np.float64),
+            points=_array(d["points"]),
+            tracks=_array(d["tracks"]),
+            confidence=_array(d["confidence"]),
+            colors=_array(d.get("colors"), np.uint8),
+        )
 
     def to_ply(self, path: str | os.PathLike) -> Path:
         """Write the trajectories as a binary little-endian PLY: one vertex per (t, k) sample with
@@ -389,9 +453,14 @@ class Cameras:
 
     @classmethod
     def from_dict(cls, d: dict, video_id: str | None = None) -> Cameras:
-        return cls(video_id=d.get("video_id") or video_id or "", extrinsics=_array(d["extrinsics"]),
-                   intrinsics=_array(d["intrinsics"]), timestamps=_array(d["timestamps"], np.float64),
-                   reference_view=int(d["reference_view"]), image_size=_tuple(d["image_size"]))
+        return cls(
+            video_id=d.get("video_id") or video_id or "",
+            extrinsics=_array(d["extrinsics"]),
+            intrinsics=_array(d["intrinsics"]),
+            timestamps=_array(d["timestamps"], np.float64),
+            reference_view=int(d["reference_view"]),
+            image_size=_tuple(d["image_size"]),
+        )
 
     def camera_to_world(self) -> np.ndarray:
         """(S, 4, 4) camera-to-world poses (inverse of the extrinsics)."""

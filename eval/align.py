@@ -28,7 +28,7 @@ class Sim3:
     translation: np.ndarray  # (3,)
 
     @staticmethod
-    def identity() -> "Sim3":
+    def identity() -> Sim3:
         return Sim3(1.0, np.eye(3), np.zeros(3))
 
     def apply(self, points: np.ndarray) -> np.ndarray:
@@ -181,12 +181,15 @@ def sim3_ransac(
         a, b = a[pick], b[pick]
     n = a.shape[0]
     rng = np.random.default_rng(seed)
-    subsets = np.stack([rng.choice(n, size=3, replace=False) for _ in range(int(iterations))]) if iterations else (
-        np.zeros((0, 3), np.int64))
+    subsets = (
+        np.stack([rng.choice(n, size=3, replace=False) for _ in range(int(iterations))])
+        if iterations
+        else (np.zeros((0, 3), np.int64))
+    )
     a_t, b_t = np.ascontiguousarray(a.T), np.ascontiguousarray(b.T)
     best_count, best_model, best_mask = -1, None, None
     for start in range(0, len(subsets), _RANSAC_CHUNK):  # vectorised over a chunk of minimal models
-        chunk = subsets[start:start + _RANSAC_CHUNK]
+        chunk = subsets[start : start + _RANSAC_CHUNK]
         scale, rot, trans, ok = _closed_form_batch(a[chunk], b[chunk])
         if not ok.any():
             continue

@@ -85,6 +85,10 @@ def pose_metrics_constant(est_w2c: np.ndarray, ref_w2c: np.ndarray) -> M.PoseRes
     aligned[:, :3, 3] = ref[:, :3, 3].mean(axis=0)
     rt, rr = M.rpe(aligned, ref, delta=1)
     return M.PoseResult(
-        M.POSE_PROTOCOL, M.ate(aligned, ref), rt, rr,
-        {"degenerate": "constant camera centre: placed on the GT centroid (best Sim(3))"}, len(aligned),
+        M.POSE_PROTOCOL,
+        M.ate(aligned, ref),
+        rt,
+        rr,
+        {"degenerate": "constant camera centre: placed on the GT centroid (best Sim(3))"},
+        len(aligned),
     )

@@ -16,14 +16,31 @@ from pathlib import Path
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--checkpoint", default=None, help="checkpoint directory (default: the default model)")
-    parser.add_argument("--seeds", default="0-19", help="held-out scene seeds, e.g. 0-19 or 0,5,7-9 (must be < 1000000)")
-    parser.add_argument("--frames", type=int, default=8, help="frames per scene (consecutive, 12 fps; default 8, the longest training clip)")
-    parser.add_argument("--resolution", type=int, default=None, help="long side (default: the checkpoint's default_resolution, else 112)")
+    parser.add_argument(
+        "--seeds", default="0-19", help="held-out scene seeds, e.g. 0-19 or 0,5,7-9 (must be < 1000000)"
+    )
+    parser.add_argument(
+        "--frames",
+        type=int,
+        default=8,
+        help="frames per scene (consecutive, 12 fps; default 8, the longest training clip)",
+    )
+    parser.add_argument(
+        "--resolution",
+        type=int,
+        default=None,
+        help="long side (default: the checkpoint's default_resolution, else 112)",
+    )
     parser.add_argument("--tracks", type=int, default=256, help="sparse query tracks from frame 0")
     parser.add_argument("--ransac-seed", type=int, default=0, help="seed of the Sim(3) RANSAC")
-    parser.add_argument("--methods", default=",".join(("model", "zero_motion", "static_scene")),
-                        help="comma-separated subset of: model, zero_motion, static_scene")
-    parser.add_argument("--json", dest="json_path", default=None, help="write all results as JSON to this file ('-': stdout)")
+    parser.add_argument(
+        "--methods",
+        default=",".join(("model", "zero_motion", "static_scene")),
+        help="comma-separated subset of: model, zero_motion, static_scene",
+    )
+    parser.add_argument(
+        "--json", dest="json_path", default=None, help="write all results as JSON to this file ('-': stdout)"
+    )
     parser.add_argument("--threads", type=int, default=None, help="torch threads")
     parser.add_argument("--quiet", action="store_true", help="no per-scene progress on stderr")
 
@@ -63,8 +80,14 @@ def run(args: argparse.Namespace) -> int:
         raise ValueError("--frames must be >= 2")
     model, info = load_checkpoint(args.checkpoint) if args.checkpoint else load_default_model()
     resolution = args.resolution or info.config.default_resolution or 112
-    settings = EvalSettings(seeds=seeds, frames=args.frames, resolution=resolution, tracks=args.tracks,
-                            ransac_seed=args.ransac_seed, methods=methods)
+    settings = EvalSettings(
+        seeds=seeds,
+        frames=args.frames,
+        resolution=resolution,
+        tracks=args.tracks,
+        ransac_seed=args.ransac_seed,
+        methods=methods,
+    )
 
     tty = sys.stderr.isatty()
 
@@ -74,8 +97,13 @@ def run(args: argparse.Namespace) -> int:
             print(f"{chr(13) if tty else ''}scene {i}/{n} ({sec:.0f} s)", end=end, file=sys.stderr, flush=True)
 
     result = evaluate(model, settings, progress)
-    result["checkpoint"] = {"path": display_path(info.path), "format": info.format, "preset": info.preset,
-                            "hash": info.hash, "trained": info.trained}
+    result["checkpoint"] = {
+        "path": display_path(info.path),
+        "format": info.format,
+        "preset": info.preset,
+        "hash": info.hash,
+        "trained": info.trained,
+    }
     if args.json_path == "-":
         json.dump(result, sys.stdout, indent=1)
         print()

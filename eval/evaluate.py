@@ -104,7 +104,7 @@ def eval_size(resolution: int) -> tuple[int, int]:
 
 
 def parse_seeds(spec: str) -> list[int]:
-    """"0-19" / "0,3,7-9" -> sorted unique seeds; refuses training seeds."""
+    """ "0-19" / "0,3,7-9" -> sorted unique seeds; refuses training seeds."""
     from fourrc.train.config import EVAL_SEED_LIMIT
 
     seeds: set[int] = set()
@@ -119,7 +119,9 @@ def parse_seeds(spec: str) -> list[int]:
         if hi < lo:
             raise ValueError(f"bad seed range {part!r}")
         if not (0 <= lo and hi < EVAL_SEED_LIMIT):  # checked before the range is built: 0-10**11 is refused at once
-            raise ValueError(f"evaluation seeds must be in [0, {EVAL_SEED_LIMIT}) (training uses >= {EVAL_SEED_LIMIT}); got {part!r}")
+            raise ValueError(
+                f"evaluation seeds must be in [0, {EVAL_SEED_LIMIT}) (training uses >= {EVAL_SEED_LIMIT}); got {part!r}"
+            )
         seeds.update(range(lo, hi + 1))
     if not seeds:
         raise ValueError("no seeds given")
@@ -256,9 +258,14 @@ def evaluate(model, settings: EvalSettings, progress=None) -> dict:
     summary = {m: aggregate(per_method[m]) for m in settings.methods}
     return {
         "settings": {
-            "seeds": settings.seeds, "frames": settings.frames, "resolution": settings.resolution,
-            "image_size": [H, W], "tracks": settings.tracks, "ransac_seed": settings.ransac_seed,
-            "dense_query": settings.frames // 2, "scene_options": settings.scene_options,
+            "seeds": settings.seeds,
+            "frames": settings.frames,
+            "resolution": settings.resolution,
+            "image_size": [H, W],
+            "tracks": settings.tracks,
+            "ransac_seed": settings.ransac_seed,
+            "dense_query": settings.frames // 2,
+            "scene_options": settings.scene_options,
         },
         "summary": summary,
         "scenes": scenes,
@@ -290,8 +297,22 @@ def markdown_table(result: dict, model_label: str | None = None) -> str:
     s = result["settings"]
     keys = list(COLUMNS)
     head1 = [
-        "method", "Dense sim3", "", "Dense median", "", "Dense dyn median", "", "Sparse median", "",
-        "Sparse sim3", "", "Depth", "", "Camera", "", "",
+        "method",
+        "Dense sim3",
+        "",
+        "Dense median",
+        "",
+        "Dense dyn median",
+        "",
+        "Sparse median",
+        "",
+        "Sparse sim3",
+        "",
+        "Depth",
+        "",
+        "Camera",
+        "",
+        "",
     ]
     head2 = ["", *[COLUMNS[k][1] for k in keys]]
     lines = ["| " + " | ".join(head1) + " |", "|" + "---|" * len(head1), "| " + " | ".join(head2) + " |"]
@@ -316,7 +337,7 @@ def markdown_table(result: dict, model_label: str | None = None) -> str:
         f"`{any_m['sparse_sim3_protocol']}` (paper Tab. 1b); depth `{any_m['depth_protocol']}` "
         f"(valid-pixel-weighted); camera `{any_m['pose_protocol']}` (plain mean).  APD and δ in %, EPE/ATE/RPE_t in "
         "GT metres, RPE_r in degrees.",
-        "\"= model\": the zero-motion baseline reuses the checkpoint's depth and cameras.  The identity camera "
+        '"= model": the zero-motion baseline reuses the checkpoint\'s depth and cameras.  The identity camera '
         "has no Sim(3) alignment (one centre); it is scored with its best one (all centres on the GT centroid).",
     ]
     return "\n".join(lines + notes)

@@ -31,17 +31,17 @@ Only ``scale&shift`` depth alignment imports torch (lazily); everything else is 
 from __future__ import annotations
 
 from fourrc.eval.align import RansacSim3, Sim3, median_norm_scale, sim3_closed_form, sim3_ransac, umeyama
+from fourrc.eval.depth import ALIGNMENTS as DEPTH_ALIGNMENTS
 from fourrc.eval.depth import (
-    ALIGNMENTS as DEPTH_ALIGNMENTS,
     DepthResult,
     aggregate_depth,
     align_scale_shift_adam,
     align_scale_weiszfeld,
     depth_metrics,
-    resize_to as resize_depth_to,
 )
+from fourrc.eval.depth import resize_to as resize_depth_to
+from fourrc.eval.pose import PROTOCOL as POSE_PROTOCOL
 from fourrc.eval.pose import (
-    PROTOCOL as POSE_PROTOCOL,
     PoseResult,
     align_trajectory,
     as_c2w,

@@ -41,8 +41,10 @@ def main() -> None:
             d = np.linalg.norm(r.motion, axis=-1)
             d = d[np.isfinite(d)]
             asked = "" if r.requested_time is None else f"{r.requested_time:8.3f}"
-            print(f"{r.target:7d} {r.target_time:9.3f} {asked:>9} {d.mean():10.4f} {d.max():10.4f} "
-                  f"{np.nanmean(r.motion_conf):10.3f}")
+            print(
+                f"{r.target:7d} {r.target_time:9.3f} {asked:>9} {d.mean():10.4f} {d.max():10.4f} "
+                f"{np.nanmean(r.motion_conf):10.3f}"
+            )
 
         last = max(results[: video.frame_count], key=lambda r: r.target_time)
         args.out.mkdir(parents=True, exist_ok=True)

@@ -26,12 +26,18 @@ def main() -> None:
     args.out.mkdir(parents=True, exist_ok=True)
 
     with Client(args.url) as client:
-        video = client.upload(args.video, max_frames=args.max_frames, resolution=args.resolution,
-                              on_progress=lambda sent, total: print(f"\rupload {sent}/{total} bytes", end=""))
+        video = client.upload(
+            args.video,
+            max_frames=args.max_frames,
+            resolution=args.resolution,
+            on_progress=lambda sent, total: print(f"\rupload {sent}/{total} bytes", end=""),
+        )
         print(f"\nvideo {video.id}: {video.status}")
         video.wait(on_progress=lambda v: print(f"\r{v.stage:>10} {v.progress:6.1%}", end=""))
-        print(f"\nready: {video.frame_count} frames of {video.image_size[1]}x{video.image_size[0]} "
-              f"(model {video.model.preset}{'' if video.model.trained else ', UNTRAINED'})")
+        print(
+            f"\nready: {video.frame_count} frames of {video.image_size[1]}x{video.image_size[0]} "
+            f"(model {video.model.preset}{'' if video.model.trained else ', UNTRAINED'})"
+        )
 
         cloud = video.points(0).to_ply(args.out / "frame0_points.ply")
         print(f"wrote {cloud}: the world points of frame 0")

@@ -15,7 +15,6 @@ from __future__ import annotations
 import argparse
 import json
 import shutil
-import sys
 import tempfile
 from pathlib import Path
 
@@ -26,16 +25,23 @@ MIN_OPSET = 18
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--checkpoint", type=Path, default=None,
-                        help="checkpoint directory (fourrc, released 4RC or DA3 layout) or hf:OWNER/NAME; default: the default model")
+    parser.add_argument(
+        "--checkpoint",
+        type=Path,
+        default=None,
+        help="checkpoint directory (fourrc, released 4RC or DA3 layout) or hf:OWNER/NAME; default: the default model",
+    )
     where = parser.add_mutually_exclusive_group(required=True)
     where.add_argument("--out", type=Path, help="output folder (created)")
-    where.add_argument("--cache", type=Path,
-                       help="the server's ONNX cache folder (FOURRC_ONNX_CACHE_DIR): export there unless present")
-    parser.add_argument("--fp16", action="store_true",
-                        help="half-precision heavy layers, fp32 I/O (for CUDA/TensorRT; slower on CPU)")
-    parser.add_argument("--opset", type=int, default=None,
-                        help=f"ONNX opset, {MIN_OPSET} or later (default: the pinned one)")
+    where.add_argument(
+        "--cache", type=Path, help="the server's ONNX cache folder (FOURRC_ONNX_CACHE_DIR): export there unless present"
+    )
+    parser.add_argument(
+        "--fp16", action="store_true", help="half-precision heavy layers, fp32 I/O (for CUDA/TensorRT; slower on CPU)"
+    )
+    parser.add_argument(
+        "--opset", type=int, default=None, help=f"ONNX opset, {MIN_OPSET} or later (default: the pinned one)"
+    )
 
 
 def run(args: argparse.Namespace) -> int:
@@ -77,8 +83,9 @@ def _export(args, exporter, model, info, opset: int) -> int:
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.tmp-", dir=out.parent))
     try:
-        manifest = exporter.export_heads(model, tmp, checkpoint_hash=info.hash, preset=info.preset,
-                                         fp16=args.fp16, opset=opset)
+        manifest = exporter.export_heads(
+            model, tmp, checkpoint_hash=info.hash, preset=info.preset, fp16=args.fp16, opset=opset
+        )
         exporter.set_published_mode(tmp)
         if out.exists():
             old = Path(tempfile.mkdtemp(prefix=f".{out.name}.old-", dir=out.parent))

@@ -38,8 +38,9 @@ import shutil
 import tempfile
 import time
 import warnings
+from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any, Callable, Sequence
+from typing import Any
 
 import numpy as np
 import torch
@@ -175,9 +176,18 @@ def _half_motion(head: nn.Module) -> nn.Module:
 
 
 class _GraphSpec:
-    def __init__(self, name: str, module: nn.Module, reference: nn.Module, input_names: Sequence[str],
-                 output_names: Sequence[str], make_inputs: Callable[[int, int, int, torch.Generator | None], tuple],
-                 dynamic: dict, precision: str, notes: dict[str, str]):
+    def __init__(
+        self,
+        name: str,
+        module: nn.Module,
+        reference: nn.Module,
+        input_names: Sequence[str],
+        output_names: Sequence[str],
+        make_inputs: Callable[[int, int, int, torch.Generator | None], tuple],
+        dynamic: dict,
+        precision: str,
+        notes: dict[str, str],
+    ):
         self.name, self.module, self.reference = name, module, reference
         self.input_names, self.output_names = tuple(input_names), tuple(output_names)
         self.make_inputs, self.dynamic, self.precision, self.notes = make_inputs, dynamic, precision, notes
@@ -187,7 +197,9 @@ def _tokens(gen, *shape) -> torch.Tensor:
     return torch.randn(*shape, generator=gen) if gen is not None else torch.randn(*shape)
 
 
-def _graph_specs(geometry_head: nn.Module, motion_head: nn.Module | None, feature_dim: int, fp16: bool) -> list[_GraphSpec]:
+def _graph_specs(
+    geometry_head: nn.Module, motion_head: nn.Module | None, feature_dim: int, fp16: bool
+) -> list[_GraphSpec]:
     D = torch.export.Dim
     batch = D("batch", min=1)
     h = D("h", min=MIN_GRID)
@@ -205,33 +217,59 @@ def _graph_specs(geometry_head: nn.Module, motion_head: nn.Module | None, featur
 
     specs = [
         _GraphSpec(
-            "geometry", GeometryGraph(_half_geometry(geometry_head) if fp16 else geometry_head), GeometryGraph(geometry_head),
-            ("patch_tokens", "camera_token"), GEOMETRY_OUTPUTS, geo_inputs,
+            "geometry",
+            GeometryGraph(_half_geometry(geometry_head) if fp16 else geometry_head),
+            GeometryGraph(geometry_head),
+            ("patch_tokens", "camera_token"),
+            GEOMETRY_OUTPUTS,
+            geo_inputs,
             {"patch_tokens": {0: batch, 2: h, 3: w}, "camera_token": {0: batch}},
             "fp16 DualDPT; fp32 I/O, camera decoder, pose decoding, unprojection" if fp16 else "fp32",
-            {"rays": "channels 0-2 world direction, 3-5 origin", "extrinsics": "world-to-camera [R|t]",
-             "intrinsics": "pixels of the (H, W) = (14h, 14w) processed image",
-             "points": "world = unproject(depth, intrinsics, extrinsics)"},
+            {
+                "rays": "channels 0-2 world direction, 3-5 origin",
+                "extrinsics": "world-to-camera [R|t]",
+                "intrinsics": "pixels of the (H, W) = (14h, 14w) processed image",
+                "points": "world = unproject(depth, intrinsics, extrinsics)",
+            },
         ),
         _GraphSpec(
-            "camera", CameraGraph(geometry_head.camera), CameraGraph(geometry_head.camera),
-            ("camera_token", "image_size"), CAMERA_OUTPUTS, cam_inputs,
+            "camera",
+            CameraGraph(geometry_head.camera),
+            CameraGraph(geometry_head.camera),
+            ("camera_token", "image_size"),
+            CAMERA_OUTPUTS,
+            cam_inputs,
             {"camera_token": {0: batch}, "image_size": None},
             "fp32",
-            {"image_size": "int64 [H, W] of the processed image (H = 14h, W = 14w; FrameLatent.image_size), "
-                           "shared by the whole batch; the intrinsics are in its pixels",
-             "extrinsics": "world-to-camera [R|t], equal to geometry.onnx's"},
+            {
+                "image_size": "int64 [H, W] of the processed image (H = 14h, W = 14w; FrameLatent.image_size), "
+                "shared by the whole batch; the intrinsics are in its pixels",
+                "extrinsics": "world-to-camera [R|t], equal to geometry.onnx's",
+            },
         ),
     ]
     if motion_head is not None:
-        specs.append(_GraphSpec(
-            "motion", MotionGraph(_half_motion(motion_head) if fp16 else motion_head), MotionGraph(motion_head),
-            ("source_tokens", "target_tokens", "target_time_token"), MOTION_OUTPUTS, mot_inputs,
-            {"source_tokens": {0: batch, 2: h, 3: w}, "target_tokens": {0: batch, 2: h, 3: w}, "target_time_token": {0: batch}},
-            "fp16 transformer blocks and DPT; fp32 I/O" if fp16 else "fp32",
-            {"motion": "ΔP in world coordinates: P_i(τ) = points_i + motion", "batch": "pair b = (source b, target b)",
-             "target_time_token": "the target frame's time token of each of the 4 out layers"},
-        ))
+        specs.append(
+            _GraphSpec(
+                "motion",
+                MotionGraph(_half_motion(motion_head) if fp16 else motion_head),
+                MotionGraph(motion_head),
+                ("source_tokens", "target_tokens", "target_time_token"),
+                MOTION_OUTPUTS,
+                mot_inputs,
+                {
+                    "source_tokens": {0: batch, 2: h, 3: w},
+                    "target_tokens": {0: batch, 2: h, 3: w},
+                    "target_time_token": {0: batch},
+                },
+                "fp16 transformer blocks and DPT; fp32 I/O" if fp16 else "fp32",
+                {
+                    "motion": "ΔP in world coordinates: P_i(τ) = points_i + motion",
+                    "batch": "pair b = (source b, target b)",
+                    "target_time_token": "the target frame's time token of each of the 4 out layers",
+                },
+            )
+        )
     return specs
 
 
@@ -279,8 +317,12 @@ def _io_specs(path: Path) -> tuple[list[dict], list[dict]]:
     import onnx
 
     m = onnx.load(str(path), load_external_data=False)
-    np_name = {onnx.TensorProto.FLOAT: "float32", onnx.TensorProto.FLOAT16: "float16",
-               onnx.TensorProto.INT64: "int64", onnx.TensorProto.INT32: "int32"}
+    np_name = {
+        onnx.TensorProto.FLOAT: "float32",
+        onnx.TensorProto.FLOAT16: "float16",
+        onnx.TensorProto.INT64: "int64",
+        onnx.TensorProto.INT32: "int32",
+    }
 
     def spec(v):
         t = v.type.tensor_type
@@ -291,7 +333,9 @@ def _io_specs(path: Path) -> tuple[list[dict], list[dict]]:
 
 
 def _export_graph(spec: _GraphSpec, out_dir: Path, opset: int) -> dict[str, Any]:
-    args = spec.make_inputs(EXPORT_SHAPE["batch"], EXPORT_SHAPE["h"], EXPORT_SHAPE["w"], torch.Generator().manual_seed(CHECK_SEED))
+    args = spec.make_inputs(
+        EXPORT_SHAPE["batch"], EXPORT_SHAPE["h"], EXPORT_SHAPE["w"], torch.Generator().manual_seed(CHECK_SEED)
+    )
     dynamic = dict(spec.dynamic)
     # "torchvision is not installed. Skipping torchvision::nms" etc.: noise for these heads.
     registration_log = logging.getLogger("torch.onnx._internal.exporter._registration")
@@ -302,8 +346,14 @@ def _export_graph(spec: _GraphSpec, out_dir: Path, opset: int) -> dict[str, Any]
             warnings.simplefilter("ignore")
             ep = torch.export.export(spec.module.eval(), args, dynamic_shapes=dynamic, strict=False)
             prog = torch.onnx.export(
-                ep, args, input_names=list(spec.input_names), output_names=list(spec.output_names),
-                opset_version=opset, dynamo=True, optimize=True, verbose=False,
+                ep,
+                args,
+                input_names=list(spec.input_names),
+                output_names=list(spec.output_names),
+                opset_version=opset,
+                dynamo=True,
+                optimize=True,
+                verbose=False,
             )
     finally:
         registration_log.setLevel(level)
@@ -317,8 +367,10 @@ def _export_graph(spec: _GraphSpec, out_dir: Path, opset: int) -> dict[str, Any]
     # The converter only logs when it cannot reach the opset asked for, and keeps its own.
     written = _opset_of(path)
     if written != opset:
-        raise ExportError(f"{spec.name}: asked for ONNX opset {opset}, the exporter wrote opset {written} "
-                          f"(use one it supports, e.g. the default {OPSET})")
+        raise ExportError(
+            f"{spec.name}: asked for ONNX opset {opset}, the exporter wrote opset {written} "
+            f"(use one it supports, e.g. the default {OPSET})"
+        )
     inputs, outputs = _io_specs(path)
     return {
         "file": path.name,
@@ -353,8 +405,10 @@ def _check_parity(spec: _GraphSpec, path: Path, tolerance: tuple[float, float]) 
         for name, r, g in zip(spec.output_names, ref, got):
             r = r.numpy()
             if r.shape != g.shape:
-                raise ExportParityError(f"{spec.name}.onnx: {name} has shape {g.shape} at (batch, h, w) = "
-                                        f"{(b, hh, ww)}, PyTorch gives {r.shape}")
+                raise ExportParityError(
+                    f"{spec.name}.onnx: {name} has shape {g.shape} at (batch, h, w) = "
+                    f"{(b, hh, ww)}, PyTorch gives {r.shape}"
+                )
             if not np.isfinite(g).all():
                 raise ExportParityError(f"{spec.name}.onnx: non-finite {name} at (batch, h, w) = {(b, hh, ww)}")
             diff = np.abs(g.astype(np.float64) - r.astype(np.float64))
@@ -371,8 +425,10 @@ def _check_parity(spec: _GraphSpec, path: Path, tolerance: tuple[float, float]) 
         "worst_ratio": _sig(worst),
     }
     if worst > 1.0:
-        raise ExportParityError(f"{spec.name}.onnx differs from PyTorch eager beyond atol={atol}, rtol={rtol}: "
-                                f"worst ratio {worst:.3g}, max abs errors {result['max_abs_err']}")
+        raise ExportParityError(
+            f"{spec.name}.onnx differs from PyTorch eager beyond atol={atol}, rtol={rtol}: "
+            f"worst ratio {worst:.3g}, max abs errors {result['max_abs_err']}"
+        )
     return result
 
 
@@ -388,8 +444,13 @@ def _versions() -> dict[str, str]:
 
     import fourrc
 
-    return {"fourrc": fourrc.__version__, "torch": torch.__version__, "onnx": onnx.__version__,
-            "onnxruntime": onnxruntime.__version__, "onnxscript": onnxscript.__version__}
+    return {
+        "fourrc": fourrc.__version__,
+        "torch": torch.__version__,
+        "onnx": onnx.__version__,
+        "onnxruntime": onnxruntime.__version__,
+        "onnxscript": onnxscript.__version__,
+    }
 
 
 def _model_heads(model: Any) -> tuple[nn.Module, nn.Module | None, int, dict | None]:
@@ -458,12 +519,23 @@ def export_heads(
         for spec in _graph_specs(geometry, motion, feature_dim, fp16):
             t0 = time.perf_counter()
             entry = _export_graph(spec, out_dir, opset)
-            entry["parity"] = _check_parity(spec, out_dir / entry["file"], TOLERANCE_FP32 if spec.name == "camera" else tolerance)
-            log.info("exported %s.onnx (opset %d%s) in %.1f s, parity worst ratio %s", spec.name, opset,
-                     ", fp16" if fp16 else "", time.perf_counter() - t0, entry["parity"]["worst_ratio"])
+            entry["parity"] = _check_parity(
+                spec, out_dir / entry["file"], TOLERANCE_FP32 if spec.name == "camera" else tolerance
+            )
+            log.info(
+                "exported %s.onnx (opset %d%s) in %.1f s, parity worst ratio %s",
+                spec.name,
+                opset,
+                ", fp16" if fp16 else "",
+                time.perf_counter() - t0,
+                entry["parity"]["worst_ratio"],
+            )
             models[spec.name] = entry
-    absent = {} if motion is not None else {
-        "motion": "the checkpoint has no motion head (a DA3-style geometry-only model): geometry and camera only"}
+    absent = (
+        {}
+        if motion is not None
+        else {"motion": "the checkpoint has no motion head (a DA3-style geometry-only model): geometry and camera only"}
+    )
     manifest = {
         "format_version": FORMAT_VERSION,
         "checkpoint": {"hash": checkpoint_hash, "preset": preset, "config": cfg},
@@ -562,8 +634,9 @@ def _lock(path: Path):
             fcntl.flock(f, fcntl.LOCK_UN)
 
 
-def ensure_export(model: Any, checkpoint_info: Any, cache_dir: str | os.PathLike, fp16: bool = False,
-                  opset: int = OPSET) -> Path:
+def ensure_export(
+    model: Any, checkpoint_info: Any, cache_dir: str | os.PathLike, fp16: bool = False, opset: int = OPSET
+) -> Path:
     """``cache_dir/<checkpoint hash>[-fp16]/``, exported on first use and reused afterwards, as
     long as it was made by this fourrc at this ``opset`` and every file has its sha256.
 
@@ -585,8 +658,14 @@ def ensure_export(model: Any, checkpoint_info: Any, cache_dir: str | os.PathLike
                 shutil.rmtree(leftover, ignore_errors=True)
         tmp = Path(tempfile.mkdtemp(prefix=f".{key}.tmp-", dir=cache_dir))
         try:
-            export_heads(model, tmp, checkpoint_hash=checkpoint_info.hash,
-                         preset=getattr(checkpoint_info, "preset", None), fp16=fp16, opset=opset)
+            export_heads(
+                model,
+                tmp,
+                checkpoint_hash=checkpoint_info.hash,
+                preset=getattr(checkpoint_info, "preset", None),
+                fp16=fp16,
+                opset=opset,
+            )
             return publish_export(tmp, final, checkpoint_info.hash, fp16, opset)
         finally:
             if tmp.exists():

@@ -76,7 +76,9 @@ def read_manifest(export_dir: str | os.PathLike) -> dict[str, Any]:
     try:
         data = json.loads(path.read_text())
     except FileNotFoundError as exc:
-        raise IncompleteExportError(f"{export_dir}: no {MANIFEST_NAME}; not an export folder ({reexport_hint(export_dir)})") from exc
+        raise IncompleteExportError(
+            f"{export_dir}: no {MANIFEST_NAME}; not an export folder ({reexport_hint(export_dir)})"
+        ) from exc
     except (OSError, ValueError) as exc:
         raise IncompleteExportError(f"{path}: unreadable manifest ({exc}); {reexport_hint(export_dir)}") from exc
     if not isinstance(data, dict):
@@ -129,8 +131,9 @@ def check_export(
     try:
         return _check(export_dir, m, checkpoint_hash, fp16, verify_digests, made_by)
     except (AttributeError, KeyError, TypeError, ValueError) as exc:
-        raise IncompleteExportError(f"{export_dir}: malformed manifest ({type(exc).__name__}: {exc}); "
-                                    + reexport_hint(export_dir)) from exc
+        raise IncompleteExportError(
+            f"{export_dir}: malformed manifest ({type(exc).__name__}: {exc}); " + reexport_hint(export_dir)
+        ) from exc
 
 
 def _check(export_dir: Path, m: dict[str, Any], checkpoint_hash, fp16, verify_digests, made_by) -> dict[str, Any]:
@@ -154,9 +157,10 @@ def _check(export_dir: Path, m: dict[str, Any], checkpoint_hash, fp16, verify_di
     if made_by is not None:
         found = {"fourrc": (m.get("versions") or {}).get("fourrc"), "opset": m.get("opset")}
         if found != made_by:
-            raise StaleExportError(f"{export_dir}: made by fourrc {found['fourrc']} at opset {found['opset']}, "
-                                   f"this is fourrc {made_by['fourrc']} at opset {made_by['opset']}; "
-                                   + reexport_hint(export_dir))
+            raise StaleExportError(
+                f"{export_dir}: made by fourrc {found['fourrc']} at opset {found['opset']}, "
+                f"this is fourrc {made_by['fourrc']} at opset {made_by['opset']}; " + reexport_hint(export_dir)
+            )
     models = m.get("models")
     if not isinstance(models, dict) or any(name not in models for name in HEAD_NAMES):
         raise IncompleteExportError(f"{export_dir}: manifest lists no models {HEAD_NAMES}; {reexport_hint(export_dir)}")

@@ -17,9 +17,10 @@ from __future__ import annotations
 
 import logging
 import os
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 import onnxruntime as ort
@@ -68,13 +69,18 @@ def default_providers(export_dir: str | os.PathLike | None = None, fp16: bool = 
             continue
         if name == "TensorrtExecutionProvider" and export_dir is not None:
             cache = Path(export_dir) / "trt-cache"
-            out.append((name, {
-                "trt_engine_cache_enable": "True",
-                "trt_engine_cache_path": str(cache),
-                "trt_timing_cache_enable": "True",
-                "trt_timing_cache_path": str(cache),
-                "trt_fp16_enable": "True" if fp16 else "False",
-            }))
+            out.append(
+                (
+                    name,
+                    {
+                        "trt_engine_cache_enable": "True",
+                        "trt_engine_cache_path": str(cache),
+                        "trt_timing_cache_enable": "True",
+                        "trt_timing_cache_path": str(cache),
+                        "trt_fp16_enable": "True" if fp16 else "False",
+                    },
+                )
+            )
         else:
             out.append(name)
     return out or ["CPUExecutionProvider"]
@@ -90,7 +96,7 @@ class TensorSpec:
     shape: tuple[int | str, ...]
 
     @classmethod
-    def from_dict(cls, d: Mapping[str, Any]) -> "TensorSpec":
+    def from_dict(cls, d: Mapping[str, Any]) -> TensorSpec:
         return cls(d["name"], d["dtype"], tuple(d["shape"]))
 
 
@@ -101,8 +107,15 @@ class HeadSession:
     ``outputs`` (:class:`TensorSpec`), ``providers`` (what the session really uses), ``session``.
     """
 
-    def __init__(self, name: str, path: Path, entry: Mapping[str, Any], dims: Mapping[str, Any],
-                 options: ort.SessionOptions, providers: Sequence) -> None:
+    def __init__(
+        self,
+        name: str,
+        path: Path,
+        entry: Mapping[str, Any],
+        dims: Mapping[str, Any],
+        options: ort.SessionOptions,
+        providers: Sequence,
+    ) -> None:
         self.name = name
         self.path = path
         self.inputs = tuple(TensorSpec.from_dict(d) for d in entry["inputs"])
@@ -115,8 +128,10 @@ class HeadSession:
         got_in = tuple(i.name for i in self.session.get_inputs())
         got_out = tuple(o.name for o in self.session.get_outputs())
         if got_in != self.input_names or got_out != self.output_names:
-            raise ValueError(f"{path}: model I/O {got_in} -> {got_out} does not match the manifest "
-                             f"{self.input_names} -> {self.output_names}")
+            raise ValueError(
+                f"{path}: model I/O {got_in} -> {got_out} does not match the manifest "
+                f"{self.input_names} -> {self.output_names}"
+            )
 
     def __repr__(self) -> str:
         return f"HeadSession({self.name!r}, inputs={self.input_names}, providers={self.providers})"
@@ -125,8 +140,9 @@ class HeadSession:
         missing = [n for n in self.input_names if n not in feeds]
         extra = [n for n in feeds if n not in self.input_names]
         if missing or extra:
-            raise ValueError(f"{self.name} head: expected inputs {list(self.input_names)}, "
-                             f"missing {missing}, unexpected {extra}")
+            raise ValueError(
+                f"{self.name} head: expected inputs {list(self.input_names)}, missing {missing}, unexpected {extra}"
+            )
         out = {}
         for spec in self.inputs:
             arr = np.ascontiguousarray(feeds[spec.name], dtype=_DTYPES[spec.dtype])
@@ -134,11 +150,15 @@ class HeadSession:
                 raise ValueError(f"{self.name} head: {spec.name} must have shape {list(spec.shape)}, got {arr.shape}")
             for size, want in zip(arr.shape, spec.shape):
                 if isinstance(want, int) and size != want:
-                    raise ValueError(f"{self.name} head: {spec.name} must have shape {list(spec.shape)}, got {arr.shape}")
+                    raise ValueError(
+                        f"{self.name} head: {spec.name} must have shape {list(spec.shape)}, got {arr.shape}"
+                    )
                 lo = self._dims.get(want, {}).get("min") if isinstance(want, str) else None
                 if lo is not None and size < lo:
-                    raise ValueError(f"{self.name} head: {spec.name} dim {want!r} = {size} is below the "
-                                     f"exported minimum {lo} (shape {arr.shape})")
+                    raise ValueError(
+                        f"{self.name} head: {spec.name} dim {want!r} = {size} is below the "
+                        f"exported minimum {lo} (shape {arr.shape})"
+                    )
             out[spec.name] = arr
         return out
 
@@ -147,12 +167,16 @@ class HeadSession:
         results = self.session.run(list(self.output_names), self._feed(feeds))
         return dict(zip(self.output_names, results))
 
-    def example_feeds(self, batch: int = 1, h: int | None = None, w: int | None = None, seed: int | None = None) -> dict[str, np.ndarray]:
+    def example_feeds(
+        self, batch: int = 1, h: int | None = None, w: int | None = None, seed: int | None = None
+    ) -> dict[str, np.ndarray]:
         """Inputs of the declared shapes (zeros, or seeded normal noise): for warm-up and tests."""
         patch = int(self._dims.get("h", {}).get("patch_size", 14))
-        sizes = {"batch": batch,
-                 "h": h if h is not None else int(self._dims.get("h", {}).get("min", 3)),
-                 "w": w if w is not None else int(self._dims.get("w", {}).get("min", 3))}
+        sizes = {
+            "batch": batch,
+            "h": h if h is not None else int(self._dims.get("h", {}).get("min", 3)),
+            "w": w if w is not None else int(self._dims.get("w", {}).get("min", 3)),
+        }
         rng = np.random.default_rng(seed) if seed is not None else None
         feeds = {}
         for spec in self.inputs:
@@ -161,8 +185,7 @@ class HeadSession:
                 continue
             shape = tuple(d if isinstance(d, int) else sizes[d] for d in spec.shape)
             dtype = _DTYPES[spec.dtype]
-            feeds[spec.name] = (rng.standard_normal(shape).astype(dtype) if rng is not None
-                                else np.zeros(shape, dtype))
+            feeds[spec.name] = rng.standard_normal(shape).astype(dtype) if rng is not None else np.zeros(shape, dtype)
         return feeds
 
 
@@ -222,6 +245,11 @@ def load_heads(
             sess.run(sess.example_feeds())  # first run allocates the arenas
         sessions[name] = sess
     heads = Heads(export_dir=export_dir, manifest=manifest, providers=tuple(sessions["geometry"].providers), **sessions)
-    log.info("fourrc export %s loaded (checkpoint %s, providers %s, %d intra-op threads)", export_dir,
-             heads.checkpoint_hash[:12], heads.providers, options.intra_op_num_threads)
+    log.info(
+        "fourrc export %s loaded (checkpoint %s, providers %s, %d intra-op threads)",
+        export_dir,
+        heads.checkpoint_hash[:12],
+        heads.providers,
+        options.intra_op_num_threads,
+    )
     return heads

@@ -25,7 +25,10 @@ USER_ERRORS = (ValueError, OSError)
 
 # name -> (module, one-line help).  Modules are imported lazily.
 COMMANDS: dict[str, tuple[str, str]] = {
-    "serve": ("fourrc.server.cli_serve", "run the API server (embedded store and worker unless FOURRC_REDIS_URL is set)"),
+    "serve": (
+        "fourrc.server.cli_serve",
+        "run the API server (embedded store and worker unless FOURRC_REDIS_URL is set)",
+    ),
     "upload": ("fourrc.client.cli_upload", "upload a video to a server, print its id (--wait: until it is encoded)"),
     "status": ("fourrc.client.cli_status", "print a video's status (JSON)"),
     "query": ("fourrc.client.cli_query", "write one query's arrays (depth, points, motion, ...) to an .npz"),
@@ -65,7 +68,7 @@ def main(argv: list[str] | None = None) -> int:
             raise  # our own bug, not a missing extra
         print(
             f"fourrc {name}: missing dependency {exc.name!r}; install the full stack with "
-            f"`pip install \"fourrc[server]\"`",
+            f'`pip install "fourrc[server]"`',
             file=sys.stderr,
         )
         return 2

@@ -142,7 +142,11 @@ def _dedup_state_dict(sd: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
     seen: set[tuple[int, int, tuple[int, ...]]] = set()
     out = {}
     for k, v in sd.items():
-        key = (v.untyped_storage().data_ptr(), v.storage_offset(), tuple(v.shape)) if v.device.type != "meta" else (id(v), 0, ())
+        key = (
+            (v.untyped_storage().data_ptr(), v.storage_offset(), tuple(v.shape))
+            if v.device.type != "meta"
+            else (id(v), 0, ())
+        )
         if key in seen:
             continue
         seen.add(key)
@@ -186,16 +190,16 @@ def fetch_hub(spec: str) -> Path:
         from huggingface_hub import snapshot_download
     except ImportError as exc:  # pragma: no cover - a server install carries it
         raise CheckpointError(f"{spec}: needs huggingface_hub (pip install huggingface_hub)") from exc
-    repo, _, revision = spec[len(HF_PREFIX):].partition("@")
+    repo, _, revision = spec[len(HF_PREFIX) :].partition("@")
     if repo.count("/") != 1 or not all(repo.split("/")):
         raise CheckpointError(f"{spec}: expected hf:OWNER/NAME[@REVISION]")
     kwargs = dict(repo_id=repo, revision=revision or None, allow_patterns=[CONFIG_FILE, WEIGHTS_FILE])
     try:
         return Path(snapshot_download(**kwargs))
-    except Exception as online:  # no network, hub down, offline mode: the cache may have it
+    except Exception as online:  # noqa: BLE001 - no network, hub down, offline mode: the cache may have it
         try:
             return Path(snapshot_download(**kwargs, local_files_only=True))
-        except Exception:
+        except Exception:  # noqa: BLE001 - reported with the online failure, which says more
             raise CheckpointError(
                 f"{spec}: not reachable and not in the huggingface_hub cache ({type(online).__name__}: {online}); "
                 f"download it once (huggingface-cli download {repo} --local-dir DIR) and pass DIR"
@@ -223,7 +227,11 @@ def _load_strict(model: torch.nn.Module, sd: dict[str, torch.Tensor], where: str
     """``load_state_dict`` that reports missing, unexpected and mis-shaped keys by ``name(key)``
     (the checkpoint's own key names)."""
     own = model.state_dict()
-    wrong = [f"{name(k)} {tuple(v.shape)} (model: {tuple(own[k].shape)})" for k, v in sd.items() if k in own and own[k].shape != v.shape]
+    wrong = [
+        f"{name(k)} {tuple(v.shape)} (model: {tuple(own[k].shape)})"
+        for k, v in sd.items()
+        if k in own and own[k].shape != v.shape
+    ]
     if wrong:
         raise CheckpointError(
             f"{where}: weights do not match the model ({model.config.preset}): {len(wrong)} mis-shaped keys: {_short(wrong)}"
@@ -235,7 +243,9 @@ def _load_strict(model: torch.nn.Module, sd: dict[str, torch.Tensor], where: str
     if res.unexpected_keys:
         problems.append(f"{len(res.unexpected_keys)} unexpected keys: {_short([name(k) for k in res.unexpected_keys])}")
     if problems:
-        raise CheckpointError(f"{where}: weights do not match the model ({model.config.preset}): " + "; ".join(problems))
+        raise CheckpointError(
+            f"{where}: weights do not match the model ({model.config.preset}): " + "; ".join(problems)
+        )
 
 
 def _read_weights(weights: Path) -> dict[str, torch.Tensor]:
@@ -268,8 +278,12 @@ def load_checkpoint(path: str | Path, device: str | torch.device = "cpu"):
         model = FourRC(config)
         _load_strict(model, _read_weights(weights), str(root))
         info = CheckpointInfo(
-            hash=_file_hash(weights, FORMAT, config), format=FORMAT, preset=config.preset, config=config,
-            missing_parts=missing_parts(config), path=str(root),
+            hash=_file_hash(weights, FORMAT, config),
+            format=FORMAT,
+            preset=config.preset,
+            config=config,
+            missing_parts=missing_parts(config),
+            path=str(root),
         )
     elif "model_name" in meta:
         model, info = _load_da3(root, meta["model_name"], weights)
@@ -294,12 +308,14 @@ def rename_keys(sd: dict[str, torch.Tensor], prefixes, source: str, skip: tuple[
             continue
         for src, dst in prefixes:
             if k.startswith(src):
-                out[dst + k[len(src):]] = v
+                out[dst + k[len(src) :]] = v
                 break
         else:
             unknown.append(k)
     if unknown:
-        raise CheckpointError(f"{source} checkpoint has {len(unknown)} keys outside the network fourrc builds: {_short(unknown)}")
+        raise CheckpointError(
+            f"{source} checkpoint has {len(unknown)} keys outside the network fourrc builds: {_short(unknown)}"
+        )
     return out, skipped
 
 
@@ -324,11 +340,19 @@ def _load_da3(root: Path, model_name: str, weights: Path):
     parts = missing_parts(config)
     log.warning(
         "loaded DA3 checkpoint %s (%s): it has no 4RC %s; geometry works, motion queries are refused%s",
-        root, model_name, " / ".join(parts), f" ({len(skipped)} gs_head keys skipped)" if skipped else "",
+        root,
+        model_name,
+        " / ".join(parts),
+        f" ({len(skipped)} gs_head keys skipped)" if skipped else "",
     )
     info = CheckpointInfo(
-        hash=_file_hash(weights, "da3", config), format="da3", preset=config.preset, config=config,
-        missing_parts=parts, path=str(root), skipped_keys=skipped,
+        hash=_file_hash(weights, "da3", config),
+        format="da3",
+        preset=config.preset,
+        config=config,
+        missing_parts=parts,
+        path=str(root),
+        skipped_keys=skipped,
     )
     return model, info
 
@@ -344,9 +368,11 @@ def _weight_keys(weights: Path) -> dict[str, tuple[int, ...]]:
 def _has_released_keys(weights: Path) -> bool:
     try:
         keys = _weight_keys(weights)
-    except Exception:  # not a safetensors file: reported by the caller's error
+    except Exception:  # noqa: BLE001 - not a safetensors file: reported by the caller's error
         return False
-    return any(k.startswith("backbone.pretrained.") for k in keys) and any(k.startswith("motion_decoder.") for k in keys)
+    return any(k.startswith("backbone.pretrained.") for k in keys) and any(
+        k.startswith("motion_decoder.") for k in keys
+    )
 
 
 def released_preset(keys: dict[str, tuple[int, ...]], where: str = "checkpoint") -> str:
@@ -361,7 +387,9 @@ def released_preset(keys: dict[str, tuple[int, ...]], where: str = "checkpoint")
     preset = RELEASED_BY_SHAPE.get((int(cls[-1]), depth))
     if preset is None:
         known = ", ".join(f"{n} (width {c}, {d} blocks)" for (c, d), n in RELEASED_BY_SHAPE.items())
-        raise CheckpointError(f"{where}: a released-layout encoder of width {cls[-1]} with {depth} blocks; fourrc builds {known}")
+        raise CheckpointError(
+            f"{where}: a released-layout encoder of width {cls[-1]} with {depth} blocks; fourrc builds {known}"
+        )
     return preset
 
 
@@ -374,7 +402,7 @@ def released_key(key: str) -> str:
     """Our state-dict key -> the released checkpoint's name of it."""
     for src, dst in RELEASED_PREFIXES:
         if key.startswith(dst):
-            return src + key[len(dst):]
+            return src + key[len(dst) :]
     return key
 
 
@@ -393,8 +421,12 @@ def _load_released(root: Path, meta: dict, weights: Path):
     model = FourRC(config)
     _load_strict(model, convert_released_state_dict(_read_weights(weights)), str(root), name=released_key)
     info = CheckpointInfo(
-        hash=_file_hash(weights, "4rc", config), format="4rc", preset=config.preset, config=config,
-        missing_parts=missing_parts(config), path=str(root),
+        hash=_file_hash(weights, "4rc", config),
+        format="4rc",
+        preset=config.preset,
+        config=config,
+        missing_parts=missing_parts(config),
+        path=str(root),
     )
     return model, info
 
@@ -406,7 +438,9 @@ def save_released_checkpoint(model, directory: str | Path) -> CheckpointInfo:
     from safetensors.torch import save_file
 
     if not model.preset.released_design or model.camera_encoder is not None:
-        raise ValueError(f"only a released-design model without camera encoder has the released layout ({model.config.preset})")
+        raise ValueError(
+            f"only a released-design model without camera encoder has the released layout ({model.config.preset})"
+        )
     tensors = {
         released_key(k): v.detach().to("cpu", torch.float32).contiguous()
         for k, v in _dedup_state_dict(model.state_dict()).items()

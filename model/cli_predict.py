@@ -37,13 +37,12 @@ w = W/14.  Float arrays are float32.
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 
 import numpy as np
 
-from .presets import PRESETS
 from .preprocess import PATCH
+from .presets import PRESETS
 
 # The largest --resolution: 4x the position-embedding grid (518 px = 37 patches for every preset),
 # which is interpolated beyond it.  Above that the model is far from anything it saw, and a
@@ -55,24 +54,39 @@ VIDEO_EXTENSIONS = {".mp4", ".mov", ".avi", ".mkv", ".webm", ".m4v", ".mpg", ".m
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("inputs", nargs="+", metavar="INPUT", help="one video file, or image files")
-    parser.add_argument("--checkpoint", help="checkpoint directory (fourrc, released 4RC or DA3 layout) or "
-                        "hf:OWNER/NAME; default: the default model")
-    parser.add_argument("--resolution", type=int, default=None,
-                        help="long side in pixels (default: the checkpoint's: 512 for the released 4RC, else its "
-                        "training resolution, else 504)")
+    parser.add_argument(
+        "--checkpoint",
+        help="checkpoint directory (fourrc, released 4RC or DA3 layout) or hf:OWNER/NAME; default: the default model",
+    )
+    parser.add_argument(
+        "--resolution",
+        type=int,
+        default=None,
+        help="long side in pixels (default: the checkpoint's: 512 for the released 4RC, else its "
+        "training resolution, else 504)",
+    )
     parser.add_argument("--out", required=True, help="output .npz path")
-    parser.add_argument("--motion-source", type=int, default=None, metavar="I", help="also write motion from frame I to every frame")
+    parser.add_argument(
+        "--motion-source", type=int, default=None, metavar="I", help="also write motion from frame I to every frame"
+    )
     parser.add_argument("--max-frames", type=int, default=None, help="video: keep at most this many frames")
     parser.add_argument("--stride", type=int, default=1, help="video: keep every k-th frame")
     parser.add_argument("--fps", type=float, default=1.0, help="images: frame rate for their timestamps (default 1)")
-    parser.add_argument("--use-ray-pose", action="store_true", help="cameras from the ray map (RANSAC) instead of the camera decoder")
-    parser.add_argument("--ref-view-strategy", default=None,
-                        choices=["saddle_balanced", "saddle_sim_range", "first", "middle"],
-                        help="the encoder's reference view (default: the model's: first for the released 4RC)")
+    parser.add_argument(
+        "--use-ray-pose", action="store_true", help="cameras from the ray map (RANSAC) instead of the camera decoder"
+    )
+    parser.add_argument(
+        "--ref-view-strategy",
+        default=None,
+        choices=["saddle_balanced", "saddle_sim_range", "first", "middle"],
+        help="the encoder's reference view (default: the model's: first for the released 4RC)",
+    )
     parser.add_argument("--device", default=None, help="torch device (default: cuda if available, else cpu)")
 
 
-def decode_video(path: str | Path, stride: int = 1, max_frames: int | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def decode_video(
+    path: str | Path, stride: int = 1, max_frames: int | None = None
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Every ``stride``-th frame of a video (at most ``max_frames``) -> (frames (S, H, W, 3) uint8
     RGB, timestamps (S,) float64 seconds, frame indices (S,) int64)."""
     import cv2
@@ -156,8 +170,16 @@ def load_inputs(args) -> tuple[list[np.ndarray] | np.ndarray, np.ndarray, np.nda
     return frames, idx / float(args.fps), idx
 
 
-def predict(model, frames, timestamps, frame_indices, resolution: int | None = None, motion_source: int | None = None,
-            use_ray_pose: bool = False, ref_view_strategy: str | None = None) -> dict[str, np.ndarray]:
+def predict(
+    model,
+    frames,
+    timestamps,
+    frame_indices,
+    resolution: int | None = None,
+    motion_source: int | None = None,
+    use_ray_pose: bool = False,
+    ref_view_strategy: str | None = None,
+) -> dict[str, np.ndarray]:
     """Run ``model`` on uint8 RGB frames -> the arrays of the npz (see the module docstring).
     ``resolution`` None: the checkpoint's default."""
     import json
@@ -171,8 +193,13 @@ def predict(model, frames, timestamps, frame_indices, resolution: int | None = N
     spec = replace(spec, resolution=resolution or spec.resolution)
     images = preprocess_list(frames, spec.resolution, spec.resize)
     x = torch.from_numpy(normalize(images, spec.normalization))
-    out = model(x, torch.as_tensor(timestamps, dtype=torch.float64), motion_source=motion_source,
-                use_ray_pose=use_ray_pose, ref_view_strategy=ref_view_strategy)
+    out = model(
+        x,
+        torch.as_tensor(timestamps, dtype=torch.float64),
+        motion_source=motion_source,
+        use_ray_pose=use_ray_pose,
+        ref_view_strategy=ref_view_strategy,
+    )
     result = {k: v.detach().float().cpu().numpy() for k, v in out.items() if k != "reference_view"}
     result["reference_view"] = np.asarray(int(out["reference_view"]), dtype=np.int64)
     result["timestamps"] = np.asarray(timestamps, dtype=np.float64)
@@ -192,8 +219,10 @@ def run(args: argparse.Namespace) -> int:
     if args.resolution is not None and args.resolution < 2 * PATCH:
         raise ValueError(f"--resolution {args.resolution} is below {2 * PATCH} (two patches; the server's minimum)")
     if args.resolution is not None and args.resolution > MAX_RESOLUTION:
-        raise ValueError(f"--resolution {args.resolution} is above {MAX_RESOLUTION} (4x the position-embedding "
-                         "grid every preset is built with; memory grows with its square)")
+        raise ValueError(
+            f"--resolution {args.resolution} is above {MAX_RESOLUTION} (4x the position-embedding "
+            "grid every preset is built with; memory grows with its square)"
+        )
     device = args.device or ("cuda" if torch.cuda.is_available() else "cpu")
     try:
         torch.device(device)
@@ -203,18 +232,24 @@ def run(args: argparse.Namespace) -> int:
     if out.suffix != ".npz":  # np.savez would add it: name the file it writes
         out = out.with_name(out.name + ".npz")
     frames, ts, idx = load_inputs(args)  # a ValueError (no such file, ...): a one-line CLI error
-    model, info = load_checkpoint(args.checkpoint, device=device) if args.checkpoint else load_default_model(device=device)
+    model, info = (
+        load_checkpoint(args.checkpoint, device=device) if args.checkpoint else load_default_model(device=device)
+    )
     resolution = args.resolution
     S = len(frames)
     if args.motion_source is not None and not 0 <= args.motion_source < S:
         raise ValueError(f"--motion-source {args.motion_source} is not a frame index (0..{S - 1})")
     try:
-        result = predict(model, frames, ts, idx, resolution, args.motion_source, args.use_ray_pose, args.ref_view_strategy)
+        result = predict(
+            model, frames, ts, idx, resolution, args.motion_source, args.use_ray_pose, args.ref_view_strategy
+        )
     except MotionUnavailableError as exc:
         raise ValueError(str(exc)) from exc
     out.parent.mkdir(parents=True, exist_ok=True)
     np.savez(out, **result)
     H, W = result["depth"].shape[1:]
-    print(f"{out}: {S} frames at {H}x{W}, reference view {int(result['reference_view'])}, "
-          f"model {info.preset} ({info.format}{'' if info.trained else ', UNTRAINED'})")
+    print(
+        f"{out}: {S} frames at {H}x{W}, reference view {int(result['reference_view'])}, "
+        f"model {info.preset} ({info.format}{'' if info.trained else ', UNTRAINED'})"
+    )
     return 0

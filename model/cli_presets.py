@@ -30,7 +30,8 @@ def part_counts(preset: str) -> dict[str, int]:
         m = FourRC(ModelConfig(preset=preset))
     c = {
         "encoder": _numel(m.encoder),
-        "time_token": _numel(m.encoder.time_embed) + (m.encoder.time_token.numel() if m.encoder.time_token is not None else 0),
+        "time_token": _numel(m.encoder.time_embed)
+        + (m.encoder.time_token.numel() if m.encoder.time_token is not None else 0),
         "dualdpt": _numel(m.geometry_head.dpt),
         "camera_decoder": _numel(m.geometry_head.camera),
         "geometry_head": _numel(m.geometry_head),
@@ -50,7 +51,9 @@ def run(args: argparse.Namespace) -> int:
 
     rows = {name: part_counts(name) for name in PRESETS}
     if args.json:
-        print(json.dumps({name: {"preset": PRESETS[name].to_dict(), "params": rows[name]} for name in PRESETS}, indent=2))
+        print(
+            json.dumps({name: {"preset": PRESETS[name].to_dict(), "params": rows[name]} for name in PRESETS}, indent=2)
+        )
         return 0
     M = 1e6
     head = (

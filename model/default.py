@@ -46,8 +46,13 @@ def random_model(preset: str = "tiny", seed: int = RANDOM_SEED):
         config = ModelConfig(preset=preset)
         model = FourRC(config).eval()
     info = CheckpointInfo(
-        hash=state_hash(model, config), format="random", preset=preset, config=config,
-        missing_parts=missing_parts(config), path=None, trained=False,
+        hash=state_hash(model, config),
+        format="random",
+        preset=preset,
+        config=config,
+        missing_parts=missing_parts(config),
+        path=None,
+        trained=False,
     )
     model.checkpoint_hash = info.hash
     return model, info

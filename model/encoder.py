@@ -36,7 +36,6 @@ released motion decoder reads the global half of all four, fourrc's the last one
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import torch
@@ -185,7 +184,9 @@ class AnyViewEncoder(nn.Module):
                 x, local_x = gather_views(x, order), gather_views(local_x, order)
             if i == self.alt_start:
                 if cam_tokens is None:
-                    cam = torch.cat((self.camera_token[:, :1].expand(B, 1, C), self.camera_token[:, 1:].expand(B, S - 1, C)), dim=1)
+                    cam = torch.cat(
+                        (self.camera_token[:, :1].expand(B, 1, C), self.camera_token[:, 1:].expand(B, S - 1, C)), dim=1
+                    )
                 else:
                     cam = cam_tokens
                 parts = [cam[:, :, None].to(x.dtype)]

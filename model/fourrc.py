@@ -24,13 +24,12 @@ from typing import Any
 import torch
 from torch import nn
 
+from . import world_frame
 from .config import ModelConfig
 from .encoder import AnyViewEncoder, EncoderOutput
 from .heads.camera_encoder import CameraEncoder
 from .heads.geometry_head import GeometryHead
-from . import world_frame
 from .latent import VideoLatent
-
 
 
 def _chunked(fn, n: int, chunk_size: int) -> dict[str, torch.Tensor]:
@@ -140,7 +139,11 @@ class FourRC(nn.Module):
             ext = extrinsics.to(device).reshape(B, S, *extrinsics.shape[-2:])
             ixt = intrinsics.to(device).reshape(B, S, 3, 3)
             cam_tokens = self.camera_encoder(ext, ixt, (H, W))
-        amp = torch.autocast(device_type=device.type, dtype=autocast_dtype) if autocast_dtype is not None else nullcontext()
+        amp = (
+            torch.autocast(device_type=device.type, dtype=autocast_dtype)
+            if autocast_dtype is not None
+            else nullcontext()
+        )
         with amp:
             out: EncoderOutput = self.encoder(
                 x, ts.to(device), cam_tokens, ref_view_strategy=ref_view_strategy or self.default_ref_view_strategy
@@ -149,7 +152,9 @@ class FourRC(nn.Module):
         latents = [self._latent(out, b, ts[b], idx, (H, W)) for b in range(B)]
         return latents if batched else latents[0]
 
-    def _latent(self, out: EncoderOutput, b: int, timestamps: torch.Tensor, indices: torch.Tensor, image_size) -> VideoLatent:
+    def _latent(
+        self, out: EncoderOutput, b: int, timestamps: torch.Tensor, indices: torch.Tensor, image_size
+    ) -> VideoLatent:
         return VideoLatent(
             patch_tokens=out.patch_tokens[b].float(),
             camera_tokens=out.camera_token[b].float(),
@@ -164,7 +169,9 @@ class FourRC(nn.Module):
 
     # ------------------------------------------------------------------ decode
     @torch.inference_mode()
-    def decode_geometry(self, latent: VideoLatent, use_ray_pose: bool = False, chunk_size: int = 8) -> dict[str, torch.Tensor]:
+    def decode_geometry(
+        self, latent: VideoLatent, use_ray_pose: bool = False, chunk_size: int = 8
+    ) -> dict[str, torch.Tensor]:
         """Geometry of every frame in ``latent`` (batch B = its frames): ``depth`` (B, H, W),
         ``depth_conf``, ``rays`` (B, 8h, 8w, 6), ``ray_conf``, ``extrinsics`` (B, 3, 4)
         world-to-camera, ``intrinsics`` (B, 3, 3), ``points`` (B, H, W, 3) world.
@@ -174,12 +181,18 @@ class FourRC(nn.Module):
         dev = self.device
         pt, ct = latent.patch_tokens, latent.camera_tokens
         return _chunked(
-            lambda sl: self.geometry_head(pt[sl].to(dev), ct[sl].to(dev), use_ray_pose=use_ray_pose), len(latent), chunk_size
+            lambda sl: self.geometry_head(pt[sl].to(dev), ct[sl].to(dev), use_ray_pose=use_ray_pose),
+            len(latent),
+            chunk_size,
         )
 
     @torch.inference_mode()
     def decode_motion(
-        self, source: VideoLatent, target: VideoLatent, source_depth_conf: torch.Tensor | None = None, chunk_size: int = 8
+        self,
+        source: VideoLatent,
+        target: VideoLatent,
+        source_depth_conf: torch.Tensor | None = None,
+        chunk_size: int = 8,
     ) -> dict[str, torch.Tensor]:
         """ΔP for B (source frame, target frame) pairs, ``source[k]`` -> time of ``target[k]``:
         ``motion`` (B, H, W, 3) world displacement, ``motion_conf`` (B, H, W).
@@ -207,13 +220,17 @@ class FourRC(nn.Module):
         still = torch.nonzero(same).flatten()
         if run.numel():
             sp, tp, tt = source.patch_tokens[run], target.patch_tokens[run], target.time_tokens[run]
-            out = _chunked(lambda sl: self.motion_head(sp[sl].to(dev), tp[sl].to(dev), tt[sl].to(dev)), run.numel(), chunk_size)
+            out = _chunked(
+                lambda sl: self.motion_head(sp[sl].to(dev), tp[sl].to(dev), tt[sl].to(dev)), run.numel(), chunk_size
+            )
             motion[run.to(dev)] = out["motion"].float()
             conf[run.to(dev)] = out["motion_conf"].float()
         if still.numel():
             if source_depth_conf is None:
                 tok = source.patch_tokens[still]
-                source_conf = _chunked(lambda sl: self.geometry_head.dense(tok[sl].to(dev)), still.numel(), chunk_size)["depth_conf"]
+                source_conf = _chunked(lambda sl: self.geometry_head.dense(tok[sl].to(dev)), still.numel(), chunk_size)[
+                    "depth_conf"
+                ]
             else:
                 source_conf = source_depth_conf[still].to(dev)
             conf[still.to(dev)] = source_conf.float()

@@ -254,7 +254,9 @@ def unproject_depth(depth: torch.Tensor, intrinsics: torch.Tensor, extrinsics: t
     return (rel @ R).reshape(cam.shape)
 
 
-def project_points(points: torch.Tensor, intrinsics: torch.Tensor, extrinsics: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+def project_points(
+    points: torch.Tensor, intrinsics: torch.Tensor, extrinsics: torch.Tensor
+) -> tuple[torch.Tensor, torch.Tensor]:
     """World points to pixels: ``points (..., *P, 3)`` with ``intrinsics (..., 3, 3)`` and
     w2c ``extrinsics (..., 3|4, 4)`` sharing the leading dims ``...`` -> ``(uv (..., *P, 2),
     z (..., *P))`` (z = camera-frame depth; uv in the integer-pixel-centre convention)."""

@@ -44,8 +44,9 @@ from __future__ import annotations
 
 import struct
 import zlib
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Sequence
+from typing import TYPE_CHECKING, Any
 
 import msgpack
 import numpy as np
@@ -195,7 +196,7 @@ class FrameLatent:
         return b"".join([prefix, header, pad, *(_byte_view(a) for a in arrays)])
 
     @classmethod
-    def from_bytes(cls, data: bytes | bytearray | memoryview) -> "FrameLatent":
+    def from_bytes(cls, data: bytes | bytearray | memoryview) -> FrameLatent:
         """Parse and verify a record; the arrays are read-only views into ``data``."""
         # A memoryview throughout: slices of it (header, CRC input, arrays) copy nothing.
         try:
@@ -278,11 +279,11 @@ class VideoLatent:
     - ``preset``, ``image_size`` (H, W), ``model_hash``.
     """
 
-    patch_tokens: "torch.Tensor"
-    camera_tokens: "torch.Tensor"
-    time_tokens: "torch.Tensor | None"
-    timestamps: "torch.Tensor"
-    indices: "torch.Tensor"
+    patch_tokens: torch.Tensor
+    camera_tokens: torch.Tensor
+    time_tokens: torch.Tensor | None
+    timestamps: torch.Tensor
+    indices: torch.Tensor
     reference_view: int
     preset: str
     image_size: tuple[int, int]
@@ -317,7 +318,7 @@ class VideoLatent:
     def feature_dim(self) -> int:
         return int(self.patch_tokens.shape[-1])
 
-    def to(self, device) -> "VideoLatent":
+    def to(self, device) -> VideoLatent:
         """A copy with the token tensors on ``device`` (timestamps / indices too)."""
         return VideoLatent(
             self.patch_tokens.to(device),
@@ -355,7 +356,7 @@ class VideoLatent:
         ]
 
     @classmethod
-    def from_frames(cls, frames: Sequence[FrameLatent], device=None, reference_view: int = -1) -> "VideoLatent":
+    def from_frames(cls, frames: Sequence[FrameLatent], device=None, reference_view: int = -1) -> VideoLatent:
         """Stack per-frame records back into float32 tensors on ``device``.
 
         The frames must agree on preset, patch grid, image size, feature width, model hash and on
@@ -371,7 +372,11 @@ class VideoLatent:
         has_time = f0.time_token is not None
         for f in frames[1:]:
             if (f.preset, f.patch_grid, f.image_size, f.feature_dim, f.model_hash) != (
-                f0.preset, f0.patch_grid, f0.image_size, f0.feature_dim, f0.model_hash,
+                f0.preset,
+                f0.patch_grid,
+                f0.image_size,
+                f0.feature_dim,
+                f0.model_hash,
             ):
                 raise ValueError("frames disagree on preset / patch grid / image size / width / model hash")
             if (f.time_token is not None) != has_time:
@@ -393,7 +398,7 @@ class VideoLatent:
             model_hash=f0.model_hash,
         )
 
-    def select(self, positions) -> "VideoLatent":
+    def select(self, positions) -> VideoLatent:
         """The frames at ``positions`` (positions 0..S-1 along this latent, in the given order; not
         the video frame numbers of ``indices``).  ``reference_view`` follows its frame (-1 if that
         frame is not selected)."""

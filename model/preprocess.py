@@ -156,8 +156,9 @@ def normalize(frames: np.ndarray, normalization: str = "imagenet") -> np.ndarray
     return np.ascontiguousarray(x.transpose(0, 3, 1, 2))
 
 
-def preprocess_frames(frames: np.ndarray, resolution: int = DA3_RESOLUTION, resize: str = "round",
-                      normalization: str = "imagenet"):
+def preprocess_frames(
+    frames: np.ndarray, resolution: int = DA3_RESOLUTION, resize: str = "round", normalization: str = "imagenet"
+):
     """uint8 RGB ``(S, H0, W0, 3)`` (or a list of equally sized ``(H0, W0, 3)``) -> float32 torch
     tensor ``(S, 3, H, W)`` with ``(H, W) = processed_size(H0, W0, resolution, resize)``.  Frames
     already at that size are only normalised."""

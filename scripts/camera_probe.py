@@ -60,9 +60,14 @@ def probe_scene(
     sc = generate_scene(seed, frames, H, W, fps=12.0 / stride, camera_speed=camera_speed)
     depth = np.where(sc.object_id >= 0, sc.depth, 0).astype(np.float32)
     clip = Clip(
-        torch.from_numpy(normalize(sc.rgb)), torch.from_numpy(sc.times.astype(np.float64)), torch.from_numpy(depth),
-        torch.from_numpy(sc.extrinsics.astype(np.float64)), torch.from_numpy(sc.intrinsics.astype(np.float64)),
-        0, torch.zeros(frames, H, W, 3, dtype=torch.float64), {},
+        torch.from_numpy(normalize(sc.rgb)),
+        torch.from_numpy(sc.times.astype(np.float64)),
+        torch.from_numpy(depth),
+        torch.from_numpy(sc.extrinsics.astype(np.float64)),
+        torch.from_numpy(sc.intrinsics.astype(np.float64)),
+        0,
+        torch.zeros(frames, H, W, 3, dtype=torch.float64),
+        {},
     )
     with torch.no_grad():
         enc = model.encoder(clip.images[None], clip.timestamps[None], None)
@@ -72,8 +77,11 @@ def probe_scene(
     dp, dg = np.diff(pred[:, :3].numpy(), axis=0), np.diff(gt[:, :3].numpy(), axis=0)
     cos = np.mean(np.sum(dp * dg, 1) / (np.linalg.norm(dp, axis=1) * np.linalg.norm(dg, axis=1) + 1e-9))
     return (
-        float(camera_loss(pred, gt, PARTS)), float(camera_loss(ident, gt, PARTS)), float(cos),
-        float(rotation_deg(pred[:, 3:7].numpy()).mean()), float(rotation_deg(gt[:, 3:7].numpy()).mean()),
+        float(camera_loss(pred, gt, PARTS)),
+        float(camera_loss(ident, gt, PARTS)),
+        float(cos),
+        float(rotation_deg(pred[:, 3:7].numpy()).mean()),
+        float(rotation_deg(gt[:, 3:7].numpy()).mean()),
     )
 
 
@@ -93,7 +101,9 @@ def main() -> None:
         r = np.array([probe_scene(model, s, stride, args.frames, camera_speed=args.camera_speed) for s in seeds])
         rows.append(r)
         m = r.mean(0)
-        print(f"stride {stride}: camera loss model {m[0]:.3f} identity {m[1]:.3f} | step cos {m[2]:.3f} | rotation pred {m[3]:.2f}° gt {m[4]:.2f}°")
+        print(
+            f"stride {stride}: camera loss model {m[0]:.3f} identity {m[1]:.3f} | step cos {m[2]:.3f} | rotation pred {m[3]:.2f}° gt {m[4]:.2f}°"
+        )
     m = np.concatenate(rows).mean(0)
     print(f"all: camera loss ratio model / identity {m[0] / m[1]:.3f} | step cos {m[2]:.3f}")
 

@@ -67,14 +67,29 @@ def seeded_images(views: int, height: int, width: int, seed: int) -> np.ndarray:
     return (np.round(np.clip(np.stack(imgs), 0, 1) * 255) / 255).astype(np.float32)
 
 
-def run_reference(reference: Path, python: str, preset: str, images: np.ndarray, query: int, seed: int,
-                  workdir: Path) -> tuple[Path, dict[str, np.ndarray]]:
+def run_reference(
+    reference: Path, python: str, preset: str, images: np.ndarray, query: int, seed: int, workdir: Path
+) -> tuple[Path, dict[str, np.ndarray]]:
     """The official forward on ``images`` -> (checkpoint dir, outputs)."""
     workdir.mkdir(parents=True, exist_ok=True)
     inputs, out, ckpt = workdir / "images.npz", workdir / "reference.npz", workdir / "checkpoint"
     np.savez(inputs, images=images)
-    cmd = [python, str(reference / "reference_4rc.py"), "--preset", preset, "--seed", str(seed), "--query", str(query),
-           "--images", str(inputs), "--save-checkpoint", str(ckpt), "--out", str(out)]
+    cmd = [
+        python,
+        str(reference / "reference_4rc.py"),
+        "--preset",
+        preset,
+        "--seed",
+        str(seed),
+        "--query",
+        str(query),
+        "--images",
+        str(inputs),
+        "--save-checkpoint",
+        str(ckpt),
+        "--out",
+        str(out),
+    ]
     done = subprocess.run(cmd, capture_output=True, text=True)
     if done.returncode:
         raise RuntimeError(f"reference run failed ({' '.join(cmd)}):\n{done.stdout[-2000:]}\n{done.stderr[-4000:]}")
@@ -89,8 +104,11 @@ def official_in_frame0(ref: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
     w2c = np.linalg.inv(ref["extrinsics_c2w"].astype(np.float64))[:, :3]  # (S, 3, 4), official world
     first = w2c[0]
     out = {
-        "depth": ref["depth"], "depth_conf": ref["depth_conf"], "ray_conf": ref["ray_conf"],
-        "intrinsics": ref["intrinsics"], "motion_conf": ref["conf_track"],
+        "depth": ref["depth"],
+        "depth_conf": ref["depth_conf"],
+        "ray_conf": ref["ray_conf"],
+        "intrinsics": ref["intrinsics"],
+        "motion_conf": ref["conf_track"],
         "extrinsics": world_frame.rebase_extrinsics(w2c, first),
         "points": world_frame.rebase_points(ref["points_world"].astype(np.float64), first),
         "rays": world_frame.rebase_rays(ref["ray"].astype(np.float64), first),
@@ -117,8 +135,17 @@ def max_rel(a: np.ndarray, b: np.ndarray) -> float:
     return float(np.abs(a - b).max() / max(np.abs(b).max(), 1e-12))
 
 
-def compare(reference: Path, python: str, preset: str, views: int, height: int, width: int, query: int,
-            seed: int = 0, workdir: Path | None = None) -> dict[str, float]:
+def compare(
+    reference: Path,
+    python: str,
+    preset: str,
+    views: int,
+    height: int,
+    width: int,
+    query: int,
+    seed: int = 0,
+    workdir: Path | None = None,
+) -> dict[str, float]:
     """Max relative differences per field for one case (see the module docstring)."""
     images = seeded_images(views, height, width, seed)
     with tempfile.TemporaryDirectory(prefix="fourrc-4rc-") as tmp:
@@ -152,7 +179,9 @@ def main(argv: list[str] | None = None) -> int:
         d = compare(a.reference, python, preset, views, H, W, q, a.seed)
         results[name] = d
         worst = max(worst, *d.values())
-        print(f"{name:10s} {preset:6s} {views:2d} {f'{H}x{W}':>8s} {q:3d}  " + " ".join(f"{d[k]:11.2e}" for k in FIELDS))
+        print(
+            f"{name:10s} {preset:6s} {views:2d} {f'{H}x{W}':>8s} {q:3d}  " + " ".join(f"{d[k]:11.2e}" for k in FIELDS)
+        )
     print(f"worst max relative difference {worst:.2e} (tolerance {a.tol:.0e})")
     if a.json:
         a.json.write_text(json.dumps(results, indent=2) + "\n")

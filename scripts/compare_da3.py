@@ -50,7 +50,7 @@ CASES = {
 }
 
 REFERENCE = textwrap.dedent(
-    r'''
+    r"""
     import json, os, sys
     import numpy as np
     import torch
@@ -152,7 +152,7 @@ REFERENCE = textwrap.dedent(
         print(f"reference {name} {case}: S={S} {H}x{W} ref_view={out['reference_view']} "
               f"depth [{out['depth'].min():.3g}, {out['depth'].max():.3g}] conf [{out['depth_conf'].min():.3g}, "
               f"{out['depth_conf'].max():.3g}] fx {out['intrinsics'][:, 0, 0]} fy {out['intrinsics'][:, 1, 1]}", flush=True)
-    '''
+    """
 )
 
 
@@ -168,7 +168,9 @@ def ensure_venv() -> Path:
     subprocess.run(pip + [torch_spec], check=True)
     subprocess.run(pip + NETWORK_DEPS, check=True)
     WHEELS.mkdir(parents=True, exist_ok=True)
-    subprocess.run([str(VENV / "bin" / "pip"), "download", "--quiet", "--no-deps", DA3_WHEEL, "-d", str(WHEELS)], check=True)
+    subprocess.run(
+        [str(VENV / "bin" / "pip"), "download", "--quiet", "--no-deps", DA3_WHEEL, "-d", str(WHEELS)], check=True
+    )
     wheel = sorted(WHEELS.glob("depth_anything_3-0.1.1-*.whl"))[-1]
     subprocess.run(pip + ["--no-deps", str(wheel)], check=True)
     subprocess.run(probe, check=True)
@@ -195,8 +197,10 @@ def compare(preset: str, out_dir: Path, tol: float) -> bool:
     torch.set_num_threads(2)
     model, info = load_checkpoint(out_dir)
     model.eval()
-    print(f"loaded {os.path.relpath(out_dir, ROOT)}: format={info.format} preset={info.preset} "
-          f"missing_parts={info.missing_parts}")
+    print(
+        f"loaded {os.path.relpath(out_dir, ROOT)}: format={info.format} preset={info.preset} "
+        f"missing_parts={info.missing_parts}"
+    )
     ok = True
     for case in CASES:
         ref = np.load(out_dir / f"{case}.npz")
@@ -204,7 +208,9 @@ def compare(preset: str, out_dir: Path, tol: float) -> bool:
         S = images.shape[0]
         kw = {}
         if "in_extrinsics" in ref:
-            kw = dict(extrinsics=torch.from_numpy(ref["in_extrinsics"]), intrinsics=torch.from_numpy(ref["in_intrinsics"]))
+            kw = dict(
+                extrinsics=torch.from_numpy(ref["in_extrinsics"]), intrinsics=torch.from_numpy(ref["in_intrinsics"])
+            )
         with torch.inference_mode():
             latent = model.encode(images, torch.arange(S, dtype=torch.float64), **kw)
             geo = model.decode_geometry(latent)
@@ -224,8 +230,10 @@ def compare(preset: str, out_dir: Path, tol: float) -> bool:
         checked = ["depth (rel)", "depth_conf", "rays", "extrinsics", "intrinsics"]
         case_ok = same_ref and all(diffs[k] <= tol for k in checked)
         ok &= case_ok
-        print(f"  {preset} {case}: reference view ours={ref_view} da3={int(ref['reference_view'])}  "
-              f"{'PASS' if case_ok else 'FAIL'}")
+        print(
+            f"  {preset} {case}: reference view ours={ref_view} da3={int(ref['reference_view'])}  "
+            f"{'PASS' if case_ok else 'FAIL'}"
+        )
         for k, v in diffs.items():
             print(f"    {k:14s} {v:.3e}{'  > tol' if k in checked and v > tol else ''}")
     return ok

@@ -159,8 +159,14 @@ def patch_flow(sc, patch: int = 14) -> torch.Tensor:
     return torch.from_numpy(np.stack(out)).float()
 
 
-def orbit_pool(n: int, rng: np.random.Generator, speed=(2.0, 5.0), first_seed: int = ORBIT_SEED,
-               floor: str = "checker", with_flow: bool = True) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor | None]:
+def orbit_pool(
+    n: int,
+    rng: np.random.Generator,
+    speed=(2.0, 5.0),
+    first_seed: int = ORBIT_SEED,
+    floor: str = "checker",
+    with_flow: bool = True,
+) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor | None]:
     """(n, 2, 3, H, W) pairs of consecutive 12 fps frames, (n, 1) targets: the second camera's
     centre x in the first camera's frame (synth metres; scaled by the caller), and (n, 2, h, w, 2)
     patch flow (``patch_flow``; None without ``with_flow``: ~6 ms a clip)."""
@@ -192,8 +198,15 @@ class PairCNN(nn.Module):
         def block(i: int, o: int) -> nn.Module:
             return nn.Sequential(nn.Conv2d(i, o, 3, padding=1), nn.GroupNorm(8, o), nn.ReLU(), nn.MaxPool2d(2))
 
-        self.net = nn.Sequential(block(6, 32), block(32, 64), block(64, 128), block(128, 128),
-                                 nn.AdaptiveAvgPool2d(1), nn.Flatten(), nn.Linear(128, outputs))
+        self.net = nn.Sequential(
+            block(6, 32),
+            block(32, 64),
+            block(64, 128),
+            block(128, 128),
+            nn.AdaptiveAvgPool2d(1),
+            nn.Flatten(),
+            nn.Linear(128, outputs),
+        )
 
     def forward(self, pairs: torch.Tensor) -> torch.Tensor:
         return self.net(pairs.flatten(1, 2))
@@ -214,8 +227,9 @@ class PatchPairCNN(nn.Module):
             return nn.Sequential(nn.Conv2d(i, o, 3, padding=1), nn.GroupNorm(8, o), nn.ReLU())
 
         stem_in = 3 if late else 6
-        self.stem = nn.Sequential(nn.Conv2d(stem_in, width, 14, stride=14), nn.GroupNorm(8, width), nn.ReLU(),
-                                  conv(width, width))
+        self.stem = nn.Sequential(
+            nn.Conv2d(stem_in, width, 14, stride=14), nn.GroupNorm(8, width), nn.ReLU(), conv(width, width)
+        )
         self.trunk = nn.Sequential(conv(2 * width if late else width, width), conv(width, width))
         self.head = nn.Sequential(nn.AdaptiveAvgPool2d(1), nn.Flatten(), nn.Linear(width, outputs))
         # --flow-weight: both frames' patch flow, starting at predicting no motion
@@ -280,7 +294,11 @@ def use_patch_positions_in_global_blocks(encoder) -> None:
 def build(args: argparse.Namespace, outputs: int) -> tuple[nn.Module, torch.optim.Optimizer]:
     torch.manual_seed(0)
     if args.model.startswith("cnn"):
-        net = PairCNN(outputs) if args.model == "cnn" else PatchPairCNN(outputs, late=args.model == "cnn-late", flow=args.flow_weight > 0)
+        net = (
+            PairCNN(outputs)
+            if args.model == "cnn"
+            else PatchPairCNN(outputs, late=args.model == "cnn-late", flow=args.flow_weight > 0)
+        )
         return net, torch.optim.AdamW(net.parameters(), lr=args.lr, weight_decay=0.0)
     if args.random:
         model = FourRC(ModelConfig(preset="tiny", camera_encoder=False))
@@ -293,7 +311,7 @@ def build(args: argparse.Namespace, outputs: int) -> tuple[nn.Module, torch.opti
     if args.redraw_output:
         with torch.no_grad():
             for layer in (cam.fc_t, cam.fc_qvec):
-                layer.weight.normal_(0.0, args.redraw_output / layer.in_features ** 0.5)
+                layer.weight.normal_(0.0, args.redraw_output / layer.in_features**0.5)
     head = [p for n, p in model.named_parameters() if n.startswith("geometry_head.camera.")]
     rest = [p for n, p in model.named_parameters() if not n.startswith("geometry_head.camera.")]
     groups = [{"params": rest}, {"params": head, "lr": args.lr * args.camera_lr_scale}]
@@ -303,8 +321,14 @@ def build(args: argparse.Namespace, outputs: int) -> tuple[nn.Module, torch.opti
     return net, torch.optim.AdamW(groups, lr=args.lr, weight_decay=0.0)
 
 
-def train_step(net: nn.Module, opt: torch.optim.Optimizer, x: torch.Tensor, y: torch.Tensor,
-               flow: torch.Tensor | None = None, flow_weight: float = 0.0) -> tuple[float, float]:
+def train_step(
+    net: nn.Module,
+    opt: torch.optim.Optimizer,
+    x: torch.Tensor,
+    y: torch.Tensor,
+    flow: torch.Tensor | None = None,
+    flow_weight: float = 0.0,
+) -> tuple[float, float]:
     """One AdamW step of L1 on the first ``y.shape[1]`` outputs (clipped at grad norm 1), plus
     ``flow_weight`` x the L1 of the patch flow where it is defined.  Returns (L1, flow L1)."""
     if flow is not None and flow_weight > 0:
@@ -331,20 +355,50 @@ def main() -> None:
     ap.add_argument("--batch", type=int, default=16)
     ap.add_argument("--lr", type=float, default=3e-4, help="learning rate (the cnn control used 1e-3)")
     ap.add_argument("--camera-lr-scale", type=float, default=0.1)
-    ap.add_argument("--redraw-output", type=float, default=0.0,
-                    help="vit: re-draw the decoder's translation and rotation output weights with this std x 1/sqrt(fan-in)")
-    ap.add_argument("--pool", type=int, default=2048,
-                    help="orbit: training clips; 0 = a fresh clip for every sample (no clip seen twice)")
-    ap.add_argument("--floor", choices=("checker", "stripes", "noise"), default="checker",
-                    help="orbit: the floor's texture (the synth's floor_pattern; checker as in the evaluation scenes)")
-    ap.add_argument("--camera-speed", type=float, nargs=2, default=(2.0, 5.0), metavar=("LO", "HI"),
-                    help="orbit: range of the synth's camera_speed (2 5: 1.4-11 degrees of orbit per pair)")
-    ap.add_argument("--shift-first", type=int, default=0,
-                    help="orbit: train this many samples of the shift task first (a curriculum)")
-    ap.add_argument("--flow-weight", type=float, default=0.0,
-                    help="orbit (vit, cnn-patch, cnn-late): also regress each patch's image motion (GT, in patches) with this weight")
-    ap.add_argument("--global-rope", choices=("da3", "per-frame"), default="da3",
-                    help="vit: RoPE positions in the global blocks: DA3's (every patch at (1, 1)) or VGGT's (each patch's own)")
+    ap.add_argument(
+        "--redraw-output",
+        type=float,
+        default=0.0,
+        help="vit: re-draw the decoder's translation and rotation output weights with this std x 1/sqrt(fan-in)",
+    )
+    ap.add_argument(
+        "--pool",
+        type=int,
+        default=2048,
+        help="orbit: training clips; 0 = a fresh clip for every sample (no clip seen twice)",
+    )
+    ap.add_argument(
+        "--floor",
+        choices=("checker", "stripes", "noise"),
+        default="checker",
+        help="orbit: the floor's texture (the synth's floor_pattern; checker as in the evaluation scenes)",
+    )
+    ap.add_argument(
+        "--camera-speed",
+        type=float,
+        nargs=2,
+        default=(2.0, 5.0),
+        metavar=("LO", "HI"),
+        help="orbit: range of the synth's camera_speed (2 5: 1.4-11 degrees of orbit per pair)",
+    )
+    ap.add_argument(
+        "--shift-first",
+        type=int,
+        default=0,
+        help="orbit: train this many samples of the shift task first (a curriculum)",
+    )
+    ap.add_argument(
+        "--flow-weight",
+        type=float,
+        default=0.0,
+        help="orbit (vit, cnn-patch, cnn-late): also regress each patch's image motion (GT, in patches) with this weight",
+    )
+    ap.add_argument(
+        "--global-rope",
+        choices=("da3", "per-frame"),
+        default="da3",
+        help="vit: RoPE positions in the global blocks: DA3's (every patch at (1, 1)) or VGGT's (each patch's own)",
+    )
     ap.add_argument("--threads", type=int, default=1)
     args = ap.parse_args()
     if args.flow_weight and (args.task != "orbit" or args.model == "cnn"):
@@ -361,9 +415,14 @@ def main() -> None:
     else:
         # --pool 0: the target's normaliser comes from the 64 held-out clips instead
         # (the pool's clips are seeds ORBIT_SEED.., the held-out ones the next HELD_OUT seeds)
-        pairs, target, flows = (orbit_pool(args.pool, rng, args.camera_speed, floor=args.floor, with_flow=args.flow_weight > 0)
-                                if args.pool else (None, None, None))
-        held_pairs, held_target, held_flow = orbit_pool(HELD_OUT, rng, args.camera_speed, ORBIT_SEED + args.pool, args.floor)
+        pairs, target, flows = (
+            orbit_pool(args.pool, rng, args.camera_speed, floor=args.floor, with_flow=args.flow_weight > 0)
+            if args.pool
+            else (None, None, None)
+        )
+        held_pairs, held_target, held_flow = orbit_pool(
+            HELD_OUT, rng, args.camera_speed, ORBIT_SEED + args.pool, args.floor
+        )
         scale = target.abs().mean() if args.pool else held_target.abs().mean()
         target = target / scale if args.pool else None
         held_target = held_target / scale
@@ -378,8 +437,11 @@ def main() -> None:
         for step in range(1, args.shift_first // args.batch + 1):
             shift_losses.append(train_step(net, opt, *shift_batch(pool, rng, args.batch))[0])
             if step % shift_every == 0:
-                print(f"shift samples {step * args.batch:6d} | L1 {np.mean(shift_losses[-shift_every:]):.3f} "
-                      f"(predicting 0: 1.0) | {time.perf_counter() - t0:.0f} s", flush=True)
+                print(
+                    f"shift samples {step * args.batch:6d} | L1 {np.mean(shift_losses[-shift_every:]):.3f} "
+                    f"(predicting 0: 1.0) | {time.perf_counter() - t0:.0f} s",
+                    flush=True,
+                )
 
     losses, flow_losses = [], []
     steps = max(1, args.samples // args.batch)
@@ -392,8 +454,14 @@ def main() -> None:
             idx = torch.from_numpy(rng.integers(len(pairs), size=args.batch))
             x, y, f = pairs[idx], target[idx], flows[idx] if flows is not None else None
         else:
-            x, y, f = orbit_pool(args.batch, rng, args.camera_speed, FRESH_SEED + (step - 1) * args.batch, args.floor,
-                                 with_flow=args.flow_weight > 0)
+            x, y, f = orbit_pool(
+                args.batch,
+                rng,
+                args.camera_speed,
+                FRESH_SEED + (step - 1) * args.batch,
+                args.floor,
+                with_flow=args.flow_weight > 0,
+            )
             y = y / scale
         loss, flow_loss = train_step(net, opt, x, y, f, args.flow_weight)
         losses.append(loss)
@@ -405,14 +473,20 @@ def main() -> None:
             if args.task == "orbit":
                 net.eval()
                 with torch.no_grad():
-                    outs = [net.forward_with_flow(held_pairs[a : a + 16]) if args.flow_weight else (net(held_pairs[a : a + 16]), None)
-                            for a in range(0, HELD_OUT, 16)]
+                    outs = [
+                        net.forward_with_flow(held_pairs[a : a + 16])
+                        if args.flow_weight
+                        else (net(held_pairs[a : a + 16]), None)
+                        for a in range(0, HELD_OUT, 16)
+                    ]
                 net.train()
                 pred = torch.cat([o[0][:, :1] for o in outs])
                 if args.flow_weight:
                     fp, ok = torch.cat([o[1] for o in outs]), torch.isfinite(held_flow)
-                    line += (f" | held-out flow L1 {(fp - held_flow.nan_to_num()).abs()[ok].mean():.3f}"
-                             f" (predicting 0: {held_flow[ok].abs().mean():.3f})")
+                    line += (
+                        f" | held-out flow L1 {(fp - held_flow.nan_to_num()).abs()[ok].mean():.3f}"
+                        f" (predicting 0: {held_flow[ok].abs().mean():.3f})"
+                    )
                 sign = ((pred > 0) == (held_target > 0)).float().mean()
                 line += f" | held-out L1 {(pred - held_target).abs().mean():.3f}, sign accuracy {sign:.2f}"
             print(f"{line} | {time.perf_counter() - t0:.0f} s", flush=True)

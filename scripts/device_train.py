@@ -103,14 +103,20 @@ def fitted_steps(cfg, seconds: float, probe_steps: int) -> tuple[int, float]:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--config", help="training config (YAML)")
-    ap.add_argument("--seconds", type=float, default=420.0,
-                    help="time for timing and training together (the call's limit is 600 s)")
+    ap.add_argument(
+        "--seconds", type=float, default=420.0, help="time for timing and training together (the call's limit is 600 s)"
+    )
     ap.add_argument("--out", help="where the model comes back ($OUT on the device machine)")
     ap.add_argument("--device", default="cuda")
     ap.add_argument("--workers", type=int, default=max(0, (os.cpu_count() or 1) - 1), help="data-loader processes")
     ap.add_argument("--run-dir", default=None, help="parent of the run directory (default: a temporary folder)")
-    ap.add_argument("--fit-steps", type=int, default=0, metavar="N",
-                    help="time N steps first and set the config's steps to what fits in --seconds")
+    ap.add_argument(
+        "--fit-steps",
+        type=int,
+        default=0,
+        metavar="N",
+        help="time N steps first and set the config's steps to what fits in --seconds",
+    )
     ap.add_argument("--part-mib", type=float, default=15.0, help="largest file written to --out, MiB")
     ap.add_argument("--join", metavar="DIR", help="here, afterwards: rejoin DIR's model.safetensors parts and exit")
     args = ap.parse_args()
@@ -133,14 +139,19 @@ def main() -> int:
     if cfg.init_from and not Path(cfg.init_from).is_absolute():
         cfg.init_from = str(ROOT / cfg.init_from)
     gpu = torch.cuda.get_device_name(0) if torch.cuda.is_available() else "none"
-    print(f"torch {torch.__version__}, GPU {gpu}; fourrc from {Path(sys.modules['fourrc'].__file__).parent}", flush=True)
+    print(
+        f"torch {torch.__version__}, GPU {gpu}; fourrc from {Path(sys.modules['fourrc'].__file__).parent}", flush=True
+    )
     started = time.monotonic()
     if args.fit_steps:
         _, per_step = fitted_steps(cfg, args.seconds, args.fit_steps)
         left = max(1.0, args.seconds - (time.monotonic() - started))
         cfg.steps = max(1, int(left / per_step))
-        print(f"{per_step:.3f} s per step of {cfg.batch_size} clip(s): {cfg.steps} steps in the {left:.0f} s "
-              f"left of {args.seconds:g} s", flush=True)
+        print(
+            f"{per_step:.3f} s per step of {cfg.batch_size} clip(s): {cfg.steps} steps in the {left:.0f} s "
+            f"left of {args.seconds:g} s",
+            flush=True,
+        )
     train(cfg, time_limit=max(0.0, args.seconds - (time.monotonic() - started)))
 
     out = Path(args.out)

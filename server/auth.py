@@ -55,7 +55,7 @@ def parse_entry(text: str, where: str) -> _Entry:
     if not TENANT_RE.fullmatch(tenant):  # fullmatch: "$" alone lets a trailing newline through
         raise KeyConfigError(f"{where}: tenant name {tenant!r} must match {TENANT_RE.pattern}")
     if secret.startswith("sha256:"):
-        digest = secret[len("sha256:"):].lower()
+        digest = secret[len("sha256:") :].lower()
         if not HASH_RE.match(digest):
             raise KeyConfigError(f"{where}: sha256 hash must be 64 hex digits")
     else:
@@ -76,7 +76,7 @@ class KeyRing:
             raise KeyConfigError("the same key is configured twice")
 
     @classmethod
-    def from_settings(cls, api_keys: str | None, api_keys_file: Path | None) -> "KeyRing | None":
+    def from_settings(cls, api_keys: str | None, api_keys_file: Path | None) -> KeyRing | None:
         entries: list[_Entry] = []
         for k, item in enumerate((api_keys or "").split(",")):
             if item.strip():

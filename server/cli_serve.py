@@ -32,8 +32,7 @@ def run(args: argparse.Namespace) -> int:
     # worker then finishes or hands back its job (Services.stop).
     code = 0
     try:
-        uvicorn.run(app, host=settings.host, port=settings.port, log_level=args.log_level,
-                    timeout_graceful_shutdown=30)
+        uvicorn.run(app, host=settings.host, port=settings.port, log_level=args.log_level, timeout_graceful_shutdown=30)
     except SystemExit as exc:  # uvicorn could not start (port in use, a failed lifespan)
         code = exc.code if isinstance(exc.code, int) else 1
     from fourrc.server import threads

@@ -21,13 +21,36 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     from fourrc.server.cli_settings import add_settings_arguments
 
     parser.add_argument("--name", default=None, help="consumer name in the job stream (default: host-pid)")
-    parser.add_argument("--grace", type=float, default=None,
-                        help="seconds a running job gets to finish on shutdown (default: FOURRC_WORKER_GRACE_S, 30)")
-    add_settings_arguments(parser, only={
-        "redis_url", "state_redis_url", "key_prefix", "checkpoint", "device", "torch_threads", "latent_dtype",
-        "video_ttl_s", "record_keep_s", "redis_part_bytes", "job_max_attempts", "job_claim_idle_ms", "job_heartbeat_ms",
-        "max_source_frames", "max_duration_s", "max_source_pixels", "upload_dir", "worker_grace_s", "job_timeout_s",
-    })
+    parser.add_argument(
+        "--grace",
+        type=float,
+        default=None,
+        help="seconds a running job gets to finish on shutdown (default: FOURRC_WORKER_GRACE_S, 30)",
+    )
+    add_settings_arguments(
+        parser,
+        only={
+            "redis_url",
+            "state_redis_url",
+            "key_prefix",
+            "checkpoint",
+            "device",
+            "torch_threads",
+            "latent_dtype",
+            "video_ttl_s",
+            "record_keep_s",
+            "redis_part_bytes",
+            "job_max_attempts",
+            "job_claim_idle_ms",
+            "job_heartbeat_ms",
+            "max_source_frames",
+            "max_duration_s",
+            "max_source_pixels",
+            "upload_dir",
+            "worker_grace_s",
+            "job_timeout_s",
+        },
+    )
 
 
 async def _main(args: argparse.Namespace) -> int:

@@ -62,7 +62,9 @@ def model_mismatch(video_id: str, video_model: str, served_model: str) -> ModelM
     return ModelMismatch(
         f"video {video_id} belongs to model {video_model[:12]}, this server runs {served_model[:12]}: "
         "query a server of that model, or upload the video again here",
-        video_id=video_id, video_model=video_model, served_model=served_model,
+        video_id=video_id,
+        video_model=video_model,
+        served_model=served_model,
     )
 
 

@@ -85,7 +85,7 @@ class RedisTokenBucket(TokenBucket):
         self._take = client.register_script(_TAKE)
 
     @classmethod
-    def from_url(cls, url: str, rate: float, burst: int, prefix: str = "fourrc") -> "RedisTokenBucket":
+    def from_url(cls, url: str, rate: float, burst: int, prefix: str = "fourrc") -> RedisTokenBucket:
         return cls(aioredis.Redis.from_url(url, socket_timeout=5, socket_connect_timeout=3), rate, burst, prefix)
 
     async def take(self, name: str, cost: int = 1) -> float:
@@ -115,7 +115,9 @@ class TenantLimits:
         if wait > 0:
             raise RateLimited(
                 f"query rate limit of {self.bucket.rate:g}/s (burst {self.bucket.burst}) reached; "
-                f"retry in {wait:.2f} s", retry_after_s=max(wait, 1.0), code="rate_limited",
+                f"retry in {wait:.2f} s",
+                retry_after_s=max(wait, 1.0),
+                code="rate_limited",
             )
 
     async def close(self) -> None:
@@ -124,8 +126,11 @@ class TenantLimits:
 
 
 def too_many_encodes(limit: int) -> RateLimited:
-    return RateLimited(f"this tenant already has {limit} videos queued or encoding (the limit); "
-                       "upload again when one is done", retry_after_s=5, code="too_many_encodes")
+    return RateLimited(
+        f"this tenant already has {limit} videos queued or encoding (the limit); upload again when one is done",
+        retry_after_s=5,
+        code="too_many_encodes",
+    )
 
 
 class NoLimits:

@@ -23,26 +23,39 @@ class Metrics:
         self.registry = CollectorRegistry(auto_describe=True)
         r = self.registry
         self.encodes = Counter("fourrc_encodes", "encode jobs finished by this process", ["status"], registry=r)
-        self.encode_seconds = Histogram("fourrc_encode_seconds", "seconds per successful encode (decode + encoder + store)",
-                                        buckets=ENCODE_BUCKETS, registry=r)
-        self.encoder_runs = Counter("fourrc_process_encoder_runs", "encoder forward passes run by this process", registry=r)
+        self.encode_seconds = Histogram(
+            "fourrc_encode_seconds",
+            "seconds per successful encode (decode + encoder + store)",
+            buckets=ENCODE_BUCKETS,
+            registry=r,
+        )
+        self.encoder_runs = Counter(
+            "fourrc_process_encoder_runs", "encoder forward passes run by this process", registry=r
+        )
         self.uploads = Counter("fourrc_uploads", "uploads by outcome", ["outcome"], registry=r)
         self.queries = Counter("fourrc_queries", "queries answered, by endpoint", ["endpoint"], registry=r)
-        self.query_seconds = Histogram("fourrc_query_seconds", "seconds per query, by endpoint", ["endpoint"],
-                                       buckets=LATENCY_BUCKETS, registry=r)
+        self.query_seconds = Histogram(
+            "fourrc_query_seconds", "seconds per query, by endpoint", ["endpoint"], buckets=LATENCY_BUCKETS, registry=r
+        )
         self.head_calls = Counter("fourrc_head_calls", "ONNX Runtime head calls", ["head"], registry=r)
-        self.head_seconds = Histogram("fourrc_head_seconds", "seconds per ONNX Runtime head call", ["head"],
-                                      buckets=LATENCY_BUCKETS, registry=r)
-        self.head_batch_size = Histogram("fourrc_head_batch_size", "items per head call (after batching)", ["head"],
-                                         buckets=BATCH_BUCKETS, registry=r)
+        self.head_seconds = Histogram(
+            "fourrc_head_seconds", "seconds per ONNX Runtime head call", ["head"], buckets=LATENCY_BUCKETS, registry=r
+        )
+        self.head_batch_size = Histogram(
+            "fourrc_head_batch_size",
+            "items per head call (after batching)",
+            ["head"],
+            buckets=BATCH_BUCKETS,
+            registry=r,
+        )
         self.head_queue_depth = Gauge("fourrc_head_queue_depth", "head requests waiting", ["head"], registry=r)
         self.cache_hits = Counter("fourrc_cache_hits", "latent frame reads served, by tier", ["tier"], registry=r)
         self.cache_misses = Counter("fourrc_cache_misses", "queries for videos not (or no longer) cached", registry=r)
-        self.corrupt_frames = Counter("fourrc_corrupt_records", "latent records that failed their checksum "
-                                      "(the video was dropped)", registry=r)
+        self.corrupt_frames = Counter(
+            "fourrc_corrupt_records", "latent records that failed their checksum (the video was dropped)", registry=r
+        )
         self.hot_cache_bytes = Gauge("fourrc_hot_cache_bytes", "bytes in the in-process hot-frame cache", registry=r)
         self.errors = Counter("fourrc_errors", "error responses, by status", ["status"], registry=r)
-
 
     @contextmanager
     def query_timer(self, endpoint: str):
@@ -72,9 +85,11 @@ class SharedStateCollector:
             runs = CounterMetricFamily("fourrc_encoder_runs", "encoder forward passes in the whole deployment")
             runs.add_metric([], snap["encoder_runs"])
             yield runs
-        for name, help_ in (("queue_depth", "encode jobs queued or running"),
-                            ("store_videos", "videos in the latent store"),
-                            ("store_bytes", "bytes used by the latent store")):
+        for name, help_ in (
+            ("queue_depth", "encode jobs queued or running"),
+            ("store_videos", "videos in the latent store"),
+            ("store_bytes", "bytes used by the latent store"),
+        ):
             if name in snap:
                 g = GaugeMetricFamily(f"fourrc_{name}", help_)
                 g.add_metric([], snap[name])

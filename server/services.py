@@ -14,14 +14,14 @@ import logging
 import time
 from pathlib import Path
 
-from fourrc.server import threads
 from fourrc.model.preprocess import spec_for
+from fourrc.server import threads
 from fourrc.server.api.schemas import ModelInfo, Preprocessing
+from fourrc.server.auth import ApiKeyAuth, KeyRing
 from fourrc.server.encode.jobs import ACTIVE, JobStore, MemoryJobStore, RedisJobStore
 from fourrc.server.encode.queue import JobQueue, MemoryJobQueue, RedisJobQueue
 from fourrc.server.encode.worker import ENCODER_RUNS, EncodeWorker
 from fourrc.server.heads.batcher import DirectHead, HeadBatcher
-from fourrc.server.auth import ApiKeyAuth, KeyRing
 from fourrc.server.limits import MemoryTokenBucket, RedisTokenBucket, TenantLimits
 from fourrc.server.metrics import Metrics, SharedStateCollector
 from fourrc.server.query.service import Heads, QueryService
@@ -36,11 +36,13 @@ log = logging.getLogger("fourrc.server")
 def build_stores(settings: Settings) -> tuple[LatentStore, JobStore, JobQueue]:
     """The latent store, job store and job queue of the configured mode (one code path after)."""
     if settings.uses_redis:
-        store = RedisLatentStore.from_url(settings.redis_url, prefix=settings.key_prefix,
-                                          part_bytes=settings.redis_part_bytes)
+        store = RedisLatentStore.from_url(
+            settings.redis_url, prefix=settings.key_prefix, part_bytes=settings.redis_part_bytes
+        )
         jobs = RedisJobStore.from_url(settings.state_url, prefix=settings.key_prefix)
-        queue = RedisJobQueue.from_url(settings.state_url, prefix=settings.key_prefix,
-                                       claim_idle_ms=settings.job_claim_idle_ms)
+        queue = RedisJobQueue.from_url(
+            settings.state_url, prefix=settings.key_prefix, claim_idle_ms=settings.job_claim_idle_ms
+        )
     else:
         store = MemoryLatentStore(capacity_bytes=settings.memory_store_bytes)
         jobs, queue = MemoryJobStore(), MemoryJobQueue()
@@ -51,8 +53,9 @@ def build_limits(settings: Settings) -> TenantLimits:
     bucket = None
     if settings.query_rate_per_s > 0:
         if settings.uses_redis:  # the state Redis (noeviction): every replica draws from one bucket
-            bucket = RedisTokenBucket.from_url(settings.state_url, settings.query_rate_per_s, settings.query_burst,
-                                               prefix=settings.key_prefix)
+            bucket = RedisTokenBucket.from_url(
+                settings.state_url, settings.query_rate_per_s, settings.query_burst, prefix=settings.key_prefix
+            )
         else:
             bucket = MemoryTokenBucket(settings.query_rate_per_s, settings.query_burst)
     return TenantLimits(bucket)
@@ -106,17 +109,28 @@ def load_model(settings: Settings):
     return load_default_model()
 
 
-def build_worker(settings: Settings, model, info, jobs, queue, store, metrics=None, name=None,
-                 exit_when_wedged: bool = False) -> EncodeWorker:
+def build_worker(
+    settings: Settings, model, info, jobs, queue, store, metrics=None, name=None, exit_when_wedged: bool = False
+) -> EncodeWorker:
     from fourrc.server.encode.encoder import ModelEncoder
 
     return EncodeWorker(
-        ModelEncoder(model, info, device=settings.device, threads=settings.torch_threads), jobs, queue, store,
-        latent_dtype=settings.latent_dtype, video_ttl_s=settings.video_ttl_s, record_keep_s=settings.record_keep_s,
-        max_attempts=settings.job_max_attempts, heartbeat_ms=settings.job_heartbeat_ms,
-        max_scan_frames=settings.max_source_frames, max_duration_s=settings.max_duration_s,
-        max_pixels=settings.max_source_pixels, job_timeout_s=settings.job_timeout_s, exit_when_wedged=exit_when_wedged,
-        name=name, metrics=metrics,
+        ModelEncoder(model, info, device=settings.device, threads=settings.torch_threads),
+        jobs,
+        queue,
+        store,
+        latent_dtype=settings.latent_dtype,
+        video_ttl_s=settings.video_ttl_s,
+        record_keep_s=settings.record_keep_s,
+        max_attempts=settings.job_max_attempts,
+        heartbeat_ms=settings.job_heartbeat_ms,
+        max_scan_frames=settings.max_source_frames,
+        max_duration_s=settings.max_duration_s,
+        max_pixels=settings.max_source_pixels,
+        job_timeout_s=settings.job_timeout_s,
+        exit_when_wedged=exit_when_wedged,
+        name=name,
+        metrics=metrics,
     )
 
 
@@ -147,8 +161,10 @@ class Services:
     # -- lifecycle ---------------------------------------------------------------------------
     async def start(self) -> None:
         if self.auth is None:
-            log.warning("no API keys configured (FOURRC_API_KEYS / FOURRC_API_KEYS_FILE): the server runs OPEN, "
-                        "anyone who reaches it can upload, read and delete every video")
+            log.warning(
+                "no API keys configured (FOURRC_API_KEYS / FOURRC_API_KEYS_FILE): the server runs OPEN, "
+                "anyone who reaches it can upload, read and delete every video"
+            )
         else:
             log.info("API keys required: %d tenants", len(self.auth.keys.tenants))
         self._tasks.append(asyncio.create_task(self._init(), name="fourrc-init"))
@@ -171,8 +187,12 @@ class Services:
                 if first or self.settings.uses_redis:
                     orphans = await remove_orphan_uploads(self.jobs, self.settings.upload_dir, age)
                 if stale or orphans:
-                    log.info("removed %d partial uploads and %d uploads whose jobs are gone or ended from %s",
-                             stale, orphans, self.settings.upload_dir)
+                    log.info(
+                        "removed %d partial uploads and %d uploads whose jobs are gone or ended from %s",
+                        stale,
+                        orphans,
+                        self.settings.upload_dir,
+                    )
             except Exception as exc:  # noqa: BLE001 - e.g. Redis not reachable: the next pass
                 log.warning("upload folder not cleaned: %s", exc)
             if not self.settings.upload_sweep_s:
@@ -180,7 +200,7 @@ class Services:
             try:
                 await asyncio.wait_for(self._stop.wait(), self.settings.upload_sweep_s)
                 return
-            except asyncio.TimeoutError:
+            except TimeoutError:
                 age, first = max(self.settings.stale_upload_s, self.settings.upload_sweep_s), False
 
     async def _init(self) -> None:
@@ -189,44 +209,77 @@ class Services:
             model, info = await threads.in_thread(load_model, self.settings, name="load-model")
             spec = spec_for(model.config)
             self.preprocessing = spec
-            self.default_resolution = self.settings.default_resolution or model.config.default_resolution or (
-                spec.resolution if model.preset.released_design else 252)  # 252: an untrained fourrc model's
+            self.default_resolution = (
+                self.settings.default_resolution
+                or model.config.default_resolution
+                or (spec.resolution if model.preset.released_design else 252)
+            )  # 252: an untrained fourrc model's
             self.default_max_frames = self.settings.default_max_frames or spec.max_frames or 32
-            self.model_info = ModelInfo(hash=info.hash, preset=info.preset, trained=bool(getattr(info, "trained", True)),
-                                        motion=model.motion_head is not None, format=info.format,
-                                        preprocessing=Preprocessing(**{**spec.to_dict(), "resolution": self.default_resolution,
-                                                                       "max_frames": self.default_max_frames}))
+            self.model_info = ModelInfo(
+                hash=info.hash,
+                preset=info.preset,
+                trained=bool(getattr(info, "trained", True)),
+                motion=model.motion_head is not None,
+                format=info.format,
+                preprocessing=Preprocessing(
+                    **{**spec.to_dict(), "resolution": self.default_resolution, "max_frames": self.default_max_frames}
+                ),
+            )
             if not self.model_info.trained:
                 log.warning("serving an UNTRAINED model: answers have the right shapes but no meaning")
             self.init_state = "exporting heads"
             from fourrc.export import ensure_export, load_heads
 
-            export_dir = await threads.in_thread(ensure_export, model, info, self.settings.onnx_cache_dir, name="export")
+            export_dir = await threads.in_thread(
+                ensure_export, model, info, self.settings.onnx_cache_dir, name="export"
+            )
             self.init_state = "loading ONNX sessions"
-            self.heads = await threads.in_thread(load_heads, Path(export_dir), info.hash, self.settings.ort_threads,
-                                                name="load-heads")
+            self.heads = await threads.in_thread(
+                load_heads, Path(export_dir), info.hash, self.settings.ort_threads, name="load-heads"
+            )
             s = self.settings
-            mk = lambda name, sess: HeadBatcher(name, sess.run, max_batch=s.batch_max_size,  # noqa: E731
-                                                max_wait_ms=s.batch_max_wait_ms, max_queue=s.query_queue_max,
-                                                metrics=self.metrics)
-            batchers = Heads(geometry=mk("geometry", self.heads.geometry),
-                             camera=DirectHead("camera", self.heads.camera.run, self.metrics),
-                             motion=mk("motion", self.heads.motion) if self.heads.motion is not None else None)
-            self.query = QueryService(self.store, self.jobs, batchers, self.hot_cache, self.metrics,
-                                      max_track_points=s.max_track_points, max_batch_pairs=s.max_batch_pairs,
-                                      model_hash=info.hash)
+
+            def mk(name, sess):
+                return HeadBatcher(
+                    name,
+                    sess.run,
+                    max_batch=s.batch_max_size,
+                    max_wait_ms=s.batch_max_wait_ms,
+                    max_queue=s.query_queue_max,
+                    metrics=self.metrics,
+                )
+
+            batchers = Heads(
+                geometry=mk("geometry", self.heads.geometry),
+                camera=DirectHead("camera", self.heads.camera.run, self.metrics),
+                motion=mk("motion", self.heads.motion) if self.heads.motion is not None else None,
+            )
+            self.query = QueryService(
+                self.store,
+                self.jobs,
+                batchers,
+                self.hot_cache,
+                self.metrics,
+                max_track_points=s.max_track_points,
+                max_batch_pairs=s.max_batch_pairs,
+                model_hash=info.hash,
+            )
             if s.runs_embedded_worker:
-                self.worker = build_worker(s, model, info, self.jobs, self.queue, self.store, self.metrics,
-                                           name="embedded")
-                self._tasks.append(asyncio.create_task(self.worker.run(self._stop, grace_s=s.worker_grace_s),
-                                                       name="fourrc-worker"))
+                self.worker = build_worker(
+                    s, model, info, self.jobs, self.queue, self.store, self.metrics, name="embedded"
+                )
+                self._tasks.append(
+                    asyncio.create_task(self.worker.run(self._stop, grace_s=s.worker_grace_s), name="fourrc-worker")
+                )
             else:
                 del model  # the API answers with ONNX Runtime only
-                log.info("this replica does not encode: uploads wait in the Redis job stream for a "
-                         "`fourrc worker` (or start the replica with --embedded-worker)")
+                log.info(
+                    "this replica does not encode: uploads wait in the Redis job stream for a "
+                    "`fourrc worker` (or start the replica with --embedded-worker)"
+                )
             self.init_state = "ready"
             log.info("ready: model %s (%s), heads from %s", info.preset, info.hash[:12], export_dir)
-        except Exception as exc:  # noqa: BLE001 - reported by /readyz, the process stays up
+        except Exception as exc:
             self.init_state = f"failed: {type(exc).__name__}: {exc}"
             log.exception("start-up failed")
 
@@ -236,7 +289,7 @@ class Services:
             if task.get_name() == "fourrc-worker":  # it finishes, or hands back, its job within the grace
                 try:  # (after the grace: up to 5 s for the cancelled job's cleanup, then the hand-back)
                     await asyncio.wait_for(task, self.settings.worker_grace_s + 15)
-                except asyncio.TimeoutError:
+                except TimeoutError:
                     task.cancel()
             elif not task.done():
                 task.cancel()
@@ -249,8 +302,10 @@ class Services:
                     with contextlib.suppress(OSError):
                         Path(record.upload_path).unlink(missing_ok=True)
             if dropped:
-                log.warning("%d queued or unfinished jobs end with this process (embedded store): upload them again",
-                            len(dropped))
+                log.warning(
+                    "%d queued or unfinished jobs end with this process (embedded store): upload them again",
+                    len(dropped),
+                )
         for closeable in (self.store, self.jobs, self.queue, self.limits):
             try:
                 await closeable.close()

@@ -45,22 +45,26 @@ class Settings(BaseSettings):
         None, description="file of `TENANT:sha256:HEX` lines (`fourrc keys new TENANT` prints one); # comments"
     )
     cors_origins: str | None = Field(
-        None, description="comma-separated origins browsers may call the API from (CORS), e.g. https://app.example.com; "
-        "`*` for any; unset = no cross-origin access"
+        None,
+        description="comma-separated origins browsers may call the API from (CORS), e.g. https://app.example.com; "
+        "`*` for any; unset = no cross-origin access",
     )
     metrics_tenants: str | None = Field(
-        None, description="comma-separated tenants whose keys may read /metrics (deployment-wide figures); "
-        "unset = any valid key (403 for other tenants when set)"
+        None,
+        description="comma-separated tenants whose keys may read /metrics (deployment-wide figures); "
+        "unset = any valid key (403 for other tenants when set)",
     )
 
     # --- model ------------------------------------------------------------------------------
     checkpoint: str | None = Field(
-        None, description="model checkpoint: a directory (fourrc, released 4RC or DA3 layout) or `hf:OWNER/NAME` "
-        "(e.g. hf:Luo-Yihang/4RC: fetched once, then read from the huggingface_hub cache); default: the shipped model"
+        None,
+        description="model checkpoint: a directory (fourrc, released 4RC or DA3 layout) or `hf:OWNER/NAME` "
+        "(e.g. hf:Luo-Yihang/4RC: fetched once, then read from the huggingface_hub cache); default: the shipped model",
     )
     device: Literal["auto", "cpu", "cuda"] = Field(
-        "auto", description="where the encoder runs (auto = cuda when available; bf16 autocast on CUDA, as the "
-        "official bf16-mixed); the heads use ONNX Runtime's CUDA provider when onnxruntime-gpu is installed"
+        "auto",
+        description="where the encoder runs (auto = cuda when available; bf16 autocast on CUDA, as the "
+        "official bf16-mixed); the heads use ONNX Runtime's CUDA provider when onnxruntime-gpu is installed",
     )
     onnx_cache_dir: Path = Field(
         Path.home() / ".cache" / "fourrc" / "onnx",
@@ -77,13 +81,17 @@ class Settings(BaseSettings):
     )
     max_upload_bytes: int = Field(512 * MiB, gt=0, description="largest accepted upload (413 above)")
     stale_upload_s: int = Field(
-        3600, ge=0, description="at start, uploads untouched this long that no live job needs (partial, or their job "
-        "never came to be, is gone or ended) are removed from FOURRC_UPLOAD_DIR"
+        3600,
+        ge=0,
+        description="at start, uploads untouched this long that no live job needs (partial, or their job "
+        "never came to be, is gone or ended) are removed from FOURRC_UPLOAD_DIR",
     )
     upload_sweep_s: int = Field(
-        600, ge=0, description="how often FOURRC_UPLOAD_DIR is swept again for such uploads, taking those untouched "
+        600,
+        ge=0,
+        description="how often FOURRC_UPLOAD_DIR is swept again for such uploads, taking those untouched "
         "for the larger of this and FOURRC_STALE_UPLOAD_S (with Redis; an embedded server's own jobs need no sweep, and "
-        "another one's share the folder unseen; 0 = only at start)"
+        "another one's share the folder unseen; 0 = only at start)",
     )
     max_request_bytes: int = Field(1 * MiB, gt=0, description="largest JSON request body, e.g. POST /query (413 above)")
     max_duration_s: float = Field(600.0, gt=0, description="longest accepted video, seconds (422 above)")
@@ -91,8 +99,10 @@ class Settings(BaseSettings):
         3840 * 2160, gt=0, description="most pixels per decoded video frame, checked before decoding (422 above)"
     )
     default_max_frames: int | None = Field(
-        None, gt=0, description="frames sampled from a video when the upload names none (default: the checkpoint's "
-        "rule, 30 for the released 4RC, else 32)"
+        None,
+        gt=0,
+        description="frames sampled from a video when the upload names none (default: the checkpoint's "
+        "rule, 30 for the released 4RC, else 32)",
     )
     max_frames: int = Field(64, gt=0, description="most frames a video may be encoded with (422 above)")
     default_resolution: int | None = Field(
@@ -107,7 +117,8 @@ class Settings(BaseSettings):
     latent_dtype: Literal["float16", "float32"] = Field("float16", description="dtype of cached latents")
     video_ttl_s: int = Field(24 * 3600, gt=0, description="how long an encoded video stays cached")
     record_keep_s: int = Field(
-        7 * 24 * 3600, ge=0,
+        7 * 24 * 3600,
+        ge=0,
         description="how long a video's record (id, status) outlives its cached latents: an expired video "
         "answers 410 (upload again) for this long, then 404",
     )
@@ -126,9 +137,11 @@ class Settings(BaseSettings):
     )
     job_heartbeat_ms: int = Field(5_000, gt=0, description="how often a worker refreshes its claim on a running job")
     job_timeout_s: float = Field(
-        3600.0, ge=0, description="longest one attempt's decode and encode may run; past it the attempt fails "
+        3600.0,
+        ge=0,
+        description="longest one attempt's decode and encode may run; past it the attempt fails "
         "(retried within FOURRC_JOB_MAX_ATTEMPTS, then error_code encode_timeout), and a `fourrc worker` whose stuck "
-        "thread does not end exits for its supervisor to restart it (0 = no limit)"
+        "thread does not end exits for its supervisor to restart it (0 = no limit)",
     )
     worker_grace_s: float = Field(
         30.0, ge=0, description="seconds a worker's running encode gets to finish on SIGTERM before it is handed back"
@@ -144,13 +157,14 @@ class Settings(BaseSettings):
     max_track_points: int = Field(4096, gt=0, description="pixels per /tracks request (422 above)")
     max_batch_pairs: int = Field(256, gt=0, description="pairs per POST /query (422 above)")
     query_rate_per_s: float = Field(
-        50.0, ge=0, description="queries per second per tenant, token bucket shared by replicas via Redis "
-        "(429 above; 0 = no limit)"
+        50.0,
+        ge=0,
+        description="queries per second per tenant, token bucket shared by replicas via Redis "
+        "(429 above; 0 = no limit)",
     )
     query_burst: int = Field(100, gt=0, description="queries a tenant may make at once before the rate applies")
 
-    @field_validator("redis_url", "state_redis_url", "api_keys", "api_keys_file", "metrics_tenants",
-                     mode="before")
+    @field_validator("redis_url", "state_redis_url", "api_keys", "api_keys_file", "metrics_tenants", mode="before")
     @classmethod
     def _empty_is_none(cls, v):
         return v or None

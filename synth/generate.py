@@ -61,8 +61,9 @@ class Options:
     def __post_init__(self) -> None:
         if self.floor_pattern not in PATTERNS:
             raise ValueError(f"floor_pattern must be one of {PATTERNS}, got {self.floor_pattern!r}")
-        if self.num_objects is not None and (not isinstance(self.num_objects, (int, np.integer))
-                                             or isinstance(self.num_objects, bool)):
+        if self.num_objects is not None and (
+            not isinstance(self.num_objects, (int, np.integer)) or isinstance(self.num_objects, bool)
+        ):
             raise ValueError(f"num_objects must be an integer or None, got {self.num_objects!r}")
         if not (math.isfinite(self.fps) and self.fps > 0 and math.isfinite(1.0 / self.fps)):
             raise ValueError(f"fps must be a finite number > 0, got {self.fps!r}")
@@ -236,12 +237,46 @@ def sample_layout(seed: int, options: Options) -> SceneLayout:
         z_amp = rng.uniform(0.0, 0.5)
         z_lift = rng.uniform(0.1, 1.4)
         dynamic = bool(rng.uniform() < 0.85)
-        objects.append((kind, size, tex, flying, ang, rad, amp_xy, omega, phase, spin_rate, rand_axis, yaw0,
-                        tilt, z_amp, z_lift, dynamic))
+        objects.append(
+            (
+                kind,
+                size,
+                tex,
+                flying,
+                ang,
+                rad,
+                amp_xy,
+                omega,
+                phase,
+                spin_rate,
+                rand_axis,
+                yaw0,
+                tilt,
+                z_amp,
+                z_lift,
+                dynamic,
+            )
+        )
 
     for k in range(n_obj):
-        kind, size, tex, flying, ang, rad, amp_xy, omega, phase, spin_rate, rand_axis, yaw0, tilt, z_amp, z_lift, \
-            dynamic = objects[k]
+        (
+            kind,
+            size,
+            tex,
+            flying,
+            ang,
+            rad,
+            amp_xy,
+            omega,
+            phase,
+            spin_rate,
+            rand_axis,
+            yaw0,
+            tilt,
+            z_amp,
+            z_lift,
+            dynamic,
+        ) = objects[k]
         bound = bounding_radius(kind, np.asarray(size))
         if flying or kind == "sphere":
             axis = rand_axis / np.linalg.norm(rand_axis)
@@ -315,7 +350,13 @@ def generate_scene(seed: int, frames: int, height: int, width: int, **options):
     local = np.empty((frames, height, width, 3), np.float32)
     for f in range(frames):
         rgb[f], depth[f], ids[f], local[f] = render_frame(
-            layout.primitives, poses[:, f], intrinsics[f], extrinsics[f], height, width, layout.light_dir,
+            layout.primitives,
+            poses[:, f],
+            intrinsics[f],
+            extrinsics[f],
+            height,
+            width,
+            layout.light_dir,
             ambient=opts.ambient,
         )
     meta = {

@@ -212,7 +212,7 @@ class Primitive:
         return {"kind": self.kind, "size": list(self.size), "texture": self.texture.to_dict()}
 
     @staticmethod
-    def from_dict(d: dict) -> "Primitive":
+    def from_dict(d: dict) -> Primitive:
         return Primitive(d["kind"], tuple(float(s) for s in d["size"]), texture.Texture.from_dict(d["texture"]))
 
 

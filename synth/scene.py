@@ -101,8 +101,10 @@ class Scene:
             raise TypeError(f"frame indices must be integers, not {arr.dtype}")
         arr = arr.astype(np.int64).reshape(-1)
         if arr.size and (arr.min() < 0 or arr.max() >= self.num_frames):
-            raise IndexError(f"frames {arr[(arr < 0) | (arr >= self.num_frames)].tolist()} out of range: "
-                             f"the scene has frames 0..{self.num_frames - 1}")
+            raise IndexError(
+                f"frames {arr[(arr < 0) | (arr >= self.num_frames)].tolist()} out of range: "
+                f"the scene has frames 0..{self.num_frames - 1}"
+            )
         return arr
 
     # ------------------------------------------------------------------ positions
@@ -216,8 +218,9 @@ class Scene:
         ids = self.object_id[src].reshape(-1)
         pts = self.local[src].reshape(-1, 3).astype(np.float64)
         world = self.positions_multi(src, targets, dtype=np.float64).reshape(len(targets), -1, 3)
-        out = np.stack([self._visible_points(ids, pts, world[k], int(t), method, depth_rtol)
-                        for k, t in enumerate(targets)])
+        out = np.stack(
+            [self._visible_points(ids, pts, world[k], int(t), method, depth_rtol) for k, t in enumerate(targets)]
+        )
         return out.reshape(len(targets), self.height, self.width)
 
     def visibility(self, src: int, tgt: int, method: str = "depth", depth_rtol: float = 0.01) -> np.ndarray:
@@ -229,9 +232,12 @@ class Scene:
     def _pixel_index(self, pixels: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         pixels = np.asarray(pixels, dtype=np.float64).reshape(-1, 2)
         pix = np.floor(pixels + 0.5).astype(np.int64)
-        if (pix[:, 0] < 0).any() or (pix[:, 0] >= self.width).any() or (pix[:, 1] < 0).any() or (
-            pix[:, 1] >= self.height
-        ).any():
+        if (
+            (pix[:, 0] < 0).any()
+            or (pix[:, 0] >= self.width).any()
+            or (pix[:, 1] < 0).any()
+            or (pix[:, 1] >= self.height).any()
+        ):
             raise ValueError("query pixels must lie inside the image")
         return pix[:, 0], pix[:, 1]
 
@@ -261,11 +267,12 @@ class Scene:
         ids = self.object_id[src][v, u]
         pts = self.local[src][v, u].astype(np.float64)
         world = self.tracks(src, pixels, targets, dtype=np.float64)
-        return np.stack([self._visible_points(ids, pts, world[k], int(t), method, depth_rtol)
-                         for k, t in enumerate(targets)])
+        return np.stack(
+            [self._visible_points(ids, pts, world[k], int(t), method, depth_rtol) for k, t in enumerate(targets)]
+        )
 
     # ------------------------------------------------------------------ frames of reference
-    def in_camera_frame(self, ref: int = 0) -> "Scene":
+    def in_camera_frame(self, ref: int = 0) -> Scene:
         """The same scene with the world re-expressed in camera ``ref``'s frame (the model's world
         frame): poses <- E_ref poses, extrinsics <- E_t E_ref^-1.  Pixels, depth, ids and local
         coordinates are unchanged; positions() then returns camera-ref coordinates."""
@@ -285,8 +292,14 @@ class Scene:
         if self.meta.get("world", "synth") != "synth":
             raise ValueError("render() needs the synth world frame (the light is fixed there)")
         return render_frame(
-            self.primitives, self.poses[:, t], self.intrinsics[t], self.extrinsics[t], self.height, self.width,
-            light, ambient=float(self.meta["options"]["ambient"]),
+            self.primitives,
+            self.poses[:, t],
+            self.intrinsics[t],
+            self.extrinsics[t],
+            self.height,
+            self.width,
+            light,
+            ambient=float(self.meta["options"]["ambient"]),
         )
 
     # ------------------------------------------------------------------ disk
@@ -303,13 +316,18 @@ class Scene:
         if self.height % 2 or self.width % 2:
             raise ValueError(f"the mp4 needs even frame sizes; got {self.height}x{self.width}")
         if not (MP4_FPS[0] <= fps <= MP4_FPS[1] and max(self.height, self.width) <= MP4_MAX_SIDE):
-            raise ValueError(f"the mp4 needs {MP4_FPS[0]} <= fps <= {MP4_FPS[1]} and sides <= {MP4_MAX_SIDE}; "
-                             f"got {fps:g} fps, {self.height}x{self.width}")
+            raise ValueError(
+                f"the mp4 needs {MP4_FPS[0]} <= fps <= {MP4_FPS[1]} and sides <= {MP4_MAX_SIDE}; "
+                f"got {fps:g} fps, {self.height}x{self.width}"
+            )
         out = Path(directory)
         out.mkdir(parents=True, exist_ok=True)
         np.savez_compressed(out / ARRAYS_NAME, **{k: getattr(self, k) for k in _ARRAY_FIELDS})
-        meta = dict(self.meta, primitives=[p.to_dict() for p in self.primitives],
-                    shape={"frames": self.num_frames, "height": self.height, "width": self.width})
+        meta = dict(
+            self.meta,
+            primitives=[p.to_dict() for p in self.primitives],
+            shape={"frames": self.num_frames, "height": self.height, "width": self.width},
+        )
         (out / META_NAME).write_text(json.dumps(meta, indent=1))
         writer = cv2.VideoWriter(str(out / VIDEO_NAME), cv2.VideoWriter_fourcc(*"mp4v"), fps, (self.width, self.height))
         if not writer.isOpened():

@@ -41,7 +41,7 @@ class Texture:
         }
 
     @staticmethod
-    def from_dict(d: dict) -> "Texture":
+    def from_dict(d: dict) -> Texture:
         return Texture(
             d["pattern"],
             tuple(d["color_a"]),

@@ -11,7 +11,6 @@ import os
 import uuid
 
 import pytest
-
 from support import RedisServer, _ping
 
 

@@ -25,7 +25,6 @@ import uuid
 from pathlib import Path
 
 import httpx
-
 from support import ROOT, free_port
 
 
@@ -34,8 +33,16 @@ class ServerFailed(RuntimeError):
 
 
 class LiveServer:
-    def __init__(self, tmp_dir: Path, env: dict[str, str] | None = None, *, onnx_cache_dir: Path | None = None,
-                 port: int | None = None, startup_timeout_s: float | None = None, threads: int = 1):
+    def __init__(
+        self,
+        tmp_dir: Path,
+        env: dict[str, str] | None = None,
+        *,
+        onnx_cache_dir: Path | None = None,
+        port: int | None = None,
+        startup_timeout_s: float | None = None,
+        threads: int = 1,
+    ):
         self.tmp_dir = Path(tmp_dir)
         self.port = port or free_port()
         self.url = f"http://127.0.0.1:{self.port}"
@@ -43,23 +50,36 @@ class LiveServer:
         self.startup_timeout_s = startup_timeout_s or float(os.environ.get("FOURRC_TEST_SERVER_STARTUP_S", 600))
         cache = onnx_cache_dir or os.environ.get("FOURRC_TEST_ONNX_CACHE_DIR") or self.tmp_dir / "onnx"
         self.env = {k: v for k, v in os.environ.items() if not k.startswith("FOURRC_")}
-        self.env.update({
-            "FOURRC_ONNX_CACHE_DIR": str(cache),
-            "FOURRC_UPLOAD_DIR": str(self.tmp_dir / "uploads"),
-            "FOURRC_ORT_THREADS": str(threads),
-            "FOURRC_TORCH_THREADS": str(threads),
-            "OMP_NUM_THREADS": str(threads),
-            "PYTHONUNBUFFERED": "1",
-            **(env or {}),
-        })
+        self.env.update(
+            {
+                "FOURRC_ONNX_CACHE_DIR": str(cache),
+                "FOURRC_UPLOAD_DIR": str(self.tmp_dir / "uploads"),
+                "FOURRC_ORT_THREADS": str(threads),
+                "FOURRC_TORCH_THREADS": str(threads),
+                "OMP_NUM_THREADS": str(threads),
+                "PYTHONUNBUFFERED": "1",
+                **(env or {}),
+            }
+        )
         self.log_path = self.tmp_dir / f"server-{self.port}.log"
         self.proc: subprocess.Popen | None = None
 
     def start(self) -> LiveServer:
         self.tmp_dir.mkdir(parents=True, exist_ok=True)
         log = open(self.log_path, "wb")
-        cmd = [sys.executable, "-m", "uvicorn", "--factory", "fourrc.server.app:create_app",
-               "--host", "127.0.0.1", "--port", str(self.port), "--log-level", "warning"]
+        cmd = [
+            sys.executable,
+            "-m",
+            "uvicorn",
+            "--factory",
+            "fourrc.server.app:create_app",
+            "--host",
+            "127.0.0.1",
+            "--port",
+            str(self.port),
+            "--log-level",
+            "warning",
+        ]
         self.proc = subprocess.Popen(cmd, cwd=ROOT, env=self.env, stdout=log, stderr=subprocess.STDOUT)
         log.close()
         return self
@@ -78,14 +98,19 @@ class LiveServer:
         with httpx.Client(timeout=5) as http:
             while time.monotonic() < deadline:
                 if self.proc is None or self.proc.poll() is not None:
-                    raise ServerFailed(f"fourrc server exited ({self.proc and self.proc.returncode}):\n{self.log_tail()}")
+                    raise ServerFailed(
+                        f"fourrc server exited ({self.proc and self.proc.returncode}):\n{self.log_tail()}"
+                    )
                 try:
                     r = http.get(self.url + "/readyz")
                     if r.status_code == 200:
                         return self
                     last = r.text
-                    checks = r.json().get("checks", {}) if r.headers.get("content-type", "").startswith(
-                        "application/json") else {}
+                    checks = (
+                        r.json().get("checks", {})
+                        if r.headers.get("content-type", "").startswith("application/json")
+                        else {}
+                    )
                     if str(checks.get("model", "")).startswith("failed"):
                         raise ServerFailed(f"fourrc server start-up failed: {checks['model']}\n{self.log_tail()}")
                 except httpx.TransportError as exc:
@@ -122,12 +147,13 @@ class LiveWorker:
         self.tmp_dir = Path(tmp_dir)
         self.name = name
         self.env = {k: v for k, v in os.environ.items() if not k.startswith("FOURRC_")}
-        self.env.update({"FOURRC_TORCH_THREADS": str(threads), "OMP_NUM_THREADS": str(threads),
-                         "PYTHONUNBUFFERED": "1", **env})
+        self.env.update(
+            {"FOURRC_TORCH_THREADS": str(threads), "OMP_NUM_THREADS": str(threads), "PYTHONUNBUFFERED": "1", **env}
+        )
         self.log_path = self.tmp_dir / f"worker-{name}.log"
         self.proc: subprocess.Popen | None = None
 
-    def start(self) -> "LiveWorker":
+    def start(self) -> LiveWorker:
         self.tmp_dir.mkdir(parents=True, exist_ok=True)
         log = open(self.log_path, "ab")
         cmd = [sys.executable, "-m", "fourrc.cli", "worker", "--name", self.name]
@@ -135,7 +161,7 @@ class LiveWorker:
         log.close()
         return self
 
-    def wait_started(self, timeout_s: float = 120.0) -> "LiveWorker":
+    def wait_started(self, timeout_s: float = 120.0) -> LiveWorker:
         deadline = time.monotonic() + timeout_s
         while time.monotonic() < deadline:
             if self.proc.poll() is not None:
@@ -166,14 +192,26 @@ class Deployment:
     """API replicas and ``fourrc worker`` processes on Redis, under a key prefix of their own
     (cleaned up at exit); the upload folder is shared by replicas and workers."""
 
-    def __init__(self, tmp: Path, redis_url: str, *, apis: int = 1, env: dict[str, str] | None = None,
-                 state_redis_url: str | None = None):
+    def __init__(
+        self,
+        tmp: Path,
+        redis_url: str,
+        *,
+        apis: int = 1,
+        env: dict[str, str] | None = None,
+        state_redis_url: str | None = None,
+    ):
         self.tmp = Path(tmp)
         self.prefix = f"fourrc-test-{uuid.uuid4().hex[:8]}"
         self.upload_dir = self.tmp / "uploads"  # shared by API replicas and workers
-        self.env = {"FOURRC_REDIS_URL": redis_url, "FOURRC_KEY_PREFIX": self.prefix,
-                    "FOURRC_UPLOAD_DIR": str(self.upload_dir),
-                    "FOURRC_JOB_CLAIM_IDLE_MS": "2000", "FOURRC_JOB_HEARTBEAT_MS": "300", **(env or {})}
+        self.env = {
+            "FOURRC_REDIS_URL": redis_url,
+            "FOURRC_KEY_PREFIX": self.prefix,
+            "FOURRC_UPLOAD_DIR": str(self.upload_dir),
+            "FOURRC_JOB_CLAIM_IDLE_MS": "2000",
+            "FOURRC_JOB_HEARTBEAT_MS": "300",
+            **(env or {}),
+        }
         if state_redis_url:
             self.env["FOURRC_STATE_REDIS_URL"] = state_redis_url
         self.apis = [LiveServer(self.tmp / f"api{i}", env=dict(self.env)) for i in range(apis)]
@@ -188,7 +226,7 @@ class Deployment:
         self.workers.append(w)
         return w.start()
 
-    def start(self, ready: bool = True) -> "Deployment":
+    def start(self, ready: bool = True) -> Deployment:
         for api in self.apis:
             api.start()
         if ready:
@@ -201,7 +239,10 @@ class Deployment:
             p.stop()
         import redis
 
-        for url in {self.env["FOURRC_REDIS_URL"], self.env.get("FOURRC_STATE_REDIS_URL") or self.env["FOURRC_REDIS_URL"]}:
+        for url in {
+            self.env["FOURRC_REDIS_URL"],
+            self.env.get("FOURRC_STATE_REDIS_URL") or self.env["FOURRC_REDIS_URL"],
+        }:
             try:
                 r = redis.Redis.from_url(url, socket_connect_timeout=1)
                 keys = list(r.scan_iter(match=f"{self.prefix}:*"))

@@ -38,8 +38,18 @@ class RedisServer:
         if shutil.which("redis-server") is None:
             pytest.skip("redis-server is not installed")
         self.port = port or free_port()
-        self.args = ["redis-server", "--port", str(self.port), "--bind", "127.0.0.1", "--save", "",
-                     "--appendonly", "no", *args]
+        self.args = [
+            "redis-server",
+            "--port",
+            str(self.port),
+            "--bind",
+            "127.0.0.1",
+            "--save",
+            "",
+            "--appendonly",
+            "no",
+            *args,
+        ]
         self.proc: subprocess.Popen | None = None
         self.start()
 
@@ -62,10 +72,9 @@ class RedisServer:
         self.proc = None
 
 
-
-
-def write_synthetic_video(path: Path, seed: int = 3, frames: int = 6, height: int = 96, width: int = 128,
-                          fps: float = 12.0) -> Path:
+def write_synthetic_video(
+    path: Path, seed: int = 3, frames: int = 6, height: int = 96, width: int = 128, fps: float = 12.0
+) -> Path:
     """A short rendered dynamic scene (fourrc.synth) as an mp4 (OpenCV, mp4v)."""
     import cv2
 

@@ -18,26 +18,38 @@ def _bad_config(tmp_path, text):
     return path
 
 
-@pytest.mark.parametrize("argv, says", [
-    (["eval", "--seeds", "0-100000000000"], "evaluation seeds must be in [0, 1000000)"),  # refused before the range is built
-    (["eval", "--seeds", "-1"], "evaluation seeds must be in"),
-    (["eval", "--seeds", "0", "--checkpoint", "/nonexistent"], "a checkpoint is a directory"),
-    (["train", "--config", "/nonexistent.yaml"], "No such file"),
-    (["synth", "--seed", "1", "--frames", "0", "--out", "OUT"], "frames"),
-    (["synth", "--seed", "1", "--frames", "2", "--fps", "inf", "--out", "OUT"], "--fps must be in"),  # hung
-    (["synth", "--seed", "1", "--frames", "2", "--fps", "0.001", "--out", "OUT"], "--fps must be in"),  # traceback
-    (["synth", "--seed", "1", "--frames", "2", "--height", "9", "--out", "OUT"], "--height must be even"),  # cropped mp4
-    (["keys", "new", "acme\n"], None),
-    (["eval", "--seeds", "0", "--methods", ""], "no methods"),
-    (["eval", "--seeds", "0", "--frames", "1"], "--frames must be >= 2"),
-    (["predict", "/nonexistent.mp4", "--out", "OUT"], "/nonexistent.mp4"),
-    (["predict", "README.md", "--resolution", "10", "--out", "OUT"], "is below 28"),
-    (["predict", "README.md", "--device", "bogus", "--out", "OUT"], "--device 'bogus'"),
-    (["eval", "--seeds", "0", "--threads", "-1"], "--threads must be >= 1"),
-    (["predict", "README.md", "--resolution", "100000", "--out", "OUT"], "is above 2072"),  # ran out of memory
-    (["serve", "--api-keys", "acme:short"], "at least 16 characters"),  # was inside uvicorn's lifespan traceback
-    (["eval", "--seeds", "0", "--json", "/nonexistent/dir/x.json"], "its folder does not exist"),  # a tenant name with a newline: refused (it broke the keys line)
-])
+@pytest.mark.parametrize(
+    "argv, says",
+    [
+        (
+            ["eval", "--seeds", "0-100000000000"],
+            "evaluation seeds must be in [0, 1000000)",
+        ),  # refused before the range is built
+        (["eval", "--seeds", "-1"], "evaluation seeds must be in"),
+        (["eval", "--seeds", "0", "--checkpoint", "/nonexistent"], "a checkpoint is a directory"),
+        (["train", "--config", "/nonexistent.yaml"], "No such file"),
+        (["synth", "--seed", "1", "--frames", "0", "--out", "OUT"], "frames"),
+        (["synth", "--seed", "1", "--frames", "2", "--fps", "inf", "--out", "OUT"], "--fps must be in"),  # hung
+        (["synth", "--seed", "1", "--frames", "2", "--fps", "0.001", "--out", "OUT"], "--fps must be in"),  # traceback
+        (
+            ["synth", "--seed", "1", "--frames", "2", "--height", "9", "--out", "OUT"],
+            "--height must be even",
+        ),  # cropped mp4
+        (["keys", "new", "acme\n"], None),
+        (["eval", "--seeds", "0", "--methods", ""], "no methods"),
+        (["eval", "--seeds", "0", "--frames", "1"], "--frames must be >= 2"),
+        (["predict", "/nonexistent.mp4", "--out", "OUT"], "/nonexistent.mp4"),
+        (["predict", "README.md", "--resolution", "10", "--out", "OUT"], "is below 28"),
+        (["predict", "README.md", "--device", "bogus", "--out", "OUT"], "--device 'bogus'"),
+        (["eval", "--seeds", "0", "--threads", "-1"], "--threads must be >= 1"),
+        (["predict", "README.md", "--resolution", "100000", "--out", "OUT"], "is above 2072"),  # ran out of memory
+        (["serve", "--api-keys", "acme:short"], "at least 16 characters"),  # was inside uvicorn's lifespan traceback
+        (
+            ["eval", "--seeds", "0", "--json", "/nonexistent/dir/x.json"],
+            "its folder does not exist",
+        ),  # a tenant name with a newline: refused (it broke the keys line)
+    ],
+)
 def test_user_mistakes_are_one_line_errors_with_status_2(argv, says, tmp_path, capsys):
     argv = [str(tmp_path / "out") if a == "OUT" else a for a in argv]
     assert main(argv) == 2
@@ -48,20 +60,23 @@ def test_user_mistakes_are_one_line_errors_with_status_2(argv, says, tmp_path, c
     assert err.startswith(f"fourrc {argv[0]}: error: "), err  # every subcommand's mistakes look alike
 
 
-@pytest.mark.parametrize("extra, says", [
-    ("preset: huge\n", "preset must be one of"),
-    ("bogus_key: 1\n", "unknown keys ['bogus_key']"),
-    ("log_every: two\n", "expected an integer"),
-    ("data: [unclosed\n", "not valid YAML"),
-    # found in review: each was accepted and misread, or failed only after a training step
-    ("amp: 'off'\n", "amp: expected true or false"),  # a non-empty string is truthy
-    ("checkpoint_every: 0\n", "checkpoint_every must be >= 1"),  # ZeroDivisionError after step 1
-    ("loss:\n  sparse_fraction: [0.25]\n", "expected a list of 2 numbers"),  # uniform(0.25) is [0.25, 1)
-    ("loss:\n  cam_parts: [20, 5]\n", "expected a list of 3 numbers"),  # IndexError in step 1
-    ("optim:\n  grad_clip: 0\n", "grad_clip must be > 0"),  # zeroes every gradient
-    ("augment:\n  blur_sigma: [0, 1]\n", "blur_sigma must be"),  # a NaN kernel: every step skipped
-    ("data:\n  frames: 8\n", "expected a list of 2 numbers"),  # TypeError inside validate
-])
+@pytest.mark.parametrize(
+    "extra, says",
+    [
+        ("preset: huge\n", "preset must be one of"),
+        ("bogus_key: 1\n", "unknown keys ['bogus_key']"),
+        ("log_every: two\n", "expected an integer"),
+        ("data: [unclosed\n", "not valid YAML"),
+        # found in review: each was accepted and misread, or failed only after a training step
+        ("amp: 'off'\n", "amp: expected true or false"),  # a non-empty string is truthy
+        ("checkpoint_every: 0\n", "checkpoint_every must be >= 1"),  # ZeroDivisionError after step 1
+        ("loss:\n  sparse_fraction: [0.25]\n", "expected a list of 2 numbers"),  # uniform(0.25) is [0.25, 1)
+        ("loss:\n  cam_parts: [20, 5]\n", "expected a list of 3 numbers"),  # IndexError in step 1
+        ("optim:\n  grad_clip: 0\n", "grad_clip must be > 0"),  # zeroes every gradient
+        ("augment:\n  blur_sigma: [0, 1]\n", "blur_sigma must be"),  # a NaN kernel: every step skipped
+        ("data:\n  frames: 8\n", "expected a list of 2 numbers"),  # TypeError inside validate
+    ],
+)
 def test_bad_training_configs_are_named(extra, says, tmp_path, capsys):
     assert main(["train", "--config", str(_bad_config(tmp_path, extra)), "--run-dir", str(tmp_path)]) == 2
     err = capsys.readouterr().err

@@ -7,7 +7,6 @@ from __future__ import annotations
 import re
 
 import yaml
-
 from support import ROOT
 
 from fourrc.cli import COMMANDS
@@ -58,7 +57,7 @@ def test_compose_services_and_their_wiring():
 
 def test_compose_uses_only_real_settings():
     for svc in COMPOSE["services"].values():
-        for key in (svc.get("environment") or {}):
+        for key in svc.get("environment") or {}:
             if key.startswith("FOURRC_"):
                 assert key in SETTINGS, f"{key} is not a setting"
 

@@ -10,7 +10,6 @@ import sys
 
 import numpy as np
 import pytest
-
 from live_server import LiveServer
 from support import ROOT, TEST_DATA, readme_block
 
@@ -38,8 +37,9 @@ def localise(code: str, server: LiveServer) -> str:
 
 def test_curl_quickstart(server, tmp_path):
     code = localise(snippet("curl"), server)
-    proc = subprocess.run(["bash", "-euo", "pipefail", "-c", code], cwd=tmp_path, capture_output=True, text=True,
-                          timeout=900)
+    proc = subprocess.run(
+        ["bash", "-euo", "pipefail", "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=900
+    )
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.startswith("depth 98 x 168") or proc.stdout.startswith("depth ")
     frame3 = json.loads((tmp_path / "frame3.json").read_text())
@@ -60,8 +60,9 @@ def test_shell_quickstart(server, tmp_path):
     code = localise(snippet("shell"), server)
     env = {k: v for k, v in os.environ.items() if not k.startswith("FOURRC_")}
     env.update(FOURRC_URL=server.url, PATH=f"{Path(sys.executable).parent}{os.pathsep}{env.get('PATH', '')}")
-    proc = subprocess.run(["bash", "-euo", "pipefail", "-c", code], cwd=tmp_path, capture_output=True, text=True,
-                          timeout=900, env=env)
+    proc = subprocess.run(
+        ["bash", "-euo", "pipefail", "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=900, env=env
+    )
     assert proc.returncode == 0, proc.stderr
     assert "100% done" in proc.stderr
     assert json.loads((tmp_path / "status.json").read_text())["status"] == "ready"
@@ -84,4 +85,5 @@ def test_configuration_table_is_current():
     from fourrc.server.cli_settings import settings_table
 
     assert readme_block("settings-table") == settings_table(), (
-        "README's configuration table is stale: regenerate it from fourrc.server.cli_settings.settings_table()")
+        "README's configuration table is stale: regenerate it from fourrc.server.cli_settings.settings_table()"
+    )

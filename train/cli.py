@@ -20,13 +20,22 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--config", required=True, help="training config (YAML)")
     parser.add_argument("--resume", action="store_true", help="continue runs/<name>/checkpoint.pt")
     parser.add_argument("--name", default=None, help="override the run name (the run directory)")
-    parser.add_argument("--run-dir", default=None, help="override the parent directory of runs (default: the config's, 'runs')")
+    parser.add_argument(
+        "--run-dir", default=None, help="override the parent directory of runs (default: the config's, 'runs')"
+    )
     parser.add_argument("--steps", type=int, default=None, help="override the total number of steps")
     parser.add_argument("--device", default=None, help="override the device: auto (CUDA when available), cpu, cuda[:N]")
     parser.add_argument("--workers", type=int, default=None, help="override the number of data-loader worker processes")
-    parser.add_argument("--time-limit", type=float, default=None, metavar="SECONDS",
-                        help="stop after this many seconds, checkpointed and exported at the step reached (--resume continues)")
-    parser.add_argument("--export", metavar="DIR", default=None, help="export the run's latest checkpoint to DIR (fp16) and exit")
+    parser.add_argument(
+        "--time-limit",
+        type=float,
+        default=None,
+        metavar="SECONDS",
+        help="stop after this many seconds, checkpointed and exported at the step reached (--resume continues)",
+    )
+    parser.add_argument(
+        "--export", metavar="DIR", default=None, help="export the run's latest checkpoint to DIR (fp16) and exit"
+    )
     parser.add_argument("--fp32", action="store_true", help="with --export: store fp32 weights instead of fp16")
 
 

@@ -155,7 +155,7 @@ class TrainConfig:
         return asdict(self)
 
     @classmethod
-    def from_dict(cls, d: dict) -> "TrainConfig":
+    def from_dict(cls, d: dict) -> TrainConfig:
         return _build(cls, d, "config")
 
     def to_yaml(self) -> str:
@@ -164,7 +164,7 @@ class TrainConfig:
         return yaml.safe_dump(self.to_dict(), sort_keys=False)
 
     @classmethod
-    def load(cls, path: str | Path) -> "TrainConfig":
+    def load(cls, path: str | Path) -> TrainConfig:
         import yaml
 
         try:
@@ -200,10 +200,15 @@ class TrainConfig:
         if self.device != "auto" and not re.fullmatch(r"cpu|cuda(:\d+)?", self.device):
             raise ValueError(f"device must be auto, cpu or cuda[:N]; got {self.device!r}")
         a, loss, o = self.augment, self.loss, self.optim
-        for name, value in (("data.static_objects_p", d.static_objects_p), ("data.static_camera_p", d.static_camera_p),
-                            ("augment.blur_p", a.blur_p), ("augment.jitter_p", a.jitter_p),
-                            ("augment.grayscale_p", a.grayscale_p), ("loss.sparse_motion_p", loss.sparse_motion_p),
-                            ("optim.min_lr_ratio", o.min_lr_ratio)):
+        for name, value in (
+            ("data.static_objects_p", d.static_objects_p),
+            ("data.static_camera_p", d.static_camera_p),
+            ("augment.blur_p", a.blur_p),
+            ("augment.jitter_p", a.jitter_p),
+            ("augment.grayscale_p", a.grayscale_p),
+            ("loss.sparse_motion_p", loss.sparse_motion_p),
+            ("optim.min_lr_ratio", o.min_lr_ratio),
+        ):
             if not 0 <= value <= 1:
                 raise ValueError(f"{name} must be in [0, 1]; got {value}")
         if not 0 < loss.sparse_fraction[0] <= loss.sparse_fraction[1] <= 1:

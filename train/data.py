@@ -64,6 +64,7 @@ class Clip:
 
 def image_size(long_side: int, aspect: float, min_short: int = 2 * PATCH) -> tuple[int, int]:
     """(H, W), multiples of 14, with max(H, W) ~ long_side and W / H ~ aspect."""
+
     def r14(v: float) -> int:
         return max(PATCH, int(round(v / PATCH)) * PATCH)
 
@@ -114,8 +115,15 @@ def sample_clip(data: DataConfig, augment: AugmentConfig | None, seed: int, step
         object_speed = float(r.uniform(*data.object_speed))
         camera_speed = float(r.uniform(*data.camera_speed))
     scene = generate_scene(
-        scene_seed, n, H, W, fps=data.base_fps / stride, static_objects=static_objects, static_camera=static_camera,
-        object_speed=object_speed, camera_speed=camera_speed,
+        scene_seed,
+        n,
+        H,
+        W,
+        fps=data.base_fps / stride,
+        static_objects=static_objects,
+        static_camera=static_camera,
+        object_speed=object_speed,
+        camera_speed=camera_speed,
     )
     rgb = torch.from_numpy(scene.rgb).permute(0, 3, 1, 2).float() / 255.0
     applied: list[str] = []
@@ -125,9 +133,18 @@ def sample_clip(data: DataConfig, augment: AugmentConfig | None, seed: int, step
     depth = scene.depth.astype(np.float32)
     depth = np.where(scene.object_id >= 0, depth, 0.0).astype(np.float32)
     info = {
-        "step": int(step), "member": int(member), "scene_seed": scene_seed, "frames": n, "stride": stride, "size": [H, W],
-        "static_objects": static_objects, "static_camera": static_camera, "query": query, "augment": applied,
-        "object_speed": object_speed, "camera_speed": camera_speed,
+        "step": int(step),
+        "member": int(member),
+        "scene_seed": scene_seed,
+        "frames": n,
+        "stride": stride,
+        "size": [H, W],
+        "static_objects": static_objects,
+        "static_camera": static_camera,
+        "query": query,
+        "augment": applied,
+        "object_speed": object_speed,
+        "camera_speed": camera_speed,
     }
     return Clip(
         images=normalize_images(rgb),

@@ -26,8 +26,13 @@ import torch
 
 
 def forward_train(
-    model, images: torch.Tensor, timestamps: torch.Tensor, query: int, ref_view_strategy: str = "saddle_balanced",
-    dense: bool = True, motion: bool = True,
+    model,
+    images: torch.Tensor,
+    timestamps: torch.Tensor,
+    query: int,
+    ref_view_strategy: str = "saddle_balanced",
+    dense: bool = True,
+    motion: bool = True,
 ) -> dict:
     """One clip ``images`` (S, 3, H, W), ``timestamps`` (S,) s, query frame ``query``.
 
@@ -40,8 +45,13 @@ def forward_train(
 
 
 def forward_train_batch(
-    model, images: torch.Tensor, timestamps: torch.Tensor, queries: list[int], ref_view_strategy: str = "saddle_balanced",
-    dense: bool = True, motion: bool = True,
+    model,
+    images: torch.Tensor,
+    timestamps: torch.Tensor,
+    queries: list[int],
+    ref_view_strategy: str = "saddle_balanced",
+    dense: bool = True,
+    motion: bool = True,
 ) -> list[dict]:
     """B clips of one shape, ``images`` (B, S, 3, H, W), ``timestamps`` (B, S), one query frame per
     clip: one encoder pass, one DPT pass over the B·S frames, one motion-head pass over the
@@ -64,8 +74,10 @@ def forward_train_batch(
         geo = model.geometry_head.dense(pt.reshape(B * S, *pt.shape[2:]))
         for b, out in enumerate(outs):
             out.update(
-                depth=geo["depth"][b * S : (b + 1) * S], depth_conf=geo["depth_conf"][b * S : (b + 1) * S],
-                rays=geo["ray"][b * S : (b + 1) * S], ray_conf=geo["ray_conf"][b * S : (b + 1) * S],
+                depth=geo["depth"][b * S : (b + 1) * S],
+                depth_conf=geo["depth_conf"][b * S : (b + 1) * S],
+                rays=geo["ray"][b * S : (b + 1) * S],
+                ray_conf=geo["ray_conf"][b * S : (b + 1) * S],
             )
     if motion and S > 1:
         K = S - 1
@@ -74,7 +86,10 @@ def forward_train_batch(
         times = torch.cat([enc.time_token[b, out["targets"]] for b, out in enumerate(outs)])
         mot = model.motion_head(src, tgt, times)
         for b, out in enumerate(outs):
-            out["motion"], out["motion_conf"] = mot["motion"][b * K : (b + 1) * K], mot["motion_conf"][b * K : (b + 1) * K]
+            out["motion"], out["motion_conf"] = (
+                mot["motion"][b * K : (b + 1) * K],
+                mot["motion_conf"][b * K : (b + 1) * K],
+            )
     return outs
 
 

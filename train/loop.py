@@ -94,7 +94,9 @@ def build_model(cfg: TrainConfig, initialise: bool = True) -> FourRC:
     if cfg.position_signal:
         add_position_signal(model, cfg.position_signal)
     if cfg.camera_reinit:
-        init_camera_decoder_from_data(model, camera_tokens_of_clips(model, cfg), torch.Generator().manual_seed(cfg.seed))
+        init_camera_decoder_from_data(
+            model, camera_tokens_of_clips(model, cfg), torch.Generator().manual_seed(cfg.seed)
+        )
     return model
 
 
@@ -109,7 +111,9 @@ def camera_tokens_of_clips(model, cfg: TrainConfig, n: int = CAMERA_INIT_CLIPS) 
         for k in range(n):
             clip = sample_clip(cfg.data, None, cfg.seed + 7919, k)
             S = clip.images.shape[0]
-            enc = model.encoder(clip.images[None], clip.timestamps.reshape(1, S), None, ref_view_strategy=cfg.data.ref_view_strategy)
+            enc = model.encoder(
+                clip.images[None], clip.timestamps.reshape(1, S), None, ref_view_strategy=cfg.data.ref_view_strategy
+            )
             toks.append(enc.camera_token[0].float())
     return torch.cat(toks)
 
@@ -126,8 +130,13 @@ def build_optimizer(model: torch.nn.Module, cfg: TrainConfig):
         groups[(name.startswith("geometry_head.camera."), not no_decay)].append(p)
     # Group 0 (the encoder's weights) is the one whose lr the log reports.
     groups = [
-        {"params": ps, "weight_decay": o.weight_decay if decay else 0.0, "lr": o.lr * (o.camera_lr_scale if cam else 1.0)}
-        for (cam, decay), ps in groups.items() if ps
+        {
+            "params": ps,
+            "weight_decay": o.weight_decay if decay else 0.0,
+            "lr": o.lr * (o.camera_lr_scale if cam else 1.0),
+        }
+        for (cam, decay), ps in groups.items()
+        if ps
     ]
     try:  # the fused kernel is ~4x faster on CPU than the default loop (same update rule)
         opt = torch.optim.AdamW(groups, lr=o.lr, betas=tuple(o.betas), fused=True)
@@ -160,8 +169,13 @@ def train_step(model, opt, sched, cfg: TrainConfig, step: int, clips: list | Non
     times = torch.stack([c.timestamps for c in clips]).to(dev)
     with torch.autocast(dev.type, dtype=torch.bfloat16, enabled=cfg.amp):
         outs = forward_train_batch(
-            model, images, times, [c.query for c in clips], cfg.data.ref_view_strategy,
-            dense=bool(L.depth or L.depth_grad or L.ray), motion=bool(L.motion or L.motion_grad),
+            model,
+            images,
+            times,
+            [c.query for c in clips],
+            cfg.data.ref_view_strategy,
+            dense=bool(L.depth or L.depth_grad or L.ray),
+            motion=bool(L.motion or L.motion_grad),
         )
     losses, clip_terms = [], []
     for clip, out in zip(clips, outs):
@@ -186,13 +200,24 @@ def train_step(model, opt, sched, cfg: TrainConfig, step: int, clips: list | Non
     sched.step()
     info = ("scene_seed", "frames", "stride", "size", "query")
     rec = {
-        "step": step, "loss": loss.item(), **terms, "lr": lr, "grad_norm": gnorm, "skipped": skipped,
-        "sparse": frac, "sec": time.perf_counter() - t0, "data_sec": t_data, "ref": outs[0]["reference_view"],
-        "cam_live": cam_live, "clips": len(clips),
+        "step": step,
+        "loss": loss.item(),
+        **terms,
+        "lr": lr,
+        "grad_norm": gnorm,
+        "skipped": skipped,
+        "sparse": frac,
+        "sec": time.perf_counter() - t0,
+        "data_sec": t_data,
+        "ref": outs[0]["reference_view"],
+        "cam_live": cam_live,
+        "clips": len(clips),
         **{k: clips[0].info[k] for k in info},
     }
     if len(clips) > 1:
-        rec["batch"] = [{"ref": o["reference_view"], **{k: c.info[k] for k in ("scene_seed", "query")}} for c, o in zip(clips, outs)]
+        rec["batch"] = [
+            {"ref": o["reference_view"], **{k: c.info[k] for k in ("scene_seed", "query")}} for c, o in zip(clips, outs)
+        ]
     return rec
 
 
@@ -224,10 +249,17 @@ def step_batches(cfg: TrainConfig, start: int):
     (``workers`` 0) or prefetched by ``workers`` processes (a ``DataLoader``)."""
     if cfg.workers == 0:
         return (sample_batch(cfg.data, cfg.augment, cfg.seed, k, cfg.batch_size) for k in range(start, cfg.steps))
-    return iter(torch.utils.data.DataLoader(
-        StepBatches(cfg), batch_size=None, sampler=range(start, cfg.steps), num_workers=cfg.workers,
-        collate_fn=_as_is, worker_init_fn=_one_thread, prefetch_factor=4,
-    ))
+    return iter(
+        torch.utils.data.DataLoader(
+            StepBatches(cfg),
+            batch_size=None,
+            sampler=range(start, cfg.steps),
+            num_workers=cfg.workers,
+            collate_fn=_as_is,
+            worker_init_fn=_one_thread,
+            prefetch_factor=4,
+        )
+    )
 
 
 def resolve_device(name: str) -> torch.device:
@@ -254,8 +286,13 @@ def save_state(path: Path, model, opt, sched, step: int, elapsed: float, cfg: Tr
     tmp = path.with_suffix(".tmp")
     torch.save(
         {
-            "model": model.state_dict(), "optimizer": opt.state_dict(), "scheduler": sched.state_dict(),
-            "step": step, "elapsed": elapsed, "rng": _rng_state(), "config": cfg.to_dict(),
+            "model": model.state_dict(),
+            "optimizer": opt.state_dict(),
+            "scheduler": sched.state_dict(),
+            "step": step,
+            "elapsed": elapsed,
+            "rng": _rng_state(),
+            "config": cfg.to_dict(),
         },
         tmp,
     )
@@ -297,7 +334,9 @@ class Progress:
         eta_s = time.strftime("%H:%M:%S", time.gmtime(eta)) if math.isfinite(eta) else "?"
         terms = " ".join(f"{k} {mean[k]:.4f}" for k in TERMS if math.isfinite(mean[k]))  # skipped heads: omitted
         live = max((r.get("cam_live", float("nan")) for r in w), default=float("nan"))
-        live_s = f"cam_live {live:.2f}" + (" (CAMERA DECODER DEAD: lower optim.camera_lr_scale, set camera_reinit)" if live == 0 else "")
+        live_s = f"cam_live {live:.2f}" + (
+            " (CAMERA DECODER DEAD: lower optim.camera_lr_scale, set camera_reinit)" if live == 0 else ""
+        )
         skipped = sum(bool(r.get("skipped")) for r in w)  # their NaN loss is left out of the means
         skipped_s = f" | SKIPPED {skipped} of {len(w)} steps (non-finite loss or gradient)" if skipped else ""
         line = (
@@ -385,7 +424,9 @@ def train(cfg: TrainConfig, resume: bool = False, stream=None, time_limit: float
         given = cfg.to_dict()
         differ = {k for k, v in saved.to_dict().items() if given[k] != v} - HARDWARE_KEYS
         if differ:
-            raise ValueError(f"{run / 'config.yaml'} differs from the given config in {sorted(differ)}; a resumed run keeps its config")
+            raise ValueError(
+                f"{run / 'config.yaml'} differs from the given config in {sorted(differ)}; a resumed run keeps its config"
+            )
     (run / "config.yaml").write_text(cfg.to_yaml())
 
     device = resolve_device(cfg.device)
@@ -420,8 +461,10 @@ def train(cfg: TrainConfig, resume: bool = False, stream=None, time_limit: float
             if done % cfg.checkpoint_every == 0 or done == cfg.steps or out_of_time:
                 save_state(ckpt, model, opt, sched, done, elapsed, cfg)
             if out_of_time and done < cfg.steps:
-                stream.write(f"\nfourrc train {cfg.name}: time limit of {time_limit:g} s reached after step {done} of {cfg.steps}; "
-                             "--resume continues\n")
+                stream.write(
+                    f"\nfourrc train {cfg.name}: time limit of {time_limit:g} s reached after step {done} of {cfg.steps}; "
+                    "--resume continues\n"
+                )
                 break
     if start < cfg.steps or not (run / "final").exists():
         if not ckpt.exists():

@@ -49,7 +49,9 @@ def spatial_gradients(x: torch.Tensor, valid: torch.Tensor) -> tuple[list[torch.
     return [gx, gy], [vx, vy]
 
 
-def depth_loss(pred: torch.Tensor, conf: torch.Tensor, gt: torch.Tensor, valid: torch.Tensor, alpha: float) -> tuple[torch.Tensor, torch.Tensor]:
+def depth_loss(
+    pred: torch.Tensor, conf: torch.Tensor, gt: torch.Tensor, valid: torch.Tensor, alpha: float
+) -> tuple[torch.Tensor, torch.Tensor]:
     """(ℓ(D̂, D, Σ), ℓ(∇D̂, ∇D, Σ)) of (S, H, W) maps."""
     main = confidence_loss((pred - gt).abs(), conf, valid, alpha)
     (px, py), (vx, vy) = spatial_gradients(pred, valid)

@@ -47,7 +47,7 @@ class Targets:
     scale: float
     reference_view: int
 
-    def to(self, device) -> "Targets":
+    def to(self, device) -> Targets:
         """The same targets with every tensor on ``device``."""
         return Targets(**{k: v.to(device) if torch.is_tensor(v) else v for k, v in vars(self).items()})
 
@@ -66,7 +66,9 @@ def normalization_scale(points: torch.Tensor, valid: torch.Tensor) -> float:
     return float(1.0 / d.mean().clamp_min(1e-8))
 
 
-def ray_targets(extrinsics: torch.Tensor, intrinsics: torch.Tensor, image_hw: tuple[int, int], ray_hw: tuple[int, int]) -> torch.Tensor:
+def ray_targets(
+    extrinsics: torch.Tensor, intrinsics: torch.Tensor, image_hw: tuple[int, int], ray_hw: tuple[int, int]
+) -> torch.Tensor:
     """GT ray maps (S, hr, wr, 6) = [direction (camera z = 1, world frame) ‖ origin (camera centre)]
     of w2c ``extrinsics`` (S, 3, 4) and pixel ``intrinsics`` (S, 3, 3) of the (H, W) image."""
     H, W = image_hw

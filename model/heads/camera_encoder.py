@@ -41,16 +41,15 @@ class CameraEncoder(nn.Module):
         p = get_preset(preset)
         C = p.embed_dim
         self.trunk = nn.Sequential(
-            *[
-                Block(C, p.cam_enc_heads, mlp_ratio=4.0, init_values=0.01, norm_eps=1e-5)
-                for _ in range(p.cam_enc_depth)
-            ]
+            *[Block(C, p.cam_enc_heads, mlp_ratio=4.0, init_values=0.01, norm_eps=1e-5) for _ in range(p.cam_enc_depth)]
         )
         self.token_norm = nn.LayerNorm(C)
         self.trunk_norm = nn.LayerNorm(C)
         self.pose_branch = Mlp(9, C // 2, C)
 
-    def forward(self, extrinsics: torch.Tensor, intrinsics: torch.Tensor, image_size_hw: tuple[int, int]) -> torch.Tensor:
+    def forward(
+        self, extrinsics: torch.Tensor, intrinsics: torch.Tensor, image_size_hw: tuple[int, int]
+    ) -> torch.Tensor:
         with torch.autocast(device_type=extrinsics.device.type, enabled=False):
             # c2w [t, q xyzw, fov_h, fov_w]; the w2c -> c2w inversion is inside
             enc = geometry.extri_intri_to_pose_encoding(extrinsics.float(), intrinsics.float(), image_size_hw)

@@ -23,7 +23,7 @@ with an ``arange`` formula, which equals DA3's ``linspace`` up to fp32 rounding 
 
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
 
 import torch
 import torch.nn.functional as F
@@ -299,6 +299,8 @@ class DPT(nn.Module):
         rn = [sc.layer1_rn(pyr[0]), sc.layer2_rn(pyr[1]), sc.layer3_rn(pyr[2]), sc.layer4_rn(pyr[3])]
         fused = run_fusion_chain(sc, rn)[-1]  # (B, F, 8h, 8w)
         fused = sc.output_conv1(fused)
-        fused = F.interpolate(fused, size=(h * self.patch_size, w * self.patch_size), mode="bilinear", align_corners=True)
+        fused = F.interpolate(
+            fused, size=(h * self.patch_size, w * self.patch_size), mode="bilinear", align_corners=True
+        )
         fused = add_uv_pos_embed(fused, aspect)
         return sc.output_conv2(fused)

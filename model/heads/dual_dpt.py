@@ -18,7 +18,7 @@ three stacks and ``output_conv2_aux.{0,1,2}`` keep their weights for key compati
 
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
 
 import torch
 import torch.nn.functional as F

@@ -11,7 +11,7 @@ Runs in fp32 even under autocast (DA3 runs its heads under ``autocast(enabled=Fa
 
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
 
 import torch
 from torch import nn
@@ -43,7 +43,7 @@ class GeometryHead(nn.Module):
         self.camera = CameraDecoder(dim_in)
 
     @classmethod
-    def from_preset(cls, preset) -> "GeometryHead":
+    def from_preset(cls, preset) -> GeometryHead:
         """From a ``fourrc.model.presets.Preset`` (``embed_dim``, ``head_features``, ``head_out_channels``)."""
         return cls(2 * preset.embed_dim, preset.head_features, tuple(preset.head_out_channels))
 
@@ -60,7 +60,9 @@ class GeometryHead(nn.Module):
         with torch.autocast(device_type=camera_token.device.type, enabled=False):
             return self.camera(camera_token.float())
 
-    def forward(self, patch_tokens: torch.Tensor, camera_token: torch.Tensor, use_ray_pose: bool = False) -> dict[str, torch.Tensor]:
+    def forward(
+        self, patch_tokens: torch.Tensor, camera_token: torch.Tensor, use_ray_pose: bool = False
+    ) -> dict[str, torch.Tensor]:
         with torch.autocast(device_type=patch_tokens.device.type, enabled=False):
             h, w = patch_tokens.shape[2], patch_tokens.shape[3]
             image_hw = (h * self.patch_size, w * self.patch_size)

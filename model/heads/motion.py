@@ -53,7 +53,7 @@ shapes, SDPA, no data-dependent control flow.
 
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
 
 import torch
 import torch.nn.functional as F
@@ -77,7 +77,9 @@ class CrossAttention(nn.Module):
     Names: ``q``, ``kv`` (fused), ``q_norm``, ``k_norm``, ``proj``.
     """
 
-    def __init__(self, dim: int, num_heads: int, qk_norm: bool = True, rope: RotaryPositionEmbedding2D | None = None) -> None:
+    def __init__(
+        self, dim: int, num_heads: int, qk_norm: bool = True, rope: RotaryPositionEmbedding2D | None = None
+    ) -> None:
         super().__init__()
         if dim % num_heads:
             raise ValueError(f"dim {dim} is not divisible by num_heads {num_heads}")
@@ -90,7 +92,13 @@ class CrossAttention(nn.Module):
         self.proj = nn.Linear(dim, dim)
         self.rope = rope
 
-    def forward(self, x: torch.Tensor, memory: torch.Tensor, pos_q: torch.Tensor | None = None, pos_k: torch.Tensor | None = None) -> torch.Tensor:
+    def forward(
+        self,
+        x: torch.Tensor,
+        memory: torch.Tensor,
+        pos_q: torch.Tensor | None = None,
+        pos_k: torch.Tensor | None = None,
+    ) -> torch.Tensor:
         B, N, D = x.shape
         M = memory.shape[1]
         q = self.q(x).reshape(B, N, self.num_heads, self.head_dim).transpose(1, 2)
@@ -122,7 +130,9 @@ class MotionBlock(nn.Module):
         self.adaLN_modulation = nn.Sequential(nn.SiLU(), nn.Linear(dim, 6 * dim))
 
     def forward(self, x: torch.Tensor, memory: torch.Tensor, cond: torch.Tensor, pos: torch.Tensor) -> torch.Tensor:
-        shift_msa, scale_msa, gate_msa, shift_mlp, scale_mlp, gate_mlp = self.adaLN_modulation(cond)[:, None].chunk(6, dim=-1)
+        shift_msa, scale_msa, gate_msa, shift_mlp, scale_mlp, gate_mlp = self.adaLN_modulation(cond)[:, None].chunk(
+            6, dim=-1
+        )
         x = x + gate_msa * self.attn(modulate(self.norm1(x), shift_msa, scale_msa), pos)
         x = x + self.cross_attn(self.norm_q(x), self.norm_kv(memory), pos, pos)
         x = x + gate_mlp * self.mlp(modulate(self.norm2(x), shift_mlp, scale_mlp))
@@ -155,8 +165,12 @@ class MotionHead(nn.Module):
         super().__init__()
         self.dim = dim
         self.patch_size = patch_size
-        self.source_proj = nn.ModuleList([nn.Sequential(nn.LayerNorm(feature_dim), nn.Linear(feature_dim, dim)) for _ in range(NUM_LEVELS)])
-        self.target_proj = nn.ModuleList([nn.Sequential(nn.LayerNorm(feature_dim), nn.Linear(feature_dim, dim)) for _ in range(NUM_LEVELS)])
+        self.source_proj = nn.ModuleList(
+            [nn.Sequential(nn.LayerNorm(feature_dim), nn.Linear(feature_dim, dim)) for _ in range(NUM_LEVELS)]
+        )
+        self.target_proj = nn.ModuleList(
+            [nn.Sequential(nn.LayerNorm(feature_dim), nn.Linear(feature_dim, dim)) for _ in range(NUM_LEVELS)]
+        )
         self.time_embed = nn.Sequential(nn.LayerNorm(feature_dim), nn.Linear(feature_dim, dim))
         self.rope = RotaryPositionEmbedding2D(frequency=rope_freq)
         self.blocks = nn.ModuleList([MotionBlock(dim, num_heads, mlp_ratio, self.rope) for _ in range(depth)])
@@ -165,7 +179,7 @@ class MotionHead(nn.Module):
         self.reset_zero_init()
 
     @classmethod
-    def from_preset(cls, preset) -> "MotionHead":
+    def from_preset(cls, preset) -> MotionHead:
         """From a ``fourrc.model.presets.Preset`` (``feature_dim``, ``motion_dim``, ``motion_heads``,
         ``motion_layers``, ``dpt_features``, ``dpt_out_channels``, ``mlp_ratio``, ``rope_freq``)."""
         return cls(
@@ -195,7 +209,9 @@ class MotionHead(nn.Module):
         levels = [proj[k](tokens[:, k].reshape(B, h * w, -1)) for k in range(NUM_LEVELS)]
         return torch.stack(levels, dim=0).reshape(NUM_LEVELS * B, h * w, self.dim)
 
-    def forward(self, source_tokens: torch.Tensor, target_tokens: torch.Tensor, target_time_token: torch.Tensor) -> dict[str, torch.Tensor]:
+    def forward(
+        self, source_tokens: torch.Tensor, target_tokens: torch.Tensor, target_time_token: torch.Tensor
+    ) -> dict[str, torch.Tensor]:
         with torch.autocast(device_type=source_tokens.device.type, enabled=False):
             source_tokens = source_tokens.float()
             target_tokens = target_tokens.float()

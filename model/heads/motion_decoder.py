@@ -26,7 +26,7 @@ Parameter names follow the official checkpoint (``motion_decoder.*`` → ``decod
 
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
 
 import torch
 import torch.nn.functional as F
@@ -115,7 +115,9 @@ class AdaLNBlock(Block):
         nn.init.zeros_(self.adaLN_modulation[-1].bias)
 
     def forward(self, x: torch.Tensor, cond: torch.Tensor, pos: torch.Tensor) -> torch.Tensor:  # type: ignore[override]
-        shift_msa, scale_msa, gate_msa, shift_mlp, scale_mlp, gate_mlp = self.adaLN_modulation(cond)[:, None].chunk(6, dim=-1)
+        shift_msa, scale_msa, gate_msa, shift_mlp, scale_mlp, gate_mlp = self.adaLN_modulation(cond)[:, None].chunk(
+            6, dim=-1
+        )
         x = x + gate_msa * self.attn(self.norm1(x) * (1 + scale_msa) + shift_msa, pos=pos)
         return x + gate_mlp * self.mlp(self.norm2(x) * (1 + scale_mlp) + shift_mlp)
 
@@ -171,7 +173,7 @@ class MotionDecoderHead(nn.Module):
         self.dpt = DPT(dim, features, out_channels, output_dim=4, patch_size=patch_size, skip_activated=True)
 
     @classmethod
-    def from_preset(cls, preset) -> "MotionDecoderHead":
+    def from_preset(cls, preset) -> MotionDecoderHead:
         return cls(
             dim=preset.embed_dim,
             num_heads=preset.motion_heads,
@@ -182,7 +184,9 @@ class MotionDecoderHead(nn.Module):
             rope_freq=preset.rope_freq,
         )
 
-    def forward(self, source_tokens: torch.Tensor, target_tokens: torch.Tensor, target_time_token: torch.Tensor) -> dict[str, torch.Tensor]:
+    def forward(
+        self, source_tokens: torch.Tensor, target_tokens: torch.Tensor, target_time_token: torch.Tensor
+    ) -> dict[str, torch.Tensor]:
         with torch.autocast(device_type=source_tokens.device.type, enabled=False):
             C = self.dim
             B, L, h, w, _ = source_tokens.shape

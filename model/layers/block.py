@@ -50,6 +50,8 @@ class Block(nn.Module):
             raise ValueError(f"unknown ffn {ffn!r} (expected 'mlp' or 'swiglu')")
         self.ls2 = LayerScale(dim, init_values) if init_values is not None else nn.Identity()
 
-    def forward(self, x: torch.Tensor, pos: torch.Tensor | None = None, attn_mask: torch.Tensor | None = None) -> torch.Tensor:
+    def forward(
+        self, x: torch.Tensor, pos: torch.Tensor | None = None, attn_mask: torch.Tensor | None = None
+    ) -> torch.Tensor:
         x = x + self.ls1(self.attn(self.norm1(x), pos=pos, attn_mask=attn_mask))
         return x + self.ls2(self.mlp(self.norm2(x)))

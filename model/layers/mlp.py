@@ -43,7 +43,9 @@ class SwiGLUFFN(nn.Module):
     ``forward(x (..., in)) -> (..., out)``.
     """
 
-    def __init__(self, in_features: int, hidden_features: int, out_features: int | None = None, bias: bool = True) -> None:
+    def __init__(
+        self, in_features: int, hidden_features: int, out_features: int | None = None, bias: bool = True
+    ) -> None:
         super().__init__()
         out_features = out_features or in_features
         self.w12 = nn.Linear(in_features, 2 * hidden_features, bias=bias)

@@ -27,11 +27,25 @@ class RequestBodyLimit:
             return
         for name, value in scope.get("headers", ()):
             if name == b"content-length" and value.isdigit() and int(value) > self.max_bytes:
-                body = json.dumps({"error": "too_large", "message": self._message(),
-                                   "limit_bytes": self.max_bytes, "request_id": REQUEST_ID.get()}).encode()
-                await send({"type": "http.response.start", "status": 413,
-                            "headers": [(b"content-type", b"application/json"),
-                                        (b"content-length", str(len(body)).encode()), (b"connection", b"close")]})
+                body = json.dumps(
+                    {
+                        "error": "too_large",
+                        "message": self._message(),
+                        "limit_bytes": self.max_bytes,
+                        "request_id": REQUEST_ID.get(),
+                    }
+                ).encode()
+                await send(
+                    {
+                        "type": "http.response.start",
+                        "status": 413,
+                        "headers": [
+                            (b"content-type", b"application/json"),
+                            (b"content-length", str(len(body)).encode()),
+                            (b"connection", b"close"),
+                        ],
+                    }
+                )
                 await send({"type": "http.response.body", "body": body})
                 return
         received = 0

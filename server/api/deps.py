@@ -11,8 +11,11 @@ from fourrc.server.errors import NotFound, Unavailable, Unprocessable, unknown_v
 from fourrc.server.ingest.identity import is_public_id, storage_id
 
 # Documents the scheme in OpenAPI; the check itself is services.auth (no key configured = open).
-bearer = HTTPBearer(auto_error=False, description="an API key (`fourrc keys new TENANT`); required when the "
-                    "server has FOURRC_API_KEYS or FOURRC_API_KEYS_FILE")
+bearer = HTTPBearer(
+    auto_error=False,
+    description="an API key (`fourrc keys new TENANT`); required when the "
+    "server has FOURRC_API_KEYS or FOURRC_API_KEYS_FILE",
+)
 
 
 def get_services(request: Request):
@@ -50,8 +53,11 @@ async def reject_unknown_query(request: Request) -> None:
     unknown = sorted(set(request.query_params.keys()) - _query_names(route))
     if unknown:
         shown = ", ".join(repr(n[:40]) for n in unknown[:5])
-        raise Unprocessable(f"unknown query parameter(s) {shown}; this endpoint takes "
-                            f"{', '.join(sorted(_query_names(route))) or 'none'}", code="unknown_parameter")
+        raise Unprocessable(
+            f"unknown query parameter(s) {shown}; this endpoint takes "
+            f"{', '.join(sorted(_query_names(route))) or 'none'}",
+            code="unknown_parameter",
+        )
 
 
 async def get_tenant(request: Request, _: HTTPAuthorizationCredentials | None = Depends(bearer)) -> str:

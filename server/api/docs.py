@@ -10,7 +10,7 @@ _ERROR_TEXT = {
     403: "this key's tenant may not read this (see FOURRC_METRICS_TENANTS)",
     404: "unknown video id",
     409: "video not ready (queued, encoding; not_ready), failed to encode (encode_failed), or encoded by another "
-         "model than this server's (model_mismatch)",
+    "model than this server's (model_mismatch)",
     410: "video no longer cached (evicted or expired): upload it again",
     413: "body too large (the upload, or a JSON body above the request limit)",
     415: "unsupported content type",

@@ -17,8 +17,14 @@ from fourrc.server.store import StoreUnavailable
 
 log = logging.getLogger("fourrc.api")
 
-_HTTP_CODES = {404: "not_found", 405: "method_not_allowed", 406: "not_acceptable", 413: "too_large",
-               415: "unsupported_media_type", 401: "unauthorized"}
+_HTTP_CODES = {
+    404: "not_found",
+    405: "method_not_allowed",
+    406: "not_acceptable",
+    413: "too_large",
+    415: "unsupported_media_type",
+    401: "unauthorized",
+}
 
 
 def error_response(body: dict, status: int, headers: dict | None = None) -> JSONResponse:
@@ -81,8 +87,9 @@ def install(app: FastAPI) -> None:
             where = ".".join(str(x) for x in e.get("loc", ()) if x not in ("body", "query", "path"))
             parts.append(f"{where}: {e.get('msg')}" if where else str(e.get("msg")))
         detail = [{"loc": list(e.get("loc", ())), "msg": str(e.get("msg")), "type": e.get("type")} for e in errors]
-        return error_response({"error": "invalid_request", "message": "; ".join(parts) or "invalid request",
-                               "detail": detail}, 422)
+        return error_response(
+            {"error": "invalid_request", "message": "; ".join(parts) or "invalid request", "detail": detail}, 422
+        )
 
     @app.exception_handler(StarletteHTTPException)
     async def http_error(request: Request, exc: StarletteHTTPException):

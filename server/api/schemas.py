@@ -29,7 +29,8 @@ class Preprocessing(BaseModel):
     name: Literal["4rc", "da3"] = Field(
         description="4rc: the released 4RC's (Pillow LANCZOS/BICUBIC long-side resize, centre crop of each side to a "
         "multiple of 14, pixels in [0, 1]); da3: DA3's (OpenCV long-side resize, sides rounded to multiples of 14, "
-        "ImageNet normalisation)")
+        "ImageNet normalisation)"
+    )
     resize: Literal["crop", "round"]
     normalization: Literal["unit", "imagenet"]
     resolution: int = Field(description="long side of the processed frames, px")
@@ -49,27 +50,34 @@ class VideoStatus(BaseModel):
     id: str
     status: Literal["queued", "encoding", "ready", "failed", "expired"] = Field(
         description="expired: was ready, and its cached latents outlived expires_at (queries answer 410; "
-        "upload it again)")
+        "upload it again)"
+    )
     stage: str = Field(description="queued, decoding, encoding, storing, done or failed")
     progress: float = Field(ge=0, le=1)
     error: str | None = Field(None, description="why the encode failed (or why the last attempt did)")
     error_code: str | None = Field(
-        None, description="machine-readable reason of a failed encode (or of the last attempt's, while a retry "
+        None,
+        description="machine-readable reason of a failed encode (or of the last attempt's, while a retry "
         "waits): the 422 code of a bad video "
         "(undecodable_video, video_too_long, frame_too_large, empty_sampling, ...), store_full, "
         "encode_timeout (the last attempt ran past FOURRC_JOB_TIMEOUT_S), or attempts_exhausted (workers lost "
-        "or errors on every attempt)")
+        "or errors on every attempt)",
+    )
     attempts: int = Field(description="encode attempts so far")
     frame_count: int | None = None
     timestamps: list[float] | None = Field(None, description="seconds of each encoded frame")
-    image_size: list[int] | None = Field(None, description="processed frame size [H, W] (pixel coordinates of every output)")
+    image_size: list[int] | None = Field(
+        None, description="processed frame size [H, W] (pixel coordinates of every output)"
+    )
     patch_grid: list[int] | None = Field(None, description="[h, w] = image_size / 14")
     source_size: list[int] | None = Field(None, description="decoded video frame size [H0, W0]")
     sampling: dict[str, Any]
     resolution: int
     preprocessing: Preprocessing | None = Field(
-        None, description="how its frames were (or will be) processed; null when the video belongs to another model "
-        "than this server's (its queries answer 409 model_mismatch)")
+        None,
+        description="how its frames were (or will be) processed; null when the video belongs to another model "
+        "than this server's (its queries answer 409 model_mismatch)",
+    )
     model: ModelInfo
     upload_bytes: int
     created_at: float
@@ -97,9 +105,13 @@ class Limits(BaseModel):
     max_frames: int = Field(description="most frames a video is encoded with, after sampling (422 too_many_frames)")
     default_max_frames: int
     max_resolution: int = Field(description="largest processed resolution (422 resolution_too_large)")
-    min_frame_side: int = Field(description="smallest side of a processed frame, px (3 patches; 422 resolution_too_small)")
+    min_frame_side: int = Field(
+        description="smallest side of a processed frame, px (3 patches; 422 resolution_too_small)"
+    )
     default_resolution: int
-    max_encodes_per_tenant: int = Field(description="videos queued or encoding at once per tenant (429 too_many_encodes; 0 = none)")
+    max_encodes_per_tenant: int = Field(
+        description="videos queued or encoding at once per tenant (429 too_many_encodes; 0 = none)"
+    )
     query_rate_per_s: float = Field(description="queries per second per tenant (429 rate_limited; 0 = none)")
     query_burst: int
     max_track_points: int = Field(description="points per /tracks request (422 too_many_points)")
@@ -119,8 +131,11 @@ class QueryFields(BaseModel):
     motion: Array | None = Field(None, description="(H, W, 3) displacement ΔP from t_source to t_target, world")
     motion_conf: Array | None = Field(None, description="(H, W) motion confidence (= depth_conf when target == source)")
     points_target: Array | None = Field(None, description="(H, W, 3) P_i(τ) = points + motion, world")
-    colors: Array | None = Field(None, description="(H, W, 3) uint8 RGB of the source frame as the encoder saw it: "
-                                 "the colour of each point of points / points_target")
+    colors: Array | None = Field(
+        None,
+        description="(H, W, 3) uint8 RGB of the source frame as the encoder saw it: "
+        "the colour of each point of points / points_target",
+    )
 
 
 class QueryResult(BaseModel):
@@ -154,7 +169,8 @@ class TracksRequest(BaseModel):
     points: list[tuple[StrictNumber, StrictNumber]] = Field(min_length=1, description="pixels (x, y) = (column, row)")
     targets: list[StrictIndex] | None = Field(None, description="target frames (default: every frame, in order)")
     coords: Literal["processed", "source"] = Field(
-        "processed", description="points in processed-frame pixels (image_size) or decoded-video pixels (source_size)")
+        "processed", description="points in processed-frame pixels (image_size) or decoded-video pixels (source_size)"
+    )
 
 
 class TracksResult(BaseModel):
@@ -173,8 +189,10 @@ class CamerasResult(BaseModel):
     extrinsics: Array = Field(description="(S, 3, 4) world-to-camera, world = frame 0's camera ([I | 0] for frame 0)")
     intrinsics: Array = Field(description="(S, 3, 3) pixel intrinsics of the processed frames")
     timestamps: Array = Field(description="(S,) seconds")
-    reference_view: int = Field(description="the frame DA3's reference-view selection made the encoder's reference "
-                                "(the network's own world frame); every answer is re-expressed in frame 0's camera")
+    reference_view: int = Field(
+        description="the frame DA3's reference-view selection made the encoder's reference "
+        "(the network's own world frame); every answer is re-expressed in frame 0's camera"
+    )
     image_size: list[int]
 
 

@@ -12,8 +12,9 @@ import json
 import math
 import threading
 import time
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
-from typing import Any, Callable, Literal
+from typing import Any, Literal
 
 import redis.asyncio as aioredis
 from redis.exceptions import RedisError, WatchError
@@ -60,7 +61,7 @@ class JobRecord:
         return json.dumps(asdict(self), separators=(",", ":"))
 
     @classmethod
-    def from_json(cls, raw: str | bytes) -> "JobRecord":
+    def from_json(cls, raw: str | bytes) -> JobRecord:
         d = json.loads(raw)
         known = cls.__dataclass_fields__.keys()
         return cls(**{k: v for k, v in d.items() if k in known})
@@ -82,8 +83,9 @@ class JobStore(abc.ABC):
     async def get(self, video_id: str) -> JobRecord | None: ...
 
     @abc.abstractmethod
-    async def create(self, record: JobRecord, *, replace_generation: str | None, index_ttl_s: int,
-                     max_active: int = 0, queue=None) -> bool:
+    async def create(
+        self, record: JobRecord, *, replace_generation: str | None, index_ttl_s: int, max_active: int = 0, queue=None
+    ) -> bool:
         """Store ``record`` if there is no record (``replace_generation`` None) or the current
         record has generation ``replace_generation``.  False when another request won the race.
         The record does not expire (an accepted upload is never dropped, however long the queue):
@@ -103,8 +105,16 @@ class JobStore(abc.ABC):
         """The tenant's records, newest first (a page of them), and how many it has in all."""
 
     @abc.abstractmethod
-    async def update(self, video_id: str, generation: str, ttl_s: int | None = None, *, only_active: bool = False,
-                     expect: dict[str, Any] | None = None, **fields: Any) -> JobRecord | None:
+    async def update(
+        self,
+        video_id: str,
+        generation: str,
+        ttl_s: int | None = None,
+        *,
+        only_active: bool = False,
+        expect: dict[str, Any] | None = None,
+        **fields: Any,
+    ) -> JobRecord | None:
         """Update fields of the record if it still has ``generation`` (and, with ``only_active``,
         is still queued or encoding; with ``expect``, has those field values: a worker claims a
         job with ``expect={"runs": n}``, so two workers never claim the same run); the new
@@ -176,16 +186,22 @@ class MemoryJobStore(JobStore):
                 out.append(rec)
         return out
 
-    async def create(self, record: JobRecord, *, replace_generation: str | None, index_ttl_s: int,
-                     max_active: int = 0, queue=None) -> bool:
+    async def create(
+        self, record: JobRecord, *, replace_generation: str | None, index_ttl_s: int, max_active: int = 0, queue=None
+    ) -> bool:
         with self._lock:
             current = self._live(record.video_id)
             if (current is None) != (replace_generation is None):
                 return False
             if current is not None and current.generation != replace_generation:
                 return False
-            if max_active and sum(r.status in ACTIVE and r.video_id != record.video_id
-                                  for r in self._tenant_records(record.tenant)) >= max_active:
+            if (
+                max_active
+                and sum(
+                    r.status in ACTIVE and r.video_id != record.video_id for r in self._tenant_records(record.tenant)
+                )
+                >= max_active
+            ):
                 raise TooManyActive(record.tenant)
             self._records[record.video_id] = (record.to_json(), math.inf)
         if queue is not None:  # in-process: record and queue live and die with this process
@@ -201,8 +217,16 @@ class MemoryJobStore(JobStore):
             records = sorted(self._tenant_records(tenant), key=lambda r: (r.created_at, r.video_id), reverse=True)
             return records[offset : offset + limit], len(records)
 
-    async def update(self, video_id: str, generation: str, ttl_s: int | None = None, *, only_active: bool = False,
-                     expect: dict[str, Any] | None = None, **fields: Any) -> JobRecord | None:
+    async def update(
+        self,
+        video_id: str,
+        generation: str,
+        ttl_s: int | None = None,
+        *,
+        only_active: bool = False,
+        expect: dict[str, Any] | None = None,
+        **fields: Any,
+    ) -> JobRecord | None:
         with self._lock:
             current = self._live(video_id)
             if not _applies(current, generation, only_active, expect):
@@ -315,7 +339,7 @@ class RedisJobStore(JobStore):
         self._active_count = client.register_script(_ACTIVE_COUNT)
 
     @classmethod
-    def from_url(cls, url: str, prefix: str = "fourrc") -> "RedisJobStore":
+    def from_url(cls, url: str, prefix: str = "fourrc") -> RedisJobStore:
         return cls(aioredis.Redis.from_url(url, socket_timeout=5, socket_connect_timeout=3), prefix)
 
     def key(self, video_id: str) -> str:
@@ -337,8 +361,9 @@ class RedisJobStore(JobStore):
         raw = await self._call(self._r.hget(self.key(video_id), "rec"))
         return None if raw is None else JobRecord.from_json(raw)
 
-    async def create(self, record: JobRecord, *, replace_generation: str | None, index_ttl_s: int,
-                     max_active: int = 0, queue=None) -> bool:
+    async def create(
+        self, record: JobRecord, *, replace_generation: str | None, index_ttl_s: int, max_active: int = 0, queue=None
+    ) -> bool:
         stream = ""
         if queue is not None:
             stream = getattr(queue, "stream", None)
@@ -346,16 +371,24 @@ class RedisJobStore(JobStore):
                 raise TypeError("a Redis job store enqueues atomically only onto a Redis job stream")
             await queue.ensure_ready()
         keys = [self.key(record.video_id), self._index_key(record.tenant), self._active_key(record.tenant), stream]
-        args = [record.to_json(), replace_generation or "", record.generation, index_ttl_s, record.status,
-                record.video_id, repr(record.created_at), max_active, f"{self._prefix}:job:"]
+        args = [
+            record.to_json(),
+            replace_generation or "",
+            record.generation,
+            index_ttl_s,
+            record.status,
+            record.video_id,
+            repr(record.created_at),
+            max_active,
+            f"{self._prefix}:job:",
+        ]
         result = await self._call(self._create(keys=keys, args=args))
         if result == -1:
             raise TooManyActive(record.tenant)
         return bool(result)
 
     async def active_count(self, tenant: str) -> int:
-        return int(await self._call(self._active_count(keys=[self._active_key(tenant)],
-                                                       args=[f"{self._prefix}:job:"])))
+        return int(await self._call(self._active_count(keys=[self._active_key(tenant)], args=[f"{self._prefix}:job:"])))
 
     async def list_videos(self, tenant: str, limit: int, offset: int = 0) -> tuple[list[JobRecord], int]:
         index = self._index_key(tenant)
@@ -399,8 +432,16 @@ class RedisJobStore(JobStore):
                 raise _state_error(exc) from exc
         raise StoreUnavailable(f"state Redis: job {video_id} changed {UPDATE_TRIES} times during one {what}")
 
-    async def update(self, video_id: str, generation: str, ttl_s: int | None = None, *, only_active: bool = False,
-                     expect: dict[str, Any] | None = None, **fields: Any) -> JobRecord | None:
+    async def update(
+        self,
+        video_id: str,
+        generation: str,
+        ttl_s: int | None = None,
+        *,
+        only_active: bool = False,
+        expect: dict[str, Any] | None = None,
+        **fields: Any,
+    ) -> JobRecord | None:
         def plan(current: JobRecord | None):
             if not _applies(current, generation, only_active, expect):
                 return None, None
@@ -454,7 +495,7 @@ class RedisJobStore(JobStore):
     async def ping(self) -> None:
         try:
             await self._r.ping()
-        except Exception as exc:  # noqa: BLE001 - any failure means "not reachable"
+        except Exception as exc:
             raise _unavailable(exc) from exc
 
     async def close(self) -> None:

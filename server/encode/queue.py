@@ -42,8 +42,8 @@ class JobQueue(abc.ABC):
     async def requeue(self, delivery: Delivery) -> None:
         """Hand the job back (graceful shutdown, transient failure): delivered again at once."""
 
-    async def heartbeat(self, delivery: Delivery, consumer: str) -> None:
-        """Keep the claim on a running job fresh so nobody else takes it over."""
+    async def heartbeat(self, delivery: Delivery, consumer: str) -> None:  # noqa: B027 - optional hook
+        """Keep the claim on a running job fresh so nobody else takes it over (a no-op by default)."""
 
     @abc.abstractmethod
     async def depth(self) -> int:
@@ -64,7 +64,7 @@ class MemoryJobQueue(JobQueue):
     async def receive(self, consumer: str, block_ms: int = 1000) -> Delivery | None:
         try:
             delivery = await asyncio.wait_for(self._queue.get(), block_ms / 1000)
-        except asyncio.TimeoutError:
+        except TimeoutError:
             return None
         self._in_flight += 1
         return delivery
@@ -94,7 +94,7 @@ class RedisJobQueue(JobQueue):
         self._group_ready = False
 
     @classmethod
-    def from_url(cls, url: str, prefix: str = "fourrc", claim_idle_ms: int = 60_000) -> "RedisJobQueue":
+    def from_url(cls, url: str, prefix: str = "fourrc", claim_idle_ms: int = 60_000) -> RedisJobQueue:
         return cls(aioredis.Redis.from_url(url, socket_timeout=10, socket_connect_timeout=3), prefix, claim_idle_ms)
 
     async def _ensure_group(self) -> None:
@@ -141,20 +141,20 @@ class RedisJobQueue(JobQueue):
         # (XAUTOCLAIM looks at COUNT x 10 entries per call); XCLAIM with the same min idle time
         # takes the entry only if no other worker (or heartbeat) got to it first.
         for _ in range(AUTOCLAIM_CALLS):
-            pending = await self._call(self._r.xpending_range(
-                self.stream, self.GROUP, "-", "+", 1, idle=self.claim_idle_ms))
+            pending = await self._call(
+                self._r.xpending_range(self.stream, self.GROUP, "-", "+", 1, idle=self.claim_idle_ms)
+            )
             if not pending:
                 break
             message_id = pending[0]["message_id"]
             claimed = await self._call(
-                self._r.xclaim(self.stream, self.GROUP, consumer, self.claim_idle_ms, [message_id]))
+                self._r.xclaim(self.stream, self.GROUP, consumer, self.claim_idle_ms, [message_id])
+            )
             for message_id, fields in claimed:
                 if fields:  # an entry deleted since it was delivered leaves the pending list here
                     return self._delivery(message_id, fields)
             # another worker claimed it first, or it was deleted: look again
-        reply = await self._call(
-            self._r.xreadgroup(self.GROUP, consumer, {self.stream: ">"}, count=1, block=block_ms)
-        )
+        reply = await self._call(self._r.xreadgroup(self.GROUP, consumer, {self.stream: ">"}, count=1, block=block_ms))
         for _, messages in reply or []:
             for message_id, fields in messages:
                 return self._delivery(message_id, fields)
@@ -175,9 +175,7 @@ class RedisJobQueue(JobQueue):
 
     async def heartbeat(self, delivery: Delivery, consumer: str) -> None:
         # XCLAIM with min-idle 0 and JUSTID resets the idle time without counting a delivery.
-        await self._call(
-            self._r.xclaim(self.stream, self.GROUP, consumer, 0, [delivery.message_id], justid=True)
-        )
+        await self._call(self._r.xclaim(self.stream, self.GROUP, consumer, 0, [delivery.message_id], justid=True))
 
     async def depth(self) -> int:
         await self._call(self._ensure_group())

@@ -40,11 +40,18 @@ from fourrc.server import threads
 from fourrc.server.encode.jobs import ACTIVE, JobRecord, JobStore
 from fourrc.server.encode.queue import Delivery, JobQueue
 from fourrc.server.errors import APIError, model_mismatch
-from fourrc.server.store.frame_images import encode_png, image_name
 from fourrc.server.ingest.decode import Sampling, decode
 from fourrc.server.store.base import (
-    AlreadyCommitted, IncompleteVideo, LatentStore, StoreFull, TakenOver, VideoMeta, job_of, same_job,
+    AlreadyCommitted,
+    IncompleteVideo,
+    LatentStore,
+    StoreFull,
+    TakenOver,
+    VideoMeta,
+    job_of,
+    same_job,
 )
+from fourrc.server.store.frame_images import encode_png, image_name
 
 log = logging.getLogger("fourrc.worker")
 
@@ -152,7 +159,7 @@ class EncodeWorker:
             if task not in done:
                 try:
                     await asyncio.wait_for(asyncio.shield(task), grace_s)
-                except asyncio.TimeoutError:
+                except TimeoutError:
                     task.cancel()
                     # its finally first: a progress report in flight lands before the hand-back
                     await asyncio.wait({task}, timeout=5)
@@ -163,14 +170,20 @@ class EncodeWorker:
                     pass
             stopper.cancel()
             if task.done() and not task.cancelled() and task.exception() is not None:
-                log.error("job stopped by an error (its delivery is reclaimed after the idle timeout): %r",
-                          task.exception(), extra={"video_id": delivery.video_id})
+                log.error(
+                    "job stopped by an error (its delivery is reclaimed after the idle timeout): %r",
+                    task.exception(),
+                    extra={"video_id": delivery.video_id},
+                )
             self.current = None
             if self._stuck and self.exit_when_wedged:  # a thread about to end anyway gets a moment
                 await asyncio.wait(self._stuck, timeout=STUCK_WAIT_S)
             if self.wedged:
-                log.error("%d thread(s) of timed-out jobs still run%s", len(self._stuck),
-                          ": this worker stops taking jobs" if self.exit_when_wedged else "")
+                log.error(
+                    "%d thread(s) of timed-out jobs still run%s",
+                    len(self._stuck),
+                    ": this worker stops taking jobs" if self.exit_when_wedged else "",
+                )
                 if self.exit_when_wedged:
                     return
 
@@ -188,9 +201,15 @@ class EncodeWorker:
                 return  # finished, or another run took the job over: the delivery is that run's
             # Not counted as a failed attempt: the job was interrupted by our shutdown.  Its runs
             # count stays, so the next run writes a generation of its own.
-            handed = await self.jobs.update(delivery.video_id, delivery.generation, status="queued", stage="queued",
-                                            attempts=max(record.attempts - 1, 0), only_active=True,
-                                            expect={"runs": self.current_run})
+            handed = await self.jobs.update(
+                delivery.video_id,
+                delivery.generation,
+                status="queued",
+                stage="queued",
+                attempts=max(record.attempts - 1, 0),
+                only_active=True,
+                expect={"runs": self.current_run},
+            )
             if handed is not None:
                 await self.queue.requeue(delivery)
         except Exception as exc:  # noqa: BLE001
@@ -206,9 +225,12 @@ class EncodeWorker:
         attempt = record.attempts + 1
         published = await self.store.get_meta(vid) is not None  # a stalled run published it, say
         if attempt > self.max_attempts and not published:
-            await self._fail(delivery, record,
-                             record.error or f"encoding was interrupted {record.attempts} times (worker lost)",
-                             record.error_code or "attempts_exhausted")
+            await self._fail(
+                delivery,
+                record,
+                record.error or f"encoding was interrupted {record.attempts} times (worker lost)",
+                record.error_code or "attempts_exhausted",
+            )
             return
         # Claim run n+1 by compare-and-set on runs: of two workers holding the same delivery (one
         # stalled, one that reclaimed it), only one gets each run, and so each latent generation.
@@ -216,9 +238,18 @@ class EncodeWorker:
         # The token tells a claim whose reply was lost (the retried compare-and-set fails) from
         # one another worker won.
         run, token = max(record.runs, record.attempts) + 1, uuid.uuid4().hex
-        claimed = await self.jobs.update(vid, record.generation, status="encoding", stage="decoding", progress=0.0,
-                                         attempts=min(attempt, self.max_attempts), runs=run, claim=token,
-                                         only_active=True, expect={"runs": record.runs})
+        claimed = await self.jobs.update(
+            vid,
+            record.generation,
+            status="encoding",
+            stage="decoding",
+            progress=0.0,
+            attempts=min(attempt, self.max_attempts),
+            runs=run,
+            claim=token,
+            only_active=True,
+            expect={"runs": record.runs},
+        )
         if claimed is None:
             if await self._owner_check(delivery, record, run) != "mine":  # acknowledges a job that is gone
                 return
@@ -230,7 +261,9 @@ class EncodeWorker:
         try:
             try:
                 if record.model_hash and record.model_hash != self.encoder.model_hash:
-                    raise model_mismatch(vid, record.model_hash, self.encoder.model_hash)  # never encode for another model
+                    raise model_mismatch(
+                        vid, record.model_hash, self.encoder.model_hash
+                    )  # never encode for another model
                 if published:  # no need to encode: answer with it (below)
                     raise AlreadyCommitted(f"video {vid} is published already")
                 await self._encode(delivery, record, run)
@@ -254,7 +287,7 @@ class EncodeWorker:
         except APIError as exc:  # the video itself is bad: no retry
             log.info("video rejected: %s", exc.message, extra={"video_id": vid})
             await self._fail(delivery, record, exc.message, exc.code, run)
-        except Exception as exc:  # noqa: BLE001 - transient or unknown: retry within the budget
+        except Exception as exc:
             if isinstance(exc, JobTimeout):  # no traceback: it says where the wait ended, not the thread
                 log.warning("encode attempt %d (run %d): %s", record.attempts, run, exc, extra={"video_id": vid})
             else:
@@ -269,13 +302,26 @@ class EncodeWorker:
         """Queue the job again after a transient failure of run ``run``, or fail it when its
         attempts are used up."""
         message = f"{type(exc).__name__}: {exc}"
-        code = ("store_full" if isinstance(exc, StoreFull) else "encode_timeout" if isinstance(exc, JobTimeout)
-                else "attempts_exhausted")
+        code = (
+            "store_full"
+            if isinstance(exc, StoreFull)
+            else "encode_timeout"
+            if isinstance(exc, JobTimeout)
+            else "attempts_exhausted"
+        )
         if record.attempts >= self.max_attempts:
             await self._fail(delivery, record, f"{message} (after {record.attempts} attempts)", code, run)
             return
-        requeued = await self.jobs.update(record.video_id, record.generation, status="queued", stage="queued",
-                                          error=message, error_code=code, only_active=True, expect={"runs": run})
+        requeued = await self.jobs.update(
+            record.video_id,
+            record.generation,
+            status="queued",
+            stage="queued",
+            error=message,
+            error_code=code,
+            only_active=True,
+            expect={"runs": run},
+        )
         if requeued is not None:
             await self.queue.requeue(delivery)
 
@@ -287,7 +333,7 @@ class EncodeWorker:
             Path(record.upload_path).unlink(missing_ok=True)
 
     async def _owner_check(self, delivery: Delivery, record: JobRecord, run: int) -> str:
-        """"mine" while run ``run`` still owns the job; "gone" when the job was deleted or
+        """ "mine" while run ``run`` still owns the job; "gone" when the job was deleted or
         replaced by a new upload (its delivery is then acknowledged here); "other" when another
         run took it over (reclaimed from this worker while it stalled) or finished it: the job
         and its delivery belong to that run."""
@@ -305,11 +351,23 @@ class EncodeWorker:
         if meta is None or not await self.store.adopt(record.video_id, meta.generation, record.generation):
             raise IncompleteVideo(f"video {record.video_id}: the published video went away")
         done = await self.jobs.update(
-            record.video_id, record.generation, ttl_s=self.video_ttl_s + self.record_keep_s, status="ready",
-            stage="done", progress=1.0, error=None, error_code=None, image_size=list(meta.image_size),
-            patch_grid=list(meta.patch_grid), frame_count=meta.n_frames, timestamps=list(meta.timestamps),
-            source_size=list(meta.source_size), expires_at=meta.created_at + self.video_ttl_s,
-            only_active=True, expect={"runs": run})
+            record.video_id,
+            record.generation,
+            ttl_s=self.video_ttl_s + self.record_keep_s,
+            status="ready",
+            stage="done",
+            progress=1.0,
+            error=None,
+            error_code=None,
+            image_size=list(meta.image_size),
+            patch_grid=list(meta.patch_grid),
+            frame_count=meta.n_frames,
+            timestamps=list(meta.timestamps),
+            source_size=list(meta.source_size),
+            expires_at=meta.created_at + self.video_ttl_s,
+            only_active=True,
+            expect={"runs": run},
+        )
         if done is not None:
             log.info("published already (%s): adopted", meta.generation, extra={"video_id": record.video_id})
             await self._settle(delivery, record)
@@ -325,8 +383,14 @@ class EncodeWorker:
     async def _progress(self, record: JobRecord, stage: str, progress: float) -> None:
         # only_active and runs: a report of this run must not reopen a record another run
         # finished, nor overwrite the stage of a run that took the job over
-        await self.jobs.update(record.video_id, record.generation, stage=stage, progress=round(progress, 4),
-                               only_active=True, expect={"runs": record.runs})
+        await self.jobs.update(
+            record.video_id,
+            record.generation,
+            stage=stage,
+            progress=round(progress, 4),
+            only_active=True,
+            expect={"runs": record.runs},
+        )
 
     async def _in_thread(self, deadline: float | None, fn, *args):
         """``fn(*args)`` in a thread of its own (:mod:`fourrc.server.threads`) until ``deadline``
@@ -347,11 +411,27 @@ class EncodeWorker:
         deadline = started + self.job_timeout_s if self.job_timeout_s else None
         sampling = Sampling(**record.sampling)
         transform = self.encoder.frame_transform(record.resolution)
-        video = await self._in_thread(deadline, decode, Path(record.upload_path), sampling, transform,
-                                      self.max_scan_frames, self.max_duration_s, self.max_pixels)
-        await self.jobs.update(vid, record.generation, stage="encoding", progress=0.3,
-                               frame_count=int(len(video.frames)), timestamps=video.timestamps.tolist(),
-                               source_size=list(video.source_size), only_active=True, expect={"runs": run})
+        video = await self._in_thread(
+            deadline,
+            decode,
+            Path(record.upload_path),
+            sampling,
+            transform,
+            self.max_scan_frames,
+            self.max_duration_s,
+            self.max_pixels,
+        )
+        await self.jobs.update(
+            vid,
+            record.generation,
+            stage="encoding",
+            progress=0.3,
+            frame_count=int(len(video.frames)),
+            timestamps=video.timestamps.tolist(),
+            source_size=list(video.source_size),
+            only_active=True,
+            expect={"runs": run},
+        )
         loop = asyncio.get_running_loop()
         reports: list = []
         abandoned = False  # set on the loop, read there: no report runs after it
@@ -368,8 +448,9 @@ class EncodeWorker:
         if self.metrics is not None:
             self.metrics.encoder_runs.inc()
         try:
-            encoded = await self._in_thread(deadline, self.encoder.encode, video.frames, video.timestamps,
-                                            self.latent_dtype, on_progress)
+            encoded = await self._in_thread(
+                deadline, self.encoder.encode, video.frames, video.timestamps, self.latent_dtype, on_progress
+            )
             images = await self._in_thread(deadline, encode_pngs, video.frames)
         except BaseException:  # JobTimeout, or cancelled (hand-back at shutdown): the thread goes on
             abandoned = True
@@ -397,22 +478,43 @@ class EncodeWorker:
         for index, png in enumerate(images):
             await self.store.write_extra(vid, image_name(index), png, generation=generation)
         meta = VideoMeta(
-            video_id=vid, n_frames=len(encoded.frames), timestamps=video.timestamps.tolist(),
-            image_size=tuple(encoded.image_size), patch_grid=tuple(encoded.patch_grid),
-            source_size=tuple(video.source_size), source_indices=video.source_indices.tolist(),
-            model_hash=self.encoder.model_hash, preset=self.encoder.preset, dtype=self.latent_dtype,
-            frame_nbytes=len(encoded.frames[0]), reference_view=int(encoded.reference_view),
-            has_time_token=bool(encoded.has_time_token), created_at=time.time(), generation=generation,
-            sampling=record.sampling, tenant=record.tenant, extras=["cams", *map(image_name, range(len(images)))],
+            video_id=vid,
+            n_frames=len(encoded.frames),
+            timestamps=video.timestamps.tolist(),
+            image_size=tuple(encoded.image_size),
+            patch_grid=tuple(encoded.patch_grid),
+            source_size=tuple(video.source_size),
+            source_indices=video.source_indices.tolist(),
+            model_hash=self.encoder.model_hash,
+            preset=self.encoder.preset,
+            dtype=self.latent_dtype,
+            frame_nbytes=len(encoded.frames[0]),
+            reference_view=int(encoded.reference_view),
+            has_time_token=bool(encoded.has_time_token),
+            created_at=time.time(),
+            generation=generation,
+            sampling=record.sampling,
+            tenant=record.tenant,
+            extras=["cams", *map(image_name, range(len(images)))],
         )
         await self.store.commit(meta, ttl_s=self.video_ttl_s)
         seconds = time.monotonic() - started
         done = await self.jobs.update(
             # the record outlives the latents, so that an expired video answers 410 (upload again)
-            vid, record.generation, ttl_s=self.video_ttl_s + self.record_keep_s, status="ready", stage="done", progress=1.0,
-            error=None, error_code=None, image_size=list(encoded.image_size), patch_grid=list(encoded.patch_grid),
-            expires_at=time.time() + self.video_ttl_s, encode_seconds=round(seconds, 3),
-            only_active=True, expect={"runs": run},
+            vid,
+            record.generation,
+            ttl_s=self.video_ttl_s + self.record_keep_s,
+            status="ready",
+            stage="done",
+            progress=1.0,
+            error=None,
+            error_code=None,
+            image_size=list(encoded.image_size),
+            patch_grid=list(encoded.patch_grid),
+            expires_at=time.time() + self.video_ttl_s,
+            encode_seconds=round(seconds, 3),
+            only_active=True,
+            expect={"runs": run},
         )
         if done is None:
             owner = await self._owner_check(delivery, record, run)
@@ -429,13 +531,22 @@ class EncodeWorker:
         log.info("encoded %d frames in %.2fs", len(encoded.frames), seconds, extra={"video_id": vid})
         await self._settle(delivery, record)
 
-    async def _fail(self, delivery: Delivery, record: JobRecord, message: str, code: str,
-                    run: int | None = None) -> None:
+    async def _fail(
+        self, delivery: Delivery, record: JobRecord, message: str, code: str, run: int | None = None
+    ) -> None:
         # only_active (and, from a run, its runs count): a stale run (a delivery reclaimed while
         # its first worker still ran) must not fail, nor clean up after, a job another run owns.
-        done = await self.jobs.update(record.video_id, record.generation, ttl_s=self.video_ttl_s + self.record_keep_s,
-                                      status="failed", stage="failed", error=message, error_code=code,
-                                      only_active=True, expect=None if run is None else {"runs": run})
+        done = await self.jobs.update(
+            record.video_id,
+            record.generation,
+            ttl_s=self.video_ttl_s + self.record_keep_s,
+            status="failed",
+            stage="failed",
+            error=message,
+            error_code=code,
+            only_active=True,
+            expect=None if run is None else {"runs": run},
+        )
         if done is None:  # gone (acknowledged here), or another run's job (and delivery)
             await self._owner_check(delivery, record, record.runs if run is None else run)
             return
@@ -456,5 +567,5 @@ def latent_generation(record: JobRecord, run: int) -> str:
 async def _sleep_or_stop(stop: asyncio.Event, seconds: float) -> None:
     try:
         await asyncio.wait_for(stop.wait(), seconds)
-    except asyncio.TimeoutError:
+    except TimeoutError:
         pass

@@ -24,7 +24,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-
 # Chunks of one request in the queue at a time: the next is queued as one returns, so the head
 # never waits for it.
 CHUNKS_IN_FLIGHT = 2
@@ -74,8 +73,10 @@ class HeadBatcher:
         n = next(iter(feeds.values())).shape[0]
         first = min(n, self.max_batch)
         if self._queued_items + first > self.max_queue and self._queued_items > 0:
-            raise Overloaded(f"{self.name} head queue is full: {self._queued_items} items waiting, this request "
-                             f"needs {first} in it, the limit is {self.max_queue}")
+            raise Overloaded(
+                f"{self.name} head queue is full: {self._queued_items} items waiting, this request "
+                f"needs {first} in it, the limit is {self.max_queue}"
+            )
         key = tuple((k, v.shape[1:], v.dtype.str) for k, v in sorted(feeds.items()))
         starts = range(0, n, self.max_batch)
         waiting = deque(self._enqueue(feeds, i, n, key) for i in starts[:CHUNKS_IN_FLIGHT])
@@ -96,8 +97,12 @@ class HeadBatcher:
 
     def _enqueue(self, feeds: dict[str, np.ndarray], start: int, n: int, key: tuple) -> _Pending:
         """Queue the chunk of ``feeds`` from item ``start`` (views, no copies)."""
-        chunk = _Pending({k: v[start : start + self.max_batch] for k, v in feeds.items()},
-                         min(self.max_batch, n - start), key, asyncio.get_running_loop().create_future())
+        chunk = _Pending(
+            {k: v[start : start + self.max_batch] for k, v in feeds.items()},
+            min(self.max_batch, n - start),
+            key,
+            asyncio.get_running_loop().create_future(),
+        )
         self._queue.append(chunk)
         self._queued_items += chunk.n
         self._gauge()

@@ -85,8 +85,10 @@ TEXT_CODECS = {b"ansi"}
 
 
 def frame_too_large(height: int, width: int, max_pixels: int) -> Unprocessable:
-    return Unprocessable(f"video frames of {width}x{height} pixels exceed the limit of {max_pixels} pixels per frame",
-                         code="frame_too_large")
+    return Unprocessable(
+        f"video frames of {width}x{height} pixels exceed the limit of {max_pixels} pixels per frame",
+        code="frame_too_large",
+    )
 
 
 def _check_pixels(height: int, width: int, max_pixels: int | None) -> None:
@@ -113,12 +115,14 @@ def _open(path: Path, max_pixels: int | None = None) -> cv2.VideoCapture:
 
 
 def _too_long(seconds: float, max_duration_s: float) -> Unprocessable:
-    return Unprocessable(f"the video is longer than the limit of {max_duration_s:g} s (at least {seconds:.1f} s)",
-                         code="video_too_long")
+    return Unprocessable(
+        f"the video is longer than the limit of {max_duration_s:g} s (at least {seconds:.1f} s)", code="video_too_long"
+    )
 
 
-def probe(path: Path, max_scan_frames: int | None = None, max_duration_s: float | None = None,
-          max_pixels: int | None = None) -> Probe:
+def probe(
+    path: Path, max_scan_frames: int | None = None, max_duration_s: float | None = None, max_pixels: int | None = None
+) -> Probe:
     """Validate an upload before accepting it: the container opens, its frames are at most
     ``max_pixels``, the first frame decodes, and every frame's packet can be read (a file cut
     short decodes fewer frames than its container announces) up to ``max_scan_frames`` frames
@@ -147,8 +151,9 @@ def probe(path: Path, max_scan_frames: int | None = None, max_duration_s: float 
             f"the video is truncated: {count} of the {int(announced)} frames its container announces decode",
             code="truncated_video",
         )
-    return Probe(width=int(frame.shape[1]), height=int(frame.shape[0]), frame_count=count,
-                 duration_s=max(last - first, 0.0))
+    return Probe(
+        width=int(frame.shape[1]), height=int(frame.shape[0]), frame_count=count, duration_s=max(last - first, 0.0)
+    )
 
 
 def _truncated(count: int, span_s: float, announced: float, rate: float) -> bool:

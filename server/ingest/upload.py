@@ -84,7 +84,7 @@ async def receive_upload(request: Request, upload_dir: Path, max_bytes: int) -> 
     except ClientDisconnect:
         sink.file.close()
         path.unlink(missing_ok=True)
-        raise BadRequest("the client disconnected before the upload finished", code="incomplete_upload")
+        raise BadRequest("the client disconnected before the upload finished", code="incomplete_upload") from None
     except BaseException:
         sink.file.close()
         path.unlink(missing_ok=True)
@@ -97,8 +97,15 @@ async def receive_upload(request: Request, upload_dir: Path, max_bytes: int) -> 
 async def _receive_multipart(request: Request, sink: _Sink, boundary: bytes | None) -> str | None:
     if not boundary:
         raise BadRequest("multipart/form-data without a boundary", code="bad_multipart")
-    state = {"headers": {}, "field": b"", "value": b"", "target": False, "taken": False, "filename": None,
-             "done": False}
+    state = {
+        "headers": {},
+        "field": b"",
+        "value": b"",
+        "target": False,
+        "taken": False,
+        "filename": None,
+        "done": False,
+    }
 
     def on_part_begin():
         state["headers"] = {}

@@ -34,8 +34,10 @@ def parse_fields(value: str | list[str] | None, moving: bool) -> tuple[str, ...]
         elif name in ALL_FIELDS:
             out.add(name)
         else:
-            raise Unprocessable(f"unknown field {name!r}; choose from {', '.join(ALL_FIELDS)} "
-                                f"or {', '.join(ALIASES)}", code="invalid_fields")
+            raise Unprocessable(
+                f"unknown field {name!r}; choose from {', '.join(ALL_FIELDS)} or {', '.join(ALIASES)}",
+                code="invalid_fields",
+            )
     return tuple(f for f in ALL_FIELDS if f in out)
 
 

@@ -21,8 +21,8 @@ from fourrc.model.latent import FrameLatent, LatentFormatError
 from fourrc.model.world_frame import rebase_extrinsics, rebase_outputs
 from fourrc.server.encode.jobs import ACTIVE, JobStore
 from fourrc.server.errors import NotReady, Unavailable, Unprocessable, model_mismatch, unknown_video, video_gone
-from fourrc.server.ingest.identity import public_id
 from fourrc.server.heads.batcher import DirectHead, HeadBatcher, Overloaded
+from fourrc.server.ingest.identity import public_id
 from fourrc.server.query.fields import GEOMETRY_FIELDS, MOTION_FIELDS
 from fourrc.server.query.sampling import bilinear
 from fourrc.server.store import HotFrameCache, LatentStore, StoreUnavailable, VideoGone, VideoMeta
@@ -50,8 +50,17 @@ class Heads:
 
 
 class QueryService:
-    def __init__(self, store: LatentStore, jobs: JobStore, heads: Heads, hot_cache: HotFrameCache,
-                 metrics=None, max_track_points: int = 4096, max_batch_pairs: int = 256, model_hash: str = ""):
+    def __init__(
+        self,
+        store: LatentStore,
+        jobs: JobStore,
+        heads: Heads,
+        hot_cache: HotFrameCache,
+        metrics=None,
+        max_track_points: int = 4096,
+        max_batch_pairs: int = 256,
+        model_hash: str = "",
+    ):
         self.store = store
         self.model_hash = model_hash  # the heads' checkpoint: a video of another one answers 409
         self.jobs = jobs
@@ -80,24 +89,35 @@ class QueryService:
             raise unknown_video(video_id)
         pid = public_id(video_id)
         if record.status in ACTIVE:
-            raise NotReady(f"video {pid} is {record.status} ({record.progress:.0%}); wait until it is ready",
-                           video_id=pid, status=record.status)
+            raise NotReady(
+                f"video {pid} is {record.status} ({record.progress:.0%}); wait until it is ready",
+                video_id=pid,
+                status=record.status,
+            )
         if record.status == "failed":
-            raise NotReady(f"video {pid} failed to encode: {record.error}", code="encode_failed",
-                           video_id=pid, status="failed", error_code=record.error_code)
+            raise NotReady(
+                f"video {pid} failed to encode: {record.error}",
+                code="encode_failed",
+                video_id=pid,
+                status="failed",
+                error_code=record.error_code,
+            )
         raise video_gone(video_id)
 
     def frame_index(self, meta: VideoMeta, index: int, what: str = "frame") -> int:
         if not 0 <= index < meta.n_frames:
-            raise Unprocessable(f"{what} {index} is out of range: the video has frames 0..{meta.n_frames - 1}",
-                                code="frame_out_of_range")
+            raise Unprocessable(
+                f"{what} {index} is out of range: the video has frames 0..{meta.n_frames - 1}",
+                code="frame_out_of_range",
+            )
         return index
 
     def nearest_frame(self, meta: VideoMeta, seconds: float) -> int:
         ts = np.asarray(meta.timestamps)
         if not (ts[0] - 0.5 <= seconds <= ts[-1] + 0.5):  # half a second of slack at either end
-            raise Unprocessable(f"target_time {seconds}s is outside the video ({ts[0]:.3f}-{ts[-1]:.3f}s)",
-                                code="frame_out_of_range")
+            raise Unprocessable(
+                f"target_time {seconds}s is outside the video ({ts[0]:.3f}-{ts[-1]:.3f}s)", code="frame_out_of_range"
+            )
         return int(np.argmin(np.abs(ts - seconds)))
 
     async def frames(self, meta: VideoMeta, indices: list[int]) -> dict[int, FrameLatent]:
@@ -158,11 +178,15 @@ class QueryService:
         out, first = await gather_or_cancel(self._call(self.heads.geometry, feeds), self.first_camera(meta))
         return rebase_outputs(out, first)
 
-    async def motion(self, meta: VideoMeta, sources: list[FrameLatent], targets: list[FrameLatent]) -> dict[str, np.ndarray]:
+    async def motion(
+        self, meta: VideoMeta, sources: list[FrameLatent], targets: list[FrameLatent]
+    ) -> dict[str, np.ndarray]:
         """ΔP of each (source, target) pair, in frame 0's camera."""
         if self.heads.motion is None or any(t.time_token is None for t in targets):
-            raise Unprocessable("this model has no motion head (a geometry-only checkpoint): motion queries "
-                                "are not available", code="motion_unavailable")
+            raise Unprocessable(
+                "this model has no motion head (a geometry-only checkpoint): motion queries are not available",
+                code="motion_unavailable",
+            )
         feeds = {
             "source_tokens": np.stack([f.patch_tokens for f in sources]).astype(np.float32),
             "target_tokens": np.stack([f.patch_tokens for f in targets]).astype(np.float32),
@@ -178,14 +202,20 @@ class QueryService:
         moving = [k for k, (s, t) in enumerate(pairs) if s != t]
         want_motion = any(f in MOTION_FIELDS for f in fields)
         sources = sorted({s for s, _ in pairs})
-        needed_geo = any(f in GEOMETRY_FIELDS for f in fields) or "points_target" in fields or (
-            want_motion and len(moving) < len(pairs))  # motion_conf at tau = t_i is depth_conf
+        needed_geo = (
+            any(f in GEOMETRY_FIELDS for f in fields)
+            or "points_target" in fields
+            or (want_motion and len(moving) < len(pairs))
+        )  # motion_conf at tau = t_i is depth_conf
         heads_run = needed_geo or (want_motion and bool(moving))  # else only colours: no latent is read
         needed = set(sources) | ({t for k, (_, t) in enumerate(pairs) if k in moving} if want_motion else set())
         frames = await self.frames(meta, sorted(needed)) if heads_run else {}
         geo_task = self.geometry(meta, [frames[s] for s in sources]) if needed_geo else None
-        mot_task = (self.motion(meta, [frames[pairs[k][0]] for k in moving], [frames[pairs[k][1]] for k in moving])
-                    if want_motion and moving else None)
+        mot_task = (
+            self.motion(meta, [frames[pairs[k][0]] for k in moving], [frames[pairs[k][1]] for k in moving])
+            if want_motion and moving
+            else None
+        )
         colors_task = gather_or_cancel(*(self.frame_rgb(meta, s) for s in sources)) if "colors" in fields else _none()
         geo, mot, rgb = await gather_or_cancel(geo_task or _none(), mot_task or _none(), colors_task)
         row_of = {s: r for r, s in enumerate(sources)}
@@ -219,11 +249,14 @@ class QueryService:
         in world coordinates: (T, K, 3), with confidence (T, K)."""
         H, W = meta.image_size
         if xy.shape[0] > self.max_track_points:
-            raise Unprocessable(f"{xy.shape[0]} points requested; the limit is {self.max_track_points}",
-                                code="too_many_points")
+            raise Unprocessable(
+                f"{xy.shape[0]} points requested; the limit is {self.max_track_points}", code="too_many_points"
+            )
         if xy.size and (xy.min() < 0 or (xy[:, 0] > W - 1).any() or (xy[:, 1] > H - 1).any()):
-            raise Unprocessable(f"points must lie inside the processed frame: 0 <= x <= {W - 1}, 0 <= y <= {H - 1}",
-                                code="point_out_of_range")
+            raise Unprocessable(
+                f"points must lie inside the processed frame: 0 <= x <= {W - 1}, 0 <= y <= {H - 1}",
+                code="point_out_of_range",
+            )
         frames = await self.frames(meta, sorted({source, *targets}))
         geo, rgb = await gather_or_cancel(self.geometry(meta, [frames[source]]), self.frame_rgb(meta, source))
         base = bilinear(geo["points"], xy)[0]  # (K, 3)
@@ -248,16 +281,25 @@ class QueryService:
 
         await gather_or_cancel(*(sample(moving[c : c + chunk]) for c in range(0, len(moving), chunk)))
         nearest = np.rint(xy).astype(np.int64)  # the colour of the pixel nearest each point
-        return {"source": source, "targets": targets, "target_times": [meta.timestamps[t] for t in targets],
-                "points": xy.astype(np.float32), "tracks": tracks, "confidence": conf,
-                "colors": rgb[nearest[:, 1], nearest[:, 0]]}
+        return {
+            "source": source,
+            "targets": targets,
+            "target_times": [meta.timestamps[t] for t in targets],
+            "points": xy.astype(np.float32),
+            "tracks": tracks,
+            "confidence": conf,
+            "colors": rgb[nearest[:, 1], nearest[:, 0]],
+        }
 
     async def cameras(self, meta: VideoMeta) -> dict:
         """Every frame's extrinsics (in frame 0's camera) and intrinsics."""
         raw = await self._raw_cameras(meta)
-        return {"extrinsics": rebase_extrinsics(raw["extrinsics"], raw["extrinsics"][0]),
-                "intrinsics": raw["intrinsics"],
-                "timestamps": np.asarray(meta.timestamps, np.float64), "reference_view": meta.reference_view}
+        return {
+            "extrinsics": rebase_extrinsics(raw["extrinsics"], raw["extrinsics"][0]),
+            "intrinsics": raw["intrinsics"],
+            "timestamps": np.asarray(meta.timestamps, np.float64),
+            "reference_view": meta.reference_view,
+        }
 
     async def first_camera(self, meta: VideoMeta) -> np.ndarray:
         """Frame 0's world-to-camera extrinsic (3, 4) in the encoder's reference-view frame."""
@@ -272,14 +314,13 @@ class QueryService:
                 tokens = unpack_array(blob).astype(np.float32)
                 if tokens.ndim != 2 or tokens.shape[0] != meta.n_frames:
                     raise ValueError(f"camera tokens of shape {tokens.shape}")
-            except Exception as exc:  # noqa: BLE001 - corrupt in the store: a miss, never wrong numbers
+            except Exception as exc:
                 await self._drop_corrupt(meta)
                 raise video_gone(meta.video_id) from exc
             size = np.asarray(meta.image_size, np.int64)  # (2,) [H, W], one value for the whole video
             cached = await self._call(self.heads.camera, {"camera_token": tokens, "image_size": size})
             self.hot.put(meta.video_id, meta.generation, -1, cached, sum(v.nbytes for v in cached.values()))
         return cached
-
 
     async def _read_extra(self, meta: VideoMeta, name: str) -> bytes:
         try:

@@ -135,7 +135,7 @@ class VideoMeta:
         return asdict(self)
 
     @classmethod
-    def from_dict(cls, d: Mapping[str, Any]) -> "VideoMeta":
+    def from_dict(cls, d: Mapping[str, Any]) -> VideoMeta:
         d = dict(d)
         for k in ("image_size", "patch_grid", "source_size"):
             d[k] = tuple(d[k])

@@ -142,9 +142,7 @@ class MemoryLatentStore(LatentStore):
             missing = [i for i in range(meta.n_frames) if i not in entry.frames]
             missing_extras = [n for n in meta.extras if n not in entry.extras]
             if missing or missing_extras:
-                raise IncompleteVideo(
-                    f"video {meta.video_id}: missing frames {missing[:8]} extras {missing_extras}"
-                )
+                raise IncompleteVideo(f"video {meta.video_id}: missing frames {missing[:8]} extras {missing_extras}")
             if self._bytes > self.capacity_bytes:
                 self._drop(meta.video_id)
                 raise IncompleteVideo(f"video {meta.video_id} is larger than the store's capacity")

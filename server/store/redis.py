@@ -51,7 +51,9 @@ _LUA_JOB = "local job = '^t(' .. string.rep('%d', 19) .. ')x' .. string.rep('[0-
 # is a published video (-3: base.AlreadyCommitted) or a later run "{job}.{n}" of the same job or a
 # run of a later job ({-1, holder}: base.supersedes; job times are fixed-width digit strings, so
 # they compare as strings).  ARGV: generation, pending ttl.
-_WRITE_PREFIX = _LUA_JOB + """
+_WRITE_PREFIX = (
+    _LUA_JOB
+    + """
 local g = redis.call('HGET', KEYS[1], 'gen')
 if g == ARGV[1] then return 0 end
 if g then
@@ -72,6 +74,7 @@ redis.call('HSET', KEYS[1], 'gen', ARGV[1])
 redis.call('EXPIRE', KEYS[1], ARGV[2])
 return 1
 """
+)
 
 # Fields are written only while ``gen`` is the writer's: a writer that lost the video to another
 # encode between two batches gets -1, one whose video was evicted or deleted -2; neither writes.
@@ -111,7 +114,9 @@ return 1
 
 # Delete the key only if it belongs to job ARGV[1]: its adopter's job if it has one, else its
 # generation is ARGV[1] or one of its runs ("{job}.{n}").
-_DISCARD = _LUA_JOB + """
+_DISCARD = (
+    _LUA_JOB
+    + """
 local g = redis.call('HGET', KEYS[1], 'job') or redis.call('HGET', KEYS[1], 'gen')
 if not g then return 0 end
 if g == ARGV[1] or string.sub(g, 1, #ARGV[1] + 1) == ARGV[1] .. '.' then
@@ -124,6 +129,7 @@ if ARGV[2] == '1' then  -- or_earlier: keep only a later job's (base.later_job)
 end
 return 0
 """
+)
 
 
 def part_count(nbytes: int, part_bytes: int) -> int:
@@ -159,7 +165,7 @@ class RedisLatentStore(LatentStore):
         self._written: dict[tuple[str, str], dict[int, int]] = {}
 
     @classmethod
-    def from_url(cls, url: str, **kwargs) -> "RedisLatentStore":
+    def from_url(cls, url: str, **kwargs) -> RedisLatentStore:
         # 1 MiB socket reads: frames are MB-sized (redis-py's default is 32 KiB).
         client = aioredis.Redis.from_url(url, socket_read_size=1 << 20, socket_timeout=10, socket_connect_timeout=3)
         return cls(client, **kwargs)
@@ -244,8 +250,14 @@ class RedisLatentStore(LatentStore):
         frame_parts = [written.get(i, part_count(meta.frame_nbytes, self.part_bytes)) for i in range(meta.n_frames)]
         fields = [f"f{i}.{p}" for i, n in enumerate(frame_parts) for p in range(n)]
         fields += [f"x:{name}" for name in meta.extras]
-        payload = msgpack.packb({"meta": meta.to_dict() | {"store_layout": {}}, "parts": max(frame_parts, default=1),
-                                 "part_bytes": self.part_bytes, "frame_parts": frame_parts})
+        payload = msgpack.packb(
+            {
+                "meta": meta.to_dict() | {"store_layout": {}},
+                "parts": max(frame_parts, default=1),
+                "part_bytes": self.part_bytes,
+                "frame_parts": frame_parts,
+            }
+        )
         try:
             result = await self._commit(keys=[self.key(meta.video_id)], args=[meta.generation, payload, ttl_s, *fields])
         except RedisError as exc:

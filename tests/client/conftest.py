@@ -10,8 +10,8 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # helpers, scripted_server
 
-from helpers import FRAMES, MAX_UPLOAD_BYTES, RESOLUTION, make_video  # noqa: E402
-from live_server import LiveServer  # noqa: E402
+from helpers import FRAMES, MAX_UPLOAD_BYTES, RESOLUTION, make_video
+from live_server import LiveServer
 
 
 @pytest.fixture(scope="session")
@@ -23,8 +23,9 @@ def sample_video(tmp_path_factory) -> Path:
 
 @pytest.fixture(scope="session")
 def fourrc_server(tmp_path_factory):
-    with LiveServer(tmp_path_factory.mktemp("fourrc-server"),
-                    env={"FOURRC_MAX_UPLOAD_BYTES": str(MAX_UPLOAD_BYTES)}) as server:
+    with LiveServer(
+        tmp_path_factory.mktemp("fourrc-server"), env={"FOURRC_MAX_UPLOAD_BYTES": str(MAX_UPLOAD_BYTES)}
+    ) as server:
         yield server
 
 

@@ -25,14 +25,22 @@ def make_video(path: Path, frames: int = FRAMES, size: tuple[int, int] = (64, 80
     for i in range(frames):
         img = background.copy()
         x0 = 8 + 6 * i
-        img[20:40, x0:x0 + 16] = (255, 255, 255)
+        img[20:40, x0 : x0 + 16] = (255, 255, 255)
         writer.write(img)
     writer.release()
     return path
 
 
-_TYPES = {"float": "<f4", "double": "<f8", "int": "<i4", "uint": "<u4", "uchar": "u1", "char": "i1",
-          "short": "<i2", "ushort": "<u2"}
+_TYPES = {
+    "float": "<f4",
+    "double": "<f8",
+    "int": "<i4",
+    "uint": "<u4",
+    "uchar": "u1",
+    "char": "i1",
+    "short": "<i2",
+    "ushort": "<u2",
+}
 
 
 def read_ply(path: Path) -> tuple[dict[str, np.ndarray], list[str]]:

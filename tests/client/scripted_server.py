@@ -61,8 +61,7 @@ class ScriptedServer:
             def _handle(self):
                 body = self._body()
                 with outer._lock:
-                    outer.received.append(Received(self.command, self.path, dict(self.headers), body,
-                                                   time.monotonic()))
+                    outer.received.append(Received(self.command, self.path, dict(self.headers), body, time.monotonic()))
                     index = min(len(outer.received) - 1, len(outer.answers) - 1)
                     answer = outer.answers[index]
                 if answer.delay_s:

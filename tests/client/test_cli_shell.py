@@ -10,7 +10,6 @@ import sys
 
 import numpy as np
 import pytest
-
 from helpers import FRAMES, RESOLUTION
 from live_server import LiveServer
 from support import ROOT, TEST_DATA
@@ -26,8 +25,9 @@ def server(tmp_path_factory):
 def fourrc(*args: str, url: str, timeout: float = 300) -> subprocess.CompletedProcess:
     env = {k: v for k, v in os.environ.items() if not k.startswith("FOURRC_")}
     env["FOURRC_URL"] = url
-    return subprocess.run([sys.executable, "-m", "fourrc", *args], cwd=ROOT, env=env, capture_output=True,
-                          text=True, timeout=timeout)
+    return subprocess.run(
+        [sys.executable, "-m", "fourrc", *args], cwd=ROOT, env=env, capture_output=True, text=True, timeout=timeout
+    )
 
 
 def test_upload_wait_prints_progress_and_the_id_then_status_and_query(server, tmp_path):
@@ -43,8 +43,19 @@ def test_upload_wait_prints_progress_and_the_id_then_status_and_query(server, tm
     assert status.returncode == 0 and json.loads(status.stdout)["status"] == "ready"
 
     out = tmp_path / "q.npz"
-    q = fourrc("query", vid, "--source", "1", "--target", "3", "--fields", "points_target,colors", "--out", str(out),
-               url=server.url)
+    q = fourrc(
+        "query",
+        vid,
+        "--source",
+        "1",
+        "--target",
+        "3",
+        "--fields",
+        "points_target,colors",
+        "--out",
+        str(out),
+        url=server.url,
+    )
     assert q.returncode == 0, q.stderr
     with np.load(out) as z:
         assert set(z.files) == {"points_target", "colors", "source", "target", "target_time"}
@@ -66,6 +77,16 @@ def test_upload_of_an_undecodable_file_exits_non_zero_with_the_servers_message(f
 def test_a_failed_encode_exits_non_zero(fourrc_server, sample_video):
     # 422 on upload is the refusal above; a video accepted but asking for more frames than it has
     # is refused at encode time: --wait reports the failure
-    done = fourrc("upload", str(sample_video), "--wait", "--start", "999", "--resolution", str(RESOLUTION),
-                  "--max-frames", str(FRAMES), url=fourrc_server.url)
+    done = fourrc(
+        "upload",
+        str(sample_video),
+        "--wait",
+        "--start",
+        "999",
+        "--resolution",
+        str(RESOLUTION),
+        "--max-frames",
+        str(FRAMES),
+        url=fourrc_server.url,
+    )
     assert done.returncode == 1 and "fourrc upload:" in done.stderr, (done.stdout, done.stderr)

@@ -22,9 +22,13 @@ def api(video):
 
 
 def _quat_to_R(w, x, y, z):
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+        ]
+    )
 
 
 def test_glb_has_the_coloured_points_and_a_frustum_per_camera(video, api, tmp_path):
@@ -53,8 +57,8 @@ def test_ply_round_trips_through_trimesh(video, api, tmp_path):
 def test_colmap_text_model(video, api, tmp_path):
     pts, rgb, cams = api
     root = video.export(tmp_path / "colmap", "colmap", target=1)
-    cam_rows = [l.split() for l in (root / "cameras.txt").read_text().splitlines() if not l.startswith("#")]
-    img_rows = [l.split() for l in (root / "images.txt").read_text().splitlines() if l and not l.startswith("#")]
+    cam_rows = [r.split() for r in (root / "cameras.txt").read_text().splitlines() if not r.startswith("#")]
+    img_rows = [r.split() for r in (root / "images.txt").read_text().splitlines() if r and not r.startswith("#")]
     assert len(cam_rows) == len(img_rows) == video.frame_count
     H, W = video.image_size
     for k, (cam, img) in enumerate(zip(cam_rows, img_rows)):

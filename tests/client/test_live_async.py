@@ -5,12 +5,22 @@ from __future__ import annotations
 import httpx
 import numpy as np
 import pytest
+from helpers import FRAMES, RESOLUTION
 
 from fourrc.client import (
-    AsyncClient, AsyncVideo, BadRequestError, Cameras, Geometry, Motion, NotFoundError, PointMap, QueryResult,
-    TooLargeError, Tracks, VideoFailedError,
+    AsyncClient,
+    AsyncVideo,
+    BadRequestError,
+    Cameras,
+    Geometry,
+    Motion,
+    NotFoundError,
+    PointMap,
+    QueryResult,
+    TooLargeError,
+    Tracks,
+    VideoFailedError,
 )
-from helpers import FRAMES, RESOLUTION
 
 TOL = dict(rtol=1e-4, atol=1e-4)
 
@@ -26,8 +36,9 @@ async def test_async_every_method(anyio_backend, fourrc_server, sample_video, vi
     async with AsyncClient(fourrc_server.url, http_client=http) as client:
         data = sample_video.read_bytes()
         sent = []
-        v = await client.upload(data, max_frames=6, resolution=RESOLUTION, chunk_size=4096,
-                                on_progress=lambda s, t: sent.append(s))
+        v = await client.upload(
+            data, max_frames=6, resolution=RESOLUTION, chunk_size=4096, on_progress=lambda s, t: sent.append(s)
+        )
         assert isinstance(v, AsyncVideo) and v.id != video.id
         assert sent == sorted(set(sent)) and sent[-1] == len(data)
         updates = []

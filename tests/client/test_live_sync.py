@@ -8,12 +8,24 @@ import os
 import httpx
 import numpy as np
 import pytest
+from helpers import FRAMES, MAX_UPLOAD_BYTES, RESOLUTION, read_ply
 
 from fourrc.client import (
-    BadRequestError, Cameras, Client, Geometry, Motion, NotFoundError, NotReadyError, PointMap, QueryResult,
-    TooLargeError, Tracks, UnsupportedMediaTypeError, VideoFailedError, pixel_grid,
+    BadRequestError,
+    Cameras,
+    Client,
+    Geometry,
+    Motion,
+    NotFoundError,
+    NotReadyError,
+    PointMap,
+    QueryResult,
+    TooLargeError,
+    Tracks,
+    UnsupportedMediaTypeError,
+    VideoFailedError,
+    pixel_grid,
 )
-from helpers import FRAMES, MAX_UPLOAD_BYTES, RESOLUTION, read_ply
 
 TOL = dict(rtol=1e-4, atol=1e-4)
 
@@ -53,8 +65,13 @@ def test_upload_progress_wait_events_and_delete(fourrc_server, sample_video):
     with client:
         total = sample_video.stat().st_size
         sent = []
-        v = client.upload(sample_video, max_frames=4, resolution=RESOLUTION, chunk_size=2048,
-                          on_progress=lambda s, t: sent.append((s, t)))
+        v = client.upload(
+            sample_video,
+            max_frames=4,
+            resolution=RESOLUTION,
+            chunk_size=2048,
+            on_progress=lambda s, t: sent.append((s, t)),
+        )
         assert [s for s, _ in sent] == sorted({s for s, _ in sent}) and sent[-1] == (total, total)
         assert len(sent) == math.ceil(total / 2048) and all(t == total for _, t in sent)
         assert v.status in ("queued", "encoding", "ready")
@@ -187,7 +204,9 @@ def test_tracks(video):
     np.testing.assert_allclose(corners.points, expected, atol=1e-4)
     with pytest.raises(BadRequestError) as err:
         video.tracks(1, [(W0 - 0.5, 0)], targets=[1], coords="source")
-    assert err.value.status_code == 422 and err.value.code == "point_out_of_range" and f"x <= {W0 - 1}" in str(err.value)
+    assert (
+        err.value.status_code == 422 and err.value.code == "point_out_of_range" and f"x <= {W0 - 1}" in str(err.value)
+    )
 
 
 def test_cameras(video):
@@ -227,9 +246,13 @@ def test_error_mapping(client, video):
     with pytest.raises(BadRequestError) as info:
         video.geometry(0, fields="depth,bogus")
     assert (info.value.status_code, info.value.code) == (422, "invalid_fields") and "bogus" in info.value.message
-    for call in (lambda: video.geometry(FRAMES), lambda: video.motion(0, FRAMES + 3),
-                 lambda: video.motion(0, target_time=video.timestamps[-1] + 10), lambda: video.query([(FRAMES, 0)]),
-                 lambda: video.tracks(FRAMES, [(1, 1)])):
+    for call in (
+        lambda: video.geometry(FRAMES),
+        lambda: video.motion(0, FRAMES + 3),
+        lambda: video.motion(0, target_time=video.timestamps[-1] + 10),
+        lambda: video.query([(FRAMES, 0)]),
+        lambda: video.tracks(FRAMES, [(1, 1)]),
+    ):
         with pytest.raises(BadRequestError) as info:
             call()
         assert info.value.code == "frame_out_of_range", info.value
@@ -264,8 +287,19 @@ def test_examples_run(fourrc_server, sample_video, video, tmp_path, script):
 
     from support import ROOT
 
-    cmd = [sys.executable, str(ROOT / "examples" / script), str(sample_video), "--url", fourrc_server.url,
-           "--max-frames", str(FRAMES), "--resolution", str(RESOLUTION), "--out", str(tmp_path)]
+    cmd = [
+        sys.executable,
+        str(ROOT / "examples" / script),
+        str(sample_video),
+        "--url",
+        fourrc_server.url,
+        "--max-frames",
+        str(FRAMES),
+        "--resolution",
+        str(RESOLUTION),
+        "--out",
+        str(tmp_path),
+    ]
     if script == "quickstart.py":
         cmd += ["--grid", "4"]
     proc = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
@@ -281,8 +315,9 @@ def test_examples_run(fourrc_server, sample_video, video, tmp_path, script):
 
 
 def test_api_key_against_a_server_with_keys(tmp_path, sample_video):
-    from fourrc.client import AuthenticationError, Client
     from live_server import LiveServer
+
+    from fourrc.client import AuthenticationError, Client
 
     with LiveServer(tmp_path, env={"FOURRC_API_KEYS": "acme:k-3f9a1c7e2b5d8e60"}) as server:
         with Client(server.url, max_retries=0) as anonymous:

@@ -4,9 +4,10 @@
 from __future__ import annotations
 
 import numpy as np
+from helpers import read_ply
 
 from fourrc.client import PointMap, Tracks, pixel_grid
-from helpers import read_ply
+
 
 def test_point_map_ply_round_trip_skips_non_finite(tmp_path):
     rng = np.random.default_rng(0)
@@ -21,7 +22,14 @@ def test_point_map_ply_round_trip_skips_non_finite(tmp_path):
     keep = np.isfinite(pts).all(-1).reshape(-1)
     assert len(v) == keep.sum() == 18
     assert [line.split()[-1] for line in header if line.startswith("property")] == [
-        "x", "y", "z", "confidence", "red", "green", "blue"]
+        "x",
+        "y",
+        "z",
+        "confidence",
+        "red",
+        "green",
+        "blue",
+    ]
     np.testing.assert_array_equal(np.stack([v["x"], v["y"], v["z"]], -1), pts.reshape(-1, 3)[keep])
     np.testing.assert_array_equal(v["confidence"], conf.reshape(-1)[keep])
     np.testing.assert_array_equal(np.stack([v["red"], v["green"], v["blue"]], -1), colors.reshape(-1, 3)[keep])
@@ -39,15 +47,24 @@ def test_tracks_ply_vertices_and_edges(tmp_path):
     tracks = np.arange(T * K * 3, dtype=np.float32).reshape(T, K, 3)
     tracks[2, 1] = np.nan  # breaks track 1 between t=1..2 and t=2..3
     conf = np.full((T, K), 2.0, np.float32)
-    tr = Tracks(video_id="v", source=0, targets=np.array([0, 1, 2, 3]), target_times=np.array([0.0, 0.1, 0.2, 0.3]),
-                points=np.zeros((K, 2), np.float32), tracks=tracks, confidence=conf)
+    tr = Tracks(
+        video_id="v",
+        source=0,
+        targets=np.array([0, 1, 2, 3]),
+        target_times=np.array([0.0, 0.1, 0.2, 0.3]),
+        points=np.zeros((K, 2), np.float32),
+        tracks=tracks,
+        confidence=conf,
+    )
     elements, _ = read_ply(tr.to_ply(tmp_path / "t.ply"))
     v, e = elements["vertex"], elements["edge"]
     assert len(v) == T * K - 1
     assert v.dtype.names == ("x", "y", "z", "confidence", "t", "k")
     for row in v:  # each vertex is the sample (t, k)
         np.testing.assert_array_equal([row["x"], row["y"], row["z"]], tracks[row["t"], row["k"]])
-    pairs = {(int(v[a]["t"]), int(v[a]["k"]), int(v[b]["t"]), int(v[b]["k"])) for a, b in zip(e["vertex1"], e["vertex2"])}
+    pairs = {
+        (int(v[a]["t"]), int(v[a]["k"]), int(v[b]["t"]), int(v[b]["k"])) for a, b in zip(e["vertex1"], e["vertex2"])
+    }
     expected = {(t, k, t + 1, k) for t in range(T - 1) for k in range(K)} - {(1, 1, 2, 1), (2, 1, 3, 1)}
     assert pairs == expected and len(e) == len(expected)
 

@@ -9,21 +9,47 @@ import time
 import msgpack
 import numpy as np
 import pytest
-
-from fourrc.client import (
-    APIConnectionError, APIStatusError, APITimeoutError, AsyncClient, AuthenticationError, BadRequestError,
-    Client, GoneError, InternalServerError, NotFoundError, NotReadyError, RateLimitedError,
-    ServerUnavailableError, TooLargeError, UnsupportedMediaTypeError,
-)
 from scripted_server import Answer, ScriptedServer
 from support import free_port
 
+from fourrc.client import (
+    APIConnectionError,
+    APIStatusError,
+    APITimeoutError,
+    AsyncClient,
+    AuthenticationError,
+    BadRequestError,
+    Client,
+    GoneError,
+    InternalServerError,
+    NotFoundError,
+    NotReadyError,
+    RateLimitedError,
+    ServerUnavailableError,
+    TooLargeError,
+    UnsupportedMediaTypeError,
+)
+
 VIDEO_DOC = {
-    "id": "v1", "status": "ready", "stage": "done", "progress": 1.0, "error": None, "attempts": 1,
-    "frame_count": 2, "timestamps": [0.0, 0.5], "image_size": [28, 42], "patch_grid": [2, 3],
-    "source_size": [64, 96], "sampling": {"max_frames": 2}, "resolution": 42,
+    "id": "v1",
+    "status": "ready",
+    "stage": "done",
+    "progress": 1.0,
+    "error": None,
+    "attempts": 1,
+    "frame_count": 2,
+    "timestamps": [0.0, 0.5],
+    "image_size": [28, 42],
+    "patch_grid": [2, 3],
+    "source_size": [64, 96],
+    "sampling": {"max_frames": 2},
+    "resolution": 42,
     "model": {"hash": "abc", "preset": "tiny", "trained": False, "motion": True},
-    "upload_bytes": 10, "created_at": 1.0, "updated_at": 2.0, "expires_at": None, "encode_seconds": 0.1,
+    "upload_bytes": 10,
+    "created_at": 1.0,
+    "updated_at": 2.0,
+    "expires_at": None,
+    "encode_seconds": 0.1,
 }
 BUSY = Answer(503, {"error": "unavailable", "message": "busy"}, {"Retry-After": "1"})
 BUSY_NOW = Answer(503, {"error": "unavailable", "message": "busy"}, {"Retry-After": "0"})
@@ -52,7 +78,9 @@ def test_retries_exhausted_raises_with_server_code():
 
 
 def test_no_retry_on_client_errors():
-    with ScriptedServer([Answer(404, {"error": "not_found", "message": "no video with id v1", "video_id": "v1"})]) as srv:
+    with ScriptedServer(
+        [Answer(404, {"error": "not_found", "message": "no video with id v1", "video_id": "v1"})]
+    ) as srv:
         with Client(srv.url, max_retries=3) as client, pytest.raises(NotFoundError) as info:
             client.get_video("v1")
     assert srv.attempts == 1
@@ -83,7 +111,9 @@ def test_replayable_upload_is_retried_with_the_whole_body(tmp_path):
     for source in (data, path, io.BytesIO(data)):
         seen = []
         with ScriptedServer([BUSY_NOW, Answer(202, VIDEO_DOC)]) as srv, Client(srv.url) as client:
-            client.upload(source, max_frames=2, chunk_size=4096, on_progress=lambda s, t: seen.append((s, t)))
+            client.upload(
+                source, max_frames=2, chunk_size=4096, on_progress=lambda s, t, seen=seen: seen.append((s, t))
+            )
         assert srv.attempts == 2
         assert [r.body for r in srv.received] == [data, data]
         assert all(r.headers["Content-Length"] == str(len(data)) for r in srv.received)
@@ -147,13 +177,21 @@ def test_timeout_maps_to_api_timeout_error():
         assert srv.attempts == 1
 
 
-@pytest.mark.parametrize("status,cls,code", [
-    (400, BadRequestError, "empty_body"), (422, BadRequestError, "invalid_fields"),
-    (401, AuthenticationError, "unauthorized"), (404, NotFoundError, "not_found"),
-    (409, NotReadyError, "not_ready"), (410, GoneError, "gone"), (413, TooLargeError, "too_large"),
-    (415, UnsupportedMediaTypeError, "unsupported_media_type"), (500, InternalServerError, "internal_error"),
-    (418, APIStatusError, "teapot"),
-])
+@pytest.mark.parametrize(
+    "status,cls,code",
+    [
+        (400, BadRequestError, "empty_body"),
+        (422, BadRequestError, "invalid_fields"),
+        (401, AuthenticationError, "unauthorized"),
+        (404, NotFoundError, "not_found"),
+        (409, NotReadyError, "not_ready"),
+        (410, GoneError, "gone"),
+        (413, TooLargeError, "too_large"),
+        (415, UnsupportedMediaTypeError, "unsupported_media_type"),
+        (500, InternalServerError, "internal_error"),
+        (418, APIStatusError, "teapot"),
+    ],
+)
 def test_status_maps_to_exception(status, cls, code):
     with ScriptedServer([Answer(status, {"error": code, "message": f"told {status}"})]) as srv:
         with Client(srv.url, max_retries=0) as client, pytest.raises(cls) as info:
@@ -180,8 +218,14 @@ def test_gone_message_tells_to_upload_again():
 
 def test_headers_env_defaults_and_msgpack_arrays(monkeypatch):
     depth = np.arange(6, dtype=np.float32).reshape(2, 3)
-    doc = {"video_id": "v1", "source": 0, "target": 0, "target_time": 0.0, "requested_time": None,
-           "fields": {"depth": {"dtype": "<f4", "shape": [2, 3], "data": depth.tobytes()}}}
+    doc = {
+        "video_id": "v1",
+        "source": 0,
+        "target": 0,
+        "target_time": 0.0,
+        "requested_time": None,
+        "fields": {"depth": {"dtype": "<f4", "shape": [2, 3], "data": depth.tobytes()}},
+    }
     answer = Answer(200, msgpack.packb(doc, use_bin_type=True), {"Content-Type": "application/msgpack"})
     with ScriptedServer([Answer(200, VIDEO_DOC), answer]) as srv:
         monkeypatch.setenv("FOURRC_BASE_URL", srv.url)
@@ -199,8 +243,12 @@ def test_headers_env_defaults_and_msgpack_arrays(monkeypatch):
 
 
 def test_upload_content_type_from_suffix(tmp_path):
-    for name, expected in (("a.mp4", "video/mp4"), ("b.MOV", "video/quicktime"), ("c.bin", "application/octet-stream"),
-                           ("d.png", "application/octet-stream")):
+    for name, expected in (
+        ("a.mp4", "video/mp4"),
+        ("b.MOV", "video/quicktime"),
+        ("c.bin", "application/octet-stream"),
+        ("d.png", "application/octet-stream"),
+    ):
         path = tmp_path / name
         path.write_bytes(b"x" * 10)
         with ScriptedServer([Answer(202, VIDEO_DOC)]) as srv, Client(srv.url) as client:

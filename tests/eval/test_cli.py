@@ -26,17 +26,40 @@ def checkpoint(tmp_path_factory):
 
 def test_eval_prints_every_metric_family_and_every_baseline(checkpoint, tmp_path, capsys):
     out_json = tmp_path / "eval.json"
-    rc = main(["eval", "--checkpoint", str(checkpoint), "--seeds", "0-1", "--frames", "4", "--resolution", "56",
-               "--tracks", "64", "--json", str(out_json), "--quiet"])
+    rc = main(
+        [
+            "eval",
+            "--checkpoint",
+            str(checkpoint),
+            "--seeds",
+            "0-1",
+            "--frames",
+            "4",
+            "--resolution",
+            "56",
+            "--tracks",
+            "64",
+            "--json",
+            str(out_json),
+            "--quiet",
+        ]
+    )
     assert rc == 0
     table = capsys.readouterr().out
     for label in METHOD_LABELS.values():
         assert label in table
     for _, col, _ in COLUMNS.values():
         assert col in table
-    for protocol in ("worldtrack/sim3-ransac(seed=0)", "worldtrack/global-median", "cut3r/scale", "cut3r-evo/sim3-umeyama"):
+    for protocol in (
+        "worldtrack/sim3-ransac(seed=0)",
+        "worldtrack/global-median",
+        "cut3r/scale",
+        "cut3r-evo/sim3-umeyama",
+    ):
         assert protocol in table
-    rows = [line for line in table.splitlines() if line.startswith("| ") and any(v in line for v in METHOD_LABELS.values())]
+    rows = [
+        line for line in table.splitlines() if line.startswith("| ") and any(v in line for v in METHOD_LABELS.values())
+    ]
     assert len(rows) == 3 and all(line.count("|") == len(COLUMNS) + 2 for line in rows)
 
     result = json.loads(out_json.read_text())

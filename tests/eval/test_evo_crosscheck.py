@@ -19,7 +19,8 @@ import pytest
 from fourrc.eval import metrics as M
 
 evo = pytest.importorskip("evo", reason="evo==1.38.1 is a dev dependency: pip install -e '.[dev]'")
-from evo.core import metrics as evo_metrics, sync  # noqa: E402
+from evo.core import metrics as evo_metrics  # noqa: E402
+from evo.core import sync  # noqa: E402
 from evo.tools import file_interface  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -43,9 +44,22 @@ def data_dir() -> Path:
         return out
     if not (CACHE / SDIST).exists():
         proc = subprocess.run(
-            [sys.executable, "-m", "pip", "download", "--quiet", "--no-deps", "--no-binary", ":all:",
-             "evo==1.38.1", "-d", str(CACHE)],
-            capture_output=True, text=True, timeout=600,
+            [
+                sys.executable,
+                "-m",
+                "pip",
+                "download",
+                "--quiet",
+                "--no-deps",
+                "--no-binary",
+                ":all:",
+                "evo==1.38.1",
+                "-d",
+                str(CACHE),
+            ],
+            capture_output=True,
+            text=True,
+            timeout=600,
         )
         if proc.returncode != 0 or not (CACHE / SDIST).exists():
             pytest.skip(f"could not download the evo 1.38.1 sdist (its test data): {proc.stderr.strip()[-300:]}")
@@ -65,8 +79,10 @@ def _evo_reference(ref, est):
     ape = evo_metrics.APE(evo_metrics.PoseRelation.translation_part)
     ape.process_data((ref, est_aligned))
     out = {"ate": ape.get_statistic(evo_metrics.StatisticsType.rmse), "sim3": (r_a, t_a, s)}
-    for key, rel in (("rpe_trans", evo_metrics.PoseRelation.translation_part),
-                     ("rpe_rot", evo_metrics.PoseRelation.rotation_angle_deg)):
+    for key, rel in (
+        ("rpe_trans", evo_metrics.PoseRelation.translation_part),
+        ("rpe_rot", evo_metrics.PoseRelation.rotation_angle_deg),
+    ):
         rpe = evo_metrics.RPE(rel, delta=1, delta_unit=evo_metrics.Unit.frames, rel_delta_tol=0.01, all_pairs=True)
         rpe.process_data((ref, est_aligned))
         out[key] = rpe.get_statistic(evo_metrics.StatisticsType.rmse)

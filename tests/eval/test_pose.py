@@ -85,8 +85,9 @@ def test_a_camera_on_a_straight_line_is_scored_where_evo_refuses():
     line (the part of the alignment the data cannot determine)."""
     rng = np.random.default_rng(4)
     n = 8
-    ref = geometry.rigid(geometry.rotation_from_axis_angle(rng.normal(size=(n, 3)) * 0.05),
-                         np.outer(np.arange(n), [0.14, 0.02, 0.01]))  # a dolly along a line
+    ref = geometry.rigid(
+        geometry.rotation_from_axis_angle(rng.normal(size=(n, 3)) * 0.05), np.outer(np.arange(n), [0.14, 0.02, 0.01])
+    )  # a dolly along a line
     est = ref.copy()
     est[:, :3, 3] += rng.normal(size=(n, 3)) * 0.02
     with pytest.raises(ValueError, match="degenerate"):

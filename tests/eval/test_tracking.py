@@ -71,8 +71,12 @@ def test_worldtrack_dynamic_subset_and_per_traj():
     assert per.protocol == "worldtrack/per-traj-median" and per.apd == 1.0
     all_ = M.worldtrack_all(pred, gt, seed=0)
     assert set(all_) == {
-        "worldtrack/global-median", "worldtrack/per-traj-median", "worldtrack/sim3-closed",
-        "worldtrack/sim3-ransac(seed=0)", "worldtrack/global-median/dynamic", "worldtrack/sim3-closed/dynamic",
+        "worldtrack/global-median",
+        "worldtrack/per-traj-median",
+        "worldtrack/sim3-closed",
+        "worldtrack/sim3-ransac(seed=0)",
+        "worldtrack/global-median/dynamic",
+        "worldtrack/sim3-closed/dynamic",
     }
     assert all(k == v.protocol for k, v in all_.items())
 
@@ -116,8 +120,9 @@ def test_tapvid3d_depth_adaptive_thresholds_strict_and_visible_only():
     # the thresholds refer to a 256-px short side: the same camera at 2x resolution gives the same
     r2 = M.tapvid3d_metrics(pred, gt, vis, np.array([512.0, 512.0, 319.5, 255.5]), (512, 640), scaling="none")
     assert r2.pts_within == r.pts_within
-    fixed = M.tapvid3d_metrics(pred, gt, vis, np.eye(3) * 256, (256, 256), scaling="none",
-                               use_fixed_metric_threshold=True)
+    fixed = M.tapvid3d_metrics(
+        pred, gt, vis, np.eye(3) * 256, (256, 256), scaling="none", use_fixed_metric_threshold=True
+    )
     assert fixed.protocol == "tapvid3d/none-fixed-metric" and fixed.pts_within[1] == 2 / 7
 
 
@@ -150,8 +155,9 @@ def test_worldtrack_query_sampling_and_frame0_rebase():
     # GT in frame-0 coordinates: a world point seen by two cameras maps to one frame-0 point
     from fourrc.synth import geometry
 
-    w2c = np.stack([geometry.look_at(np.array([5.0, 1, 2]), np.zeros(3)),
-                    geometry.look_at(np.array([-3.0, 4, 1]), np.zeros(3))])
+    w2c = np.stack(
+        [geometry.look_at(np.array([5.0, 1, 2]), np.zeros(3)), geometry.look_at(np.array([-3.0, 4, 1]), np.zeros(3))]
+    )
     world = np.array([[0.3, -0.2, 0.5], [1.0, 1.0, 0.0]])
     cam = np.stack([geometry.transform_points(e, world) for e in w2c])
     out = M.worldtrack_gt_in_frame0(cam, w2c)
@@ -190,8 +196,9 @@ def test_tapvid3d_per_trajectory_scaling_uses_each_query_frame():
     pred = gt.copy()
     pred[:, 0] *= 0.5
     pred[:, 1] *= 4.0  # per-track depth scale errors that one global factor cannot fix
-    per = M.tapvid3d_metrics(pred, gt, vis, np.eye(3) * 256, (256, 256), scaling="per_trajectory",
-                             query_frames=np.array([0, 1, 0, 0]))
+    per = M.tapvid3d_metrics(
+        pred, gt, vis, np.eye(3) * 256, (256, 256), scaling="per_trajectory", query_frames=np.array([0, 1, 0, 0])
+    )
     assert per.protocol == "tapvid3d/per-trajectory-depth-adaptive" and per.apd == 1.0
     np.testing.assert_allclose(per.scale, [2.0, 0.25, 1.0, 1.0])
     assert M.tapvid3d_metrics(pred, gt, vis, np.eye(3) * 256, (256, 256)).apd < 1.0

@@ -49,8 +49,14 @@ def build_model(motion: bool = True, seed: int = SEED):
     config = ModelConfig(preset="tiny", time_token=motion, motion_head=motion)
     model = FourRC(config).eval()
     randomise_heads(model, seed)
-    info = CheckpointInfo(hash=state_hash(model, config), format="random", preset="tiny", config=config,
-                          missing_parts=missing_parts(config), trained=False)
+    info = CheckpointInfo(
+        hash=state_hash(model, config),
+        format="random",
+        preset="tiny",
+        config=config,
+        missing_parts=missing_parts(config),
+        trained=False,
+    )
     return model, info
 
 

@@ -47,15 +47,21 @@ def test_manifest_contents(fp32_export, tiny_model):
     ]
     shapes = {o["name"]: o["shape"] for o in geo["outputs"]}
     assert shapes == {
-        "depth": ["batch", "14*h", "14*w"], "depth_conf": ["batch", "14*h", "14*w"],
-        "rays": ["batch", "8*h", "8*w", 6], "ray_conf": ["batch", "8*h", "8*w"],
-        "extrinsics": ["batch", 3, 4], "intrinsics": ["batch", 3, 3], "points": ["batch", "14*h", "14*w", 3],
+        "depth": ["batch", "14*h", "14*w"],
+        "depth_conf": ["batch", "14*h", "14*w"],
+        "rays": ["batch", "8*h", "8*w", 6],
+        "ray_conf": ["batch", "8*h", "8*w"],
+        "extrinsics": ["batch", 3, 4],
+        "intrinsics": ["batch", 3, 3],
+        "points": ["batch", "14*h", "14*w", 3],
     }
     assert cam["inputs"][1] == {"name": "image_size", "dtype": "int64", "shape": [2]}
     assert "image_size" in cam["notes"]
     assert [i["shape"] for i in mot["inputs"]] == [["batch", 4, "h", "w", 384]] * 2 + [["batch", 4, 384]]
     assert {o["name"]: o["shape"] for o in mot["outputs"]} == {
-        "motion": ["batch", "14*h", "14*w", 3], "motion_conf": ["batch", "14*h", "14*w"]}
+        "motion": ["batch", "14*h", "14*w", 3],
+        "motion_conf": ["batch", "14*h", "14*w"],
+    }
 
     for name, entry in m["models"].items():
         par = entry["parity"]
@@ -209,10 +215,15 @@ def test_the_cache_does_not_reuse_an_export_of_another_fourrc_or_opset(fp32_expo
     assert not _valid(fp32_export, info.hash, False, opset=21)
 
 
-@pytest.mark.parametrize("damage", [
-    lambda m: m.update(checkpoint="abc"), lambda m: m["models"]["geometry"].pop("files"),
-    lambda m: m["models"]["camera"]["files"]["camera.onnx"].pop("bytes"), lambda m: m.update(models=[1, 2]),
-])
+@pytest.mark.parametrize(
+    "damage",
+    [
+        lambda m: m.update(checkpoint="abc"),
+        lambda m: m["models"]["geometry"].pop("files"),
+        lambda m: m["models"]["camera"]["files"]["camera.onnx"].pop("bytes"),
+        lambda m: m.update(models=[1, 2]),
+    ],
+)
 def test_a_malformed_manifest_is_an_incomplete_export_not_a_crash(damage, fp32_export, tmp_path, tiny_model):
     """A malformed manifest raised AttributeError/KeyError/TypeError, which the cache did not
     catch: server start-up crashed instead of exporting again."""

@@ -26,14 +26,20 @@ def _eager_geometry(model, lat):
 
 def _eager_motion(model, lat):
     with torch.inference_mode():
-        out = model.motion_head(torch.from_numpy(lat["patch_tokens"]), torch.from_numpy(lat["target_tokens"]),
-                                torch.from_numpy(lat["target_time_token"]))
+        out = model.motion_head(
+            torch.from_numpy(lat["patch_tokens"]),
+            torch.from_numpy(lat["target_tokens"]),
+            torch.from_numpy(lat["target_time_token"]),
+        )
     return {k: v.numpy() for k, v in out.items()}
 
 
 def _motion_feeds(lat):
-    return {"source_tokens": lat["patch_tokens"], "target_tokens": lat["target_tokens"],
-            "target_time_token": lat["target_time_token"]}
+    return {
+        "source_tokens": lat["patch_tokens"],
+        "target_tokens": lat["target_tokens"],
+        "target_time_token": lat["target_time_token"],
+    }
 
 
 def _assert_close(got: dict, ref: dict, names, atol, rtol, where: str):
@@ -90,10 +96,18 @@ def test_camera_matches_eager_and_geometry(heads, tiny_model, make_latents, grid
     lat = latents(batch, h, w, seed=200 + 10 * h + w + batch)
     H, W = 14 * h, 14 * w
     with torch.inference_mode():
-        ext, ixt = pose_encoding_to_extri_intri(model.geometry_head.camera(torch.from_numpy(lat["camera_token"])), (H, W))
+        ext, ixt = pose_encoding_to_extri_intri(
+            model.geometry_head.camera(torch.from_numpy(lat["camera_token"])), (H, W)
+        )
     got = heads.camera.run({"camera_token": lat["camera_token"], "image_size": np.array([H, W], np.int64)})
-    _assert_close(got, {"extrinsics": ext.numpy(), "intrinsics": ixt.numpy()}, ("extrinsics", "intrinsics"),
-                  ATOL, RTOL, f"camera b={batch} grid={grid}")
+    _assert_close(
+        got,
+        {"extrinsics": ext.numpy(), "intrinsics": ixt.numpy()},
+        ("extrinsics", "intrinsics"),
+        ATOL,
+        RTOL,
+        f"camera b={batch} grid={grid}",
+    )
     # The principal point is the image centre: image_size really reaches the intrinsics.
     np.testing.assert_allclose(got["intrinsics"][:, 0, 2], W / 2)
     np.testing.assert_allclose(got["intrinsics"][:, 1, 2], H / 2)
@@ -130,11 +144,17 @@ def test_parity_on_encoder_latents(heads, tiny_model):
     cam = np.stack([f.camera_token for f in frames])
     tt = np.stack([f.time_token for f in frames])
     assert patch.dtype == np.float16
-    lat = {"patch_tokens": patch.astype(np.float32), "camera_token": cam.astype(np.float32),
-           "target_tokens": patch[::-1].astype(np.float32), "target_time_token": tt[::-1].astype(np.float32)}
+    lat = {
+        "patch_tokens": patch.astype(np.float32),
+        "camera_token": cam.astype(np.float32),
+        "target_tokens": patch[::-1].astype(np.float32),
+        "target_time_token": tt[::-1].astype(np.float32),
+    }
     geo = heads.geometry.run({"patch_tokens": patch, "camera_token": cam})
     _assert_close(geo, _eager_geometry(model, lat), geo, ATOL, RTOL, "geometry on encoder latents")
-    mot = heads.motion.run({"source_tokens": patch, "target_tokens": patch[::-1].copy(), "target_time_token": tt[::-1].copy()})
+    mot = heads.motion.run(
+        {"source_tokens": patch, "target_tokens": patch[::-1].copy(), "target_time_token": tt[::-1].copy()}
+    )
     _assert_close(mot, _eager_motion(model, lat), mot, ATOL, RTOL, "motion on encoder latents")
 
 

@@ -103,8 +103,14 @@ def test_inputs_are_checked_and_fp16_is_cast(heads, make_latents):
 
 def test_concurrent_runs_match_sequential(heads, make_latents):
     inputs = [make_latents(1, 3 + i % 3, 4 + i % 2, seed=i) for i in range(6)]
-    feeds = [{"source_tokens": x["patch_tokens"], "target_tokens": x["target_tokens"],
-              "target_time_token": x["target_time_token"]} for x in inputs]
+    feeds = [
+        {
+            "source_tokens": x["patch_tokens"],
+            "target_tokens": x["target_tokens"],
+            "target_time_token": x["target_time_token"],
+        }
+        for x in inputs
+    ]
     expected = [heads.motion.run(f) for f in feeds]
     results: dict[tuple[int, int], dict] = {}
     errors: list[BaseException] = []

@@ -9,7 +9,7 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # hardening_support
 
-from support import write_synthetic_video  # noqa: E402
+from support import write_synthetic_video
 
 
 @pytest.fixture(scope="session")

@@ -8,7 +8,6 @@ import sys
 from pathlib import Path
 
 import httpx
-
 from live_server import Deployment, LiveServer, LiveWorker  # noqa: F401 (re-exported)
 from support import ROOT, assert_error, msgpack_arrays, wait_status, write_synthetic_video  # noqa: F401
 
@@ -18,8 +17,13 @@ FRAMES = 3
 
 def make_key(tenant: str) -> tuple[str, str]:
     """(key, keys-file line) from the real `fourrc keys new` command."""
-    out = subprocess.run([sys.executable, "-m", "fourrc.cli", "keys", "new", tenant], cwd=ROOT, check=True,
-                         capture_output=True, text=True).stdout.split()
+    out = subprocess.run(
+        [sys.executable, "-m", "fourrc.cli", "keys", "new", tenant],
+        cwd=ROOT,
+        check=True,
+        capture_output=True,
+        text=True,
+    ).stdout.split()
     assert len(out) == 2 and out[1].startswith(f"{tenant}:sha256:"), out
     return out[0], out[1]
 

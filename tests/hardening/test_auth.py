@@ -9,10 +9,10 @@ from __future__ import annotations
 import json
 
 import pytest
+from hardening_support import Deployment, assert_error, client, make_key, msgpack_arrays, upload, wait_status
 
 from fourrc.server.auth import KeyConfigError, KeyRing, hash_key
 from fourrc.server.openapi import spec
-from hardening_support import Deployment, assert_error, client, make_key, msgpack_arrays, upload, wait_status
 
 pytestmark = pytest.mark.redis
 
@@ -28,8 +28,13 @@ def test_key_ring_accepts_hashes_and_plain_keys_and_refuses_bad_config(tmp_path)
     assert ring.tenant_for(key_a + "x") is None and ring.tenant_for("") is None
     assert hash_key(key_a) in line_a and key_a not in line_a  # the file holds the hash only
     assert KeyRing.from_settings(None, None) is None  # open server
-    for bad in ("no-colon", "acme:short", "bad tenant:a-plain-key-of-20-chars", "acme:sha256:abc",
-                f"acme:{key_a},other:{key_a}"):
+    for bad in (
+        "no-colon",
+        "acme:short",
+        "bad tenant:a-plain-key-of-20-chars",
+        "acme:sha256:abc",
+        f"acme:{key_a},other:{key_a}",
+    ):
         with pytest.raises(KeyConfigError):
             KeyRing.from_settings(bad, None)
     with pytest.raises(KeyConfigError):
@@ -119,8 +124,13 @@ def test_tenants_never_see_each_others_videos(tenants, tmp_path):
             same = {k: v for k, v in json.loads(theirs.text.replace(vid_a, unknown)).items() if k != "request_id"}
             assert same == {k: v for k, v in never.json().items() if k != "request_id"}, (theirs.text, never.text)
         # nothing of A's changed: still listed, still answering, same numbers as before B's tries
-        q = msgpack_arrays(a.get("/query", params={"video_id": vid_a, "source": 1, "target": 2, "fields": "motion"},
-                                 headers={"Accept": "application/msgpack"}))
+        q = msgpack_arrays(
+            a.get(
+                "/query",
+                params={"video_id": vid_a, "source": 1, "target": 2, "fields": "motion"},
+                headers={"Accept": "application/msgpack"},
+            )
+        )
         assert q["fields"]["motion"].shape == (84, 112, 3)
         assert a.get(f"/videos/{vid_a}").json()["status"] == "ready"
         # A deletes its video: gone for A, B's own copy untouched

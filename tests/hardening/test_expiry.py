@@ -8,7 +8,6 @@ from __future__ import annotations
 import time
 
 import pytest
-
 from hardening_support import Deployment, assert_error, client, upload, videos
 from support import wait_status
 

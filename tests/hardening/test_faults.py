@@ -14,7 +14,6 @@ import httpx
 import numpy as np
 import pytest
 import redis
-
 from hardening_support import Deployment, assert_error, client, msgpack_arrays, upload, videos, wait_status
 from support import TEST_DATA, RedisServer, free_port, metric_value
 
@@ -31,9 +30,12 @@ class Faulty:
             "state": ("--maxmemory-policy", "noeviction", "--appendonly", "yes", "--dir", str(self._dir("state"))),
         }
         self.redis: dict[str, RedisServer] = {}
-        self.d = Deployment(tmp, f"redis://127.0.0.1:{self.ports['latents']}/0",
-                            state_redis_url=f"redis://127.0.0.1:{self.ports['state']}/0",
-                            env={"FOURRC_STALE_UPLOAD_S": "0"})
+        self.d = Deployment(
+            tmp,
+            f"redis://127.0.0.1:{self.ports['latents']}/0",
+            state_redis_url=f"redis://127.0.0.1:{self.ports['state']}/0",
+            env={"FOURRC_STALE_UPLOAD_S": "0"},
+        )
         self.clips = videos(tmp, 8)
 
     def _dir(self, name):
@@ -94,7 +96,9 @@ def wait_readyz(url: str, ready: bool, timeout: float = 120) -> dict:
 def test_redis_unreachable_at_start_is_not_ready_then_ready_without_restart(faulty):
     d = faulty.d
     doc = wait_readyz(d.url, ready=False)  # the model loaded, the stores do not answer
-    assert doc["checks"]["latent_store"].startswith("unreachable") and doc["checks"]["job_store"].startswith("unreachable")
+    assert doc["checks"]["latent_store"].startswith("unreachable") and doc["checks"]["job_store"].startswith(
+        "unreachable"
+    )
     assert str(faulty.ports["latents"]) in doc["checks"]["latent_store"]  # says which
     with client(d.url) as http:
         r = http.get("/videos")
@@ -118,9 +122,14 @@ def test_redis_lost_while_serving_answers_503_then_recovers_without_losing_anyth
         pending = upload(http, faulty.clips[1])  # acknowledged just before the outage
         assert pending.status_code == 202
         faulty.redis_down()
-        for r in (http.get("/query", params=params), http.get(f"/videos/{vid}"), http.get("/videos"),
-                  upload(http, faulty.clips[2]), http.post(f"/videos/{vid}/tracks", json={"source": 0, "points": [[1, 1]]}),
-                  http.get(f"/videos/{vid}/cameras")):
+        for r in (
+            http.get("/query", params=params),
+            http.get(f"/videos/{vid}"),
+            http.get("/videos"),
+            upload(http, faulty.clips[2]),
+            http.post(f"/videos/{vid}/tracks", json={"source": 0, "points": [[1, 1]]}),
+            http.get(f"/videos/{vid}/cameras"),
+        ):
             assert_error(r, 503, "unavailable")
             assert int(r.headers["retry-after"]) >= 1
         assert "unreachable" in http.get("/readyz").json()["checks"]["latent_store"]

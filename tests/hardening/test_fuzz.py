@@ -13,14 +13,14 @@ import os
 
 import pytest
 import schemathesis
+from hardening_support import client, make_key, upload, wait_status
+from hypothesis import HealthCheck, settings
+from live_server import LiveServer
 from schemathesis import GenerationMode
 from schemathesis.core.parameters import ParameterLocation
 from schemathesis.specs.openapi.checks import positive_data_acceptance
-from hypothesis import HealthCheck, settings
 
 from fourrc.server.openapi import spec
-from hardening_support import client, make_key, upload, wait_status
-from live_server import LiveServer
 
 EXAMPLES = int(os.environ.get("FOURRC_TEST_FUZZ_EXAMPLES", 25))
 # The upload body is documented as video/*; schemathesis generates it as raw bytes.
@@ -32,8 +32,14 @@ def fuzz_server(tmp_path_factory, short_video):
     key, line = make_key("fuzz")
     # small limits, so that generated bodies reach them; a high query rate, so that the
     # generated requests are not all 429
-    env = {"FOURRC_API_KEYS": line, "FOURRC_MAX_UPLOAD_BYTES": "300000", "FOURRC_QUERY_RATE_PER_S": "1000",
-           "FOURRC_QUERY_BURST": "1000", "FOURRC_MAX_TRACK_POINTS": "64", "FOURRC_MAX_BATCH_PAIRS": "8"}
+    env = {
+        "FOURRC_API_KEYS": line,
+        "FOURRC_MAX_UPLOAD_BYTES": "300000",
+        "FOURRC_QUERY_RATE_PER_S": "1000",
+        "FOURRC_QUERY_BURST": "1000",
+        "FOURRC_MAX_TRACK_POINTS": "64",
+        "FOURRC_MAX_BATCH_PAIRS": "8",
+    }
     with LiveServer(tmp_path_factory.mktemp("fuzz"), env=env) as server:
         with client(server.url, key) as http:
             vid = upload(http, short_video).json()["id"]
@@ -54,8 +60,7 @@ def test_the_live_server_serves_the_spec_that_is_fuzzed(fuzz_server):
 
 
 @schema.parametrize()
-@settings(max_examples=EXAMPLES, deadline=None, derandomize=True,
-          suppress_health_check=list(HealthCheck))
+@settings(max_examples=EXAMPLES, deadline=None, derandomize=True, suppress_health_check=list(HealthCheck))
 def test_every_answer_is_documented(case, fuzz_server):
     server, key, vid = fuzz_server
     positive = case.meta is None or case.meta.generation.mode == GenerationMode.POSITIVE
@@ -75,5 +80,4 @@ def test_every_answer_is_documented(case, fuzz_server):
     # Every check but positive_data_acceptance: a schema-valid request may still be refused with
     # its documented 4xx for reasons a schema cannot state (stride and fps together, a target
     # frame outside the video, bytes that are no video).  Schema-invalid requests must be refused.
-    case.call_and_validate(base_url=server.url, headers=headers, timeout=60,
-                           excluded_checks=[positive_data_acceptance])
+    case.call_and_validate(base_url=server.url, headers=headers, timeout=60, excluded_checks=[positive_data_acceptance])

@@ -14,17 +14,24 @@ import textwrap
 from concurrent.futures import ThreadPoolExecutor
 
 import pytest
-
-from fourrc.server.limits import MemoryTokenBucket, RedisTokenBucket
 from hardening_support import Deployment, assert_error, client, make_key, upload, videos
 from support import ROOT, write_synthetic_video
+
+from fourrc.server.limits import MemoryTokenBucket, RedisTokenBucket
 
 pytestmark = pytest.mark.redis
 
 LIMITS = {
-    "FOURRC_MAX_UPLOAD_BYTES": "200000", "FOURRC_MAX_DURATION_S": "0.3", "FOURRC_MAX_SOURCE_PIXELS": "20000",
-    "FOURRC_MAX_REQUEST_BYTES": "20000", "FOURRC_MAX_ENCODES_PER_TENANT": "2", "FOURRC_QUERY_RATE_PER_S": "0.05",
-    "FOURRC_QUERY_BURST": "6", "FOURRC_MAX_TRACK_POINTS": "10", "FOURRC_MAX_BATCH_PAIRS": "4", "FOURRC_MAX_FRAMES": "8",
+    "FOURRC_MAX_UPLOAD_BYTES": "200000",
+    "FOURRC_MAX_DURATION_S": "0.3",
+    "FOURRC_MAX_SOURCE_PIXELS": "20000",
+    "FOURRC_MAX_REQUEST_BYTES": "20000",
+    "FOURRC_MAX_ENCODES_PER_TENANT": "2",
+    "FOURRC_QUERY_RATE_PER_S": "0.05",
+    "FOURRC_QUERY_BURST": "6",
+    "FOURRC_MAX_TRACK_POINTS": "10",
+    "FOURRC_MAX_BATCH_PAIRS": "4",
+    "FOURRC_MAX_FRAMES": "8",
 }
 
 
@@ -87,7 +94,9 @@ def test_json_bodies_and_query_sizes_are_bounded(limited):
 
         assert_error(a.post("/query", content=chunks(), headers={"Content-Type": "application/json"}), 413, "too_large")
         assert_error(a.post("/query", json={"video_id": vid, "pairs": [{"source": 0}] * 5}), 422, "too_many_pairs")
-        assert_error(a.post(f"/videos/{vid}/tracks", json={"source": 0, "points": [[1, 1]] * 11}), 422, "too_many_points")
+        assert_error(
+            a.post(f"/videos/{vid}/tracks", json={"source": 0, "points": [[1, 1]] * 11}), 422, "too_many_points"
+        )
         assert a.get("/healthz").status_code == 200
 
 
@@ -138,8 +147,11 @@ def test_query_rate_is_one_bucket_per_tenant_shared_by_replicas(limited):
 @pytest.mark.parametrize("kind", ["memory", "redis"])
 async def test_token_bucket(kind, redis_url, key_prefix):
     now = [100.0]
-    bucket = MemoryTokenBucket(2.0, 3, clock=lambda: now[0]) if kind == "memory" else \
-        RedisTokenBucket.from_url(redis_url, 2.0, 3, prefix=key_prefix)
+    bucket = (
+        MemoryTokenBucket(2.0, 3, clock=lambda: now[0])
+        if kind == "memory"
+        else RedisTokenBucket.from_url(redis_url, 2.0, 3, prefix=key_prefix)
+    )
     try:
         assert [await bucket.take("t") for _ in range(3)] == [0.0, 0.0, 0.0]
         wait = await bucket.take("t")
@@ -176,8 +188,13 @@ def test_decoding_a_long_large_video_holds_a_bounded_amount_of_memory(tmp_path):
         assert video.decoded_frames == 400
         print((after - before) // 1024)
     """)
-    out = subprocess.run([sys.executable, "-c", script, str(tmp_path / "big.mp4")], cwd=ROOT, capture_output=True,
-                         text=True, env={**os.environ, "OMP_NUM_THREADS": "1"})
+    out = subprocess.run(
+        [sys.executable, "-c", script, str(tmp_path / "big.mp4")],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        env={**os.environ, "OMP_NUM_THREADS": "1"},
+    )
     assert out.returncode == 0, out.stderr
     grown_mib = int(out.stdout.split()[-1])
     print(f"decode grew the peak RSS by {grown_mib} MiB")

@@ -16,10 +16,10 @@ import threading
 
 import pytest
 import redis
-
-from fourrc.server.encode.jobs import _CREATE
 from hardening_support import Deployment, assert_error, client, upload, videos, wait_status
 from support import free_port
+
+from fourrc.server.encode.jobs import _CREATE
 
 pytestmark = pytest.mark.redis
 

@@ -34,9 +34,15 @@ def _frame(dtype: str) -> bytes:
     rng = np.random.default_rng(0)
     dim = 8
     frame = FrameLatent(
-        patch_tokens=rng.standard_normal((4, 2, 3, dim)).astype(np.float32), camera_token=rng.standard_normal(dim).astype(np.float32),
-        time_token=rng.standard_normal((4, dim)).astype(np.float32), preset="tiny", index=3, timestamp=0.25,
-        patch_grid=(2, 3), image_size=(28, 42), model_hash="m",
+        patch_tokens=rng.standard_normal((4, 2, 3, dim)).astype(np.float32),
+        camera_token=rng.standard_normal(dim).astype(np.float32),
+        time_token=rng.standard_normal((4, dim)).astype(np.float32),
+        preset="tiny",
+        index=3,
+        timestamp=0.25,
+        patch_grid=(2, 3),
+        image_size=(28, 42),
+        model_hash="m",
     )
     return frame.to_bytes(dtype=dtype)
 
@@ -58,8 +64,12 @@ def test_a_changed_latent_record_never_decodes_into_other_numbers(dtype, data):
         return  # detected: the store treats it as a miss
     for name in ("patch_tokens", "camera_token", "time_token"):  # or an unused byte: same numbers
         assert np.array_equal(getattr(got, name), getattr(original, name), equal_nan=True), (position, name)
-    assert (got.index, got.timestamp, got.patch_grid, got.image_size) == (original.index, original.timestamp,
-                                                                            original.patch_grid, original.image_size)
+    assert (got.index, got.timestamp, got.patch_grid, got.image_size) == (
+        original.index,
+        original.timestamp,
+        original.patch_grid,
+        original.image_size,
+    )
 
 
 @SETTINGS
@@ -90,8 +100,13 @@ def test_booleans_and_strings_are_never_numbers_in_request_bodies(data):
 )
 def test_sampling_stays_in_its_window_and_budget(gaps, max_frames, mode, k, start, span):
     t = np.cumsum(gaps) - gaps[0]
-    sampling = Sampling(max_frames=max_frames, stride=k if mode == "stride" else None,
-                        fps=k / 2 if mode == "fps" else None, start=start, end=None if span is None else start + span)
+    sampling = Sampling(
+        max_frames=max_frames,
+        stride=k if mode == "stride" else None,
+        fps=k / 2 if mode == "fps" else None,
+        start=start,
+        end=None if span is None else start + span,
+    )
     keep = select_frames(t, sampling)
     assert keep.size <= max_frames
     assert np.all(np.diff(keep) > 0)  # strictly increasing: no frame twice, in time order
@@ -116,8 +131,7 @@ def test_tenant_scoped_storage_ids(a, b, vid):
 
 
 @SETTINGS
-@given(rate=st.floats(0.1, 100), burst=st.integers(1, 50),
-       steps=st.lists(st.floats(0, 2.0), min_size=1, max_size=200))
+@given(rate=st.floats(0.1, 100), burst=st.integers(1, 50), steps=st.lists(st.floats(0, 2.0), min_size=1, max_size=200))
 def test_the_token_bucket_never_grants_more_than_burst_plus_rate_times_time(rate, burst, steps):
     now = [0.0]
     bucket = MemoryTokenBucket(rate, burst, clock=lambda: now[0])

@@ -92,7 +92,10 @@ def test_strict_keys_give_clear_errors(tmp_path, tiny):
     with pytest.raises(CheckpointError) as err:
         load_checkpoint(tmp_path / "ck")
     msg = str(err.value)
-    assert "missing keys: encoder.blocks.3.attn.qkv.weight" in msg and "unexpected keys: encoder.blocks.3.attn.extra" in msg
+    assert (
+        "missing keys: encoder.blocks.3.attn.qkv.weight" in msg
+        and "unexpected keys: encoder.blocks.3.attn.extra" in msg
+    )
     # a config that does not match the weights (no motion head built) -> the motion keys are unexpected
     save_file(sd, str(weights))
     meta = json.loads((tmp_path / "ck" / "config.json").read_text())
@@ -123,14 +126,18 @@ def da3_small(tmp_path_factory):
     names, and without the `.1.2/.2.2/.3.2` copies of the shared aux LayerNorm."""
     torch.manual_seed(3)
     src = _randomise(FourRC(ModelConfig(preset="small", time_token=False, motion_head=False)), 4)
-    rename = {"encoder.": "model.backbone.pretrained.", "geometry_head.dpt.": "model.head.",
-              "geometry_head.camera.": "model.cam_dec.", "camera_encoder.": "model.cam_enc."}
+    rename = {
+        "encoder.": "model.backbone.pretrained.",
+        "geometry_head.dpt.": "model.head.",
+        "geometry_head.camera.": "model.cam_dec.",
+        "camera_encoder.": "model.cam_enc.",
+    }
     sd = {}
     for k, v in src.state_dict().items():
         if any(f"output_conv2_aux.{i}.2." in k for i in (1, 2, 3)):
             continue
         prefix = next(p for p in rename if k.startswith(p))
-        sd[rename[prefix] + k[len(prefix):]] = v.contiguous()
+        sd[rename[prefix] + k[len(prefix) :]] = v.contiguous()
     d = tmp_path_factory.mktemp("da3") / "DA3-SMALL"
     d.mkdir()
     save_file(sd, str(d / "model.safetensors"))
@@ -140,7 +147,10 @@ def da3_small(tmp_path_factory):
 
 def test_da3_checkpoint_loads_and_reproduces_the_source_model(da3_small, images, caplog):
     src, d, sd = da3_small
-    assert "model.head.scratch.output_conv2_aux.0.2.weight" in sd and "model.head.scratch.output_conv2_aux.3.2.weight" not in sd
+    assert (
+        "model.head.scratch.output_conv2_aux.0.2.weight" in sd
+        and "model.head.scratch.output_conv2_aux.3.2.weight" not in sd
+    )
     with caplog.at_level("WARNING", logger="fourrc.model"):
         model, info = load_checkpoint(d)
     assert info.format == "da3" and info.preset == "small"
@@ -148,7 +158,9 @@ def test_da3_checkpoint_loads_and_reproduces_the_source_model(da3_small, images,
     assert "time_token / motion_head" in caplog.text and "motion queries are refused" in caplog.text
     assert model.encoder.time_embed is None and model.motion_head is None and model.camera_encoder is not None
     # the shared LayerNorm (only level 3 is used) got level 0's weights
-    torch.testing.assert_close(model.state_dict()[AUX_LN.format(3)], sd["model.head.scratch.output_conv2_aux.0.2.weight"])
+    torch.testing.assert_close(
+        model.state_dict()[AUX_LN.format(3)], sd["model.head.scratch.output_conv2_aux.0.2.weight"]
+    )
     a = src(images, TS)
     b = model(images, TS)
     assert all(torch.equal(a[k], b[k]) for k in a)
@@ -159,7 +171,9 @@ def test_da3_checkpoint_loads_and_reproduces_the_source_model(da3_small, images,
 def test_da3_loader_errors_and_skips(da3_small, tmp_path):
     _, d, sd = da3_small
     # the giant's 3DGS head is skipped; anything else unknown is an error
-    conv, skipped = convert_da3_state_dict({"model.gs_head.projects.0.weight": torch.zeros(1), **{k: sd[k] for k in list(sd)[:2]}})
+    conv, skipped = convert_da3_state_dict(
+        {"model.gs_head.projects.0.weight": torch.zeros(1), **{k: sd[k] for k in list(sd)[:2]}}
+    )
     assert skipped == ["model.gs_head.projects.0.weight"] and len(conv) == 2
     with pytest.raises(CheckpointError, match="outside the network fourrc builds: model.da3_metric.x"):
         convert_da3_state_dict({"model.da3_metric.x": torch.zeros(1)})

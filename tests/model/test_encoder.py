@@ -158,6 +158,7 @@ def test_blocks_before_alt_start_are_unchanged_by_the_time_token(enc, enc_da3):
     def hook(name):
         def f(_m, _inp, out):
             captured[name] = out.clone()
+
         return f
 
     i = enc.alt_start - 1  # the last frame-wise DINOv2 block

@@ -47,9 +47,16 @@ TS = torch.tensor([0.0, 0.2, 0.5], dtype=torch.float64)
 def test_end_to_end_shapes_and_determinism(model, images):
     out = model(images, TS, motion_source=1)
     expected = {
-        "depth": (S, H, W), "depth_conf": (S, H, W), "rays": (S, 16, 24, 6), "ray_conf": (S, 16, 24),
-        "extrinsics": (S, 3, 4), "intrinsics": (S, 3, 3), "points": (S, H, W, 3),
-        "motion": (S, H, W, 3), "motion_conf": (S, H, W), "reference_view": (),
+        "depth": (S, H, W),
+        "depth_conf": (S, H, W),
+        "rays": (S, 16, 24, 6),
+        "ray_conf": (S, 16, 24),
+        "extrinsics": (S, 3, 4),
+        "intrinsics": (S, 3, 3),
+        "points": (S, H, W, 3),
+        "motion": (S, H, W, 3),
+        "motion_conf": (S, H, W),
+        "reference_view": (),
     }
     assert {k: tuple(v.shape) for k, v in out.items()} == expected
     assert all(v.dtype == torch.float32 for k, v in out.items() if k != "reference_view")
@@ -120,8 +127,17 @@ def test_motion_changes_with_the_target_time(model, images):
     a = model.decode_motion(src, tgt)["motion"]
     # same target tokens, other target time token: only the AdaLN conditioning differs
     tgt2 = lat.select([1, 2])
-    tgt2 = VideoLatent(tgt.patch_tokens, tgt.camera_tokens, torch.stack([tgt.time_tokens[0], tgt2.time_tokens[1]]),
-                       tgt2.timestamps, tgt2.indices, -1, tgt.preset, tgt.image_size, tgt.model_hash)
+    tgt2 = VideoLatent(
+        tgt.patch_tokens,
+        tgt.camera_tokens,
+        torch.stack([tgt.time_tokens[0], tgt2.time_tokens[1]]),
+        tgt2.timestamps,
+        tgt2.indices,
+        -1,
+        tgt.preset,
+        tgt.image_size,
+        tgt.model_hash,
+    )
     b = model.decode_motion(src, tgt2)["motion"]
     torch.testing.assert_close(b[0], a[0], atol=0, rtol=0)  # pair 0 unchanged
     assert (b[1] - a[1]).abs().max() > 1e-4
@@ -193,9 +209,15 @@ def test_state_dict_prefixes():
     prefixes = {k.split(".")[0] for k in m.state_dict()}
     assert prefixes == {"encoder", "geometry_head", "camera_encoder", "motion_head"}
     keys = set(m.state_dict())
-    assert {"encoder.pos_embed", "encoder.camera_token", "encoder.blocks.9.attn.q_norm.weight",
-            "encoder.time_embed.base_token", "geometry_head.dpt.norm.weight",
-            "geometry_head.camera.fc_qvec.weight", "camera_encoder.trunk.3.ls2.gamma"} <= keys
+    assert {
+        "encoder.pos_embed",
+        "encoder.camera_token",
+        "encoder.blocks.9.attn.q_norm.weight",
+        "encoder.time_embed.base_token",
+        "geometry_head.dpt.norm.weight",
+        "geometry_head.camera.fc_qvec.weight",
+        "camera_encoder.trunk.3.ls2.gamma",
+    } <= keys
     assert "encoder.blocks.1.attn.q_norm.weight" not in keys  # qk-norm from alt_start only
 
 

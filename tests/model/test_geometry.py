@@ -79,14 +79,18 @@ def test_known_pose_encoding_decodes_to_hand_computed_w2c_and_K():
     H, W = 28, 42
     w2c, K = G.pose_encoding_to_extri_intri(enc, (H, W))
     # w2c = [R^T | -R^T t] with R^T = [[0, 1, 0], [-1, 0, 0], [0, 0, 1]]
-    expected_w2c = torch.tensor([[[0.0, 1.0, 0.0, -2.0], [-1.0, 0.0, 0.0, 1.0], [0.0, 0.0, 1.0, -3.0]]], dtype=torch.float64)
+    expected_w2c = torch.tensor(
+        [[[0.0, 1.0, 0.0, -2.0], [-1.0, 0.0, 0.0, 1.0], [0.0, 0.0, 1.0, -3.0]]], dtype=torch.float64
+    )
     # fy = (28/2)/tan(atan(0.5)) = 28, fx = (42/2)/tan(pi/4) = 21, principal point (W/2, H/2)
     expected_K = torch.tensor([[[21.0, 0.0, 21.0], [0.0, 28.0, 14.0], [0.0, 0.0, 1.0]]], dtype=torch.float64)
     torch.testing.assert_close(w2c, expected_w2c, atol=1e-12, rtol=0)
     torch.testing.assert_close(K, expected_K, atol=1e-12, rtol=0)
     # The camera centre maps to the camera origin.
     centre = torch.tensor([1.0, 2.0, 3.0], dtype=torch.float64)
-    torch.testing.assert_close(w2c[0, :, :3] @ centre + w2c[0, :, 3], torch.zeros(3, dtype=torch.float64), atol=1e-12, rtol=0)
+    torch.testing.assert_close(
+        w2c[0, :, :3] @ centre + w2c[0, :, 3], torch.zeros(3, dtype=torch.float64), atol=1e-12, rtol=0
+    )
 
 
 def test_pose_encoding_round_trips_are_identity():
@@ -128,7 +132,9 @@ def test_unprojection_projects_back_to_integer_pixels_with_the_depth():
     depth = 0.5 + torch.rand(B, H, W, generator=gen, dtype=torch.float64) * 4
     fx = 20 + 10 * torch.rand(B, generator=gen, dtype=torch.float64)
     fy = 20 + 10 * torch.rand(B, generator=gen, dtype=torch.float64)
-    K = G.make_intrinsics(fx, fy, torch.full((B,), 5.3, dtype=torch.float64), torch.full((B,), 3.1, dtype=torch.float64))
+    K = G.make_intrinsics(
+        fx, fy, torch.full((B,), 5.3, dtype=torch.float64), torch.full((B,), 3.1, dtype=torch.float64)
+    )
     K[:, 0, 1] = 0.7  # skew is handled too
     w2c = _random_w2c(B, gen)
     pts = G.unproject_depth(depth, K, w2c)
@@ -183,20 +189,29 @@ def test_ray_pose_recovers_a_known_centred_camera():
     gen = torch.Generator().manual_seed(5)
     B, H, W = 3, 42, 70  # patch grid 3 x 5 -> ray map 24 x 40
     c2w = _looking_forward_c2w(B, gen)
-    f_img = torch.stack([40 + 30 * torch.rand(B, generator=gen, dtype=torch.float64),
-                         40 + 30 * torch.rand(B, generator=gen, dtype=torch.float64)], -1)
+    f_img = torch.stack(
+        [
+            40 + 30 * torch.rand(B, generator=gen, dtype=torch.float64),
+            40 + 30 * torch.rand(B, generator=gen, dtype=torch.float64),
+        ],
+        -1,
+    )
     rays = _synthetic_ray_map(c2w, f_img, (H, W), (24, 40)).float()
     conf = 1.0 + torch.rand(B, 24, 40, generator=gen)
     R, T, f_ndc, pp_ndc = G.recover_camera_from_rays(rays, conf)
     torch.testing.assert_close(R.double(), c2w[:, :, :3], atol=1e-5, rtol=0)
     torch.testing.assert_close(T.double(), c2w[:, :, 3], atol=1e-5, rtol=0)
-    torch.testing.assert_close(f_ndc.double(), torch.stack([2 * f_img[:, 0] / W, 2 * f_img[:, 1] / H], -1), atol=1e-5, rtol=0)
+    torch.testing.assert_close(
+        f_ndc.double(), torch.stack([2 * f_img[:, 0] / W, 2 * f_img[:, 1] / H], -1), atol=1e-5, rtol=0
+    )
     torch.testing.assert_close(pp_ndc.double(), torch.ones(B, 2, dtype=torch.float64), atol=1e-5, rtol=0)
     assert torch.allclose(torch.linalg.det(R), torch.ones(B), atol=1e-5)
 
     w2c, K = G.rays_to_extri_intri(rays, conf, (H, W))
     torch.testing.assert_close(w2c.double(), G.invert_se3(c2w), atol=1e-5, rtol=0)
-    expected_K = G.make_intrinsics(f_img[:, 0], f_img[:, 1], torch.tensor(W / 2.0, dtype=torch.float64), torch.tensor(H / 2.0, dtype=torch.float64))
+    expected_K = G.make_intrinsics(
+        f_img[:, 0], f_img[:, 1], torch.tensor(W / 2.0, dtype=torch.float64), torch.tensor(H / 2.0, dtype=torch.float64)
+    )
     torch.testing.assert_close(K.double(), expected_K, atol=1e-3, rtol=1e-5)
 
 
@@ -214,7 +229,9 @@ def test_ray_pose_is_robust_to_low_confidence_outliers_and_reproducible():
     R, T, f_ndc, _ = G.recover_camera_from_rays(rays, conf)
     # Outliers that land within the 0.2 inlier threshold by chance still pull the refit a little.
     torch.testing.assert_close(R.double(), c2w[:, :, :3], atol=1e-3, rtol=0)
-    torch.testing.assert_close(f_ndc.double(), torch.full((B, 2), 2 * 50.0 / 56, dtype=torch.float64), atol=1e-3, rtol=0)
+    torch.testing.assert_close(
+        f_ndc.double(), torch.full((B, 2), 2 * 50.0 / 56, dtype=torch.float64), atol=1e-3, rtol=0
+    )
     # default generator is seeded: identical results on a second call; batch == per frame
     R2, T2, f2, pp2 = G.recover_camera_from_rays(rays, conf)
     assert torch.equal(R, R2) and torch.equal(f_ndc, f2)

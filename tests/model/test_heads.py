@@ -134,8 +134,16 @@ def test_dualdpt_state_dict_keys_are_da3s_with_one_shared_aux_layernorm():
 def test_camera_decoder_names_and_outputs():
     dec = CameraDecoder(DIM)
     assert set(dec.state_dict()) == {
-        "backbone.0.weight", "backbone.0.bias", "backbone.2.weight", "backbone.2.bias",
-        "fc_t.weight", "fc_t.bias", "fc_qvec.weight", "fc_qvec.bias", "fc_fov.0.weight", "fc_fov.0.bias",
+        "backbone.0.weight",
+        "backbone.0.bias",
+        "backbone.2.weight",
+        "backbone.2.bias",
+        "fc_t.weight",
+        "fc_t.bias",
+        "fc_qvec.weight",
+        "fc_qvec.bias",
+        "fc_fov.0.weight",
+        "fc_fov.0.bias",
     }
     enc = dec(torch.randn(5, DIM))
     assert enc.shape == (5, 9)
@@ -154,8 +162,13 @@ def test_geometry_head_outputs_and_point_map_consistency(head):
     H, W = 14 * h, 14 * w
     shapes = {k: tuple(v.shape) for k, v in out.items()}
     assert shapes == {
-        "depth": (3, H, W), "depth_conf": (3, H, W), "rays": (3, 8 * h, 8 * w, 6), "ray_conf": (3, 8 * h, 8 * w),
-        "extrinsics": (3, 3, 4), "intrinsics": (3, 3, 3), "points": (3, H, W, 3),
+        "depth": (3, H, W),
+        "depth_conf": (3, H, W),
+        "rays": (3, 8 * h, 8 * w, 6),
+        "ray_conf": (3, 8 * h, 8 * w),
+        "extrinsics": (3, 3, 4),
+        "intrinsics": (3, 3, 3),
+        "points": (3, H, W, 3),
     }
     assert all(v.dtype == torch.float32 and v.is_contiguous() for v in out.values())
     w2c, K = G.pose_encoding_to_extri_intri(enc, (H, W))

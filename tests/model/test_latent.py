@@ -82,9 +82,13 @@ def test_header_layout_and_fields():
     assert b[16 + hlen : start] == bytes(start - 16 - hlen)
     # raw little-endian arrays back to back: patch tokens, camera token, time token
     n_pt = 4 * H_ * W_ * DIM * 2
-    np.testing.assert_array_equal(np.frombuffer(payload[:n_pt], "<f2").reshape(4, H_, W_, DIM), f.patch_tokens.astype("<f2"))
+    np.testing.assert_array_equal(
+        np.frombuffer(payload[:n_pt], "<f2").reshape(4, H_, W_, DIM), f.patch_tokens.astype("<f2")
+    )
     np.testing.assert_array_equal(np.frombuffer(payload[n_pt : n_pt + 2 * DIM], "<f2"), f.camera_token.astype("<f2"))
-    np.testing.assert_array_equal(np.frombuffer(payload[n_pt + 2 * DIM :], "<f2").reshape(4, DIM), f.time_token.astype("<f2"))
+    np.testing.assert_array_equal(
+        np.frombuffer(payload[n_pt + 2 * DIM :], "<f2").reshape(4, DIM), f.time_token.astype("<f2")
+    )
 
 
 def test_decoding_is_zero_copy_and_accepts_buffers():

@@ -37,17 +37,29 @@ def untrained_default(monkeypatch, tmp_path):
 def test_predict_images_writes_every_key_with_the_documented_shapes(image_files, tmp_path, untrained_default, capsys):
     out = tmp_path / "result.npz"
     with pytest.warns(RuntimeWarning, match="UNTRAINED"):
-        rc = main(["predict", *image_files, "--resolution", str(RES), "--out", str(out), "--motion-source", "1", "--fps", "4"])
+        rc = main(
+            ["predict", *image_files, "--resolution", str(RES), "--out", str(out), "--motion-source", "1", "--fps", "4"]
+        )
     assert rc == 0 and "UNTRAINED" in capsys.readouterr().out
     H, W = processed_size(H0, W0, RES)
     h, w = H // 14, W // 14
     S = 3
     r = np.load(out)
     expected = {
-        "depth": (S, H, W), "depth_conf": (S, H, W), "rays": (S, 8 * h, 8 * w, 6), "ray_conf": (S, 8 * h, 8 * w),
-        "extrinsics": (S, 3, 4), "intrinsics": (S, 3, 3), "points": (S, H, W, 3), "timestamps": (S,),
-        "frame_indices": (S,), "reference_view": (), "images": (S, H, W, 3), "motion": (S, H, W, 3),
-        "motion_conf": (S, H, W), "preprocessing": (),
+        "depth": (S, H, W),
+        "depth_conf": (S, H, W),
+        "rays": (S, 8 * h, 8 * w, 6),
+        "ray_conf": (S, 8 * h, 8 * w),
+        "extrinsics": (S, 3, 4),
+        "intrinsics": (S, 3, 3),
+        "points": (S, H, W, 3),
+        "timestamps": (S,),
+        "frame_indices": (S,),
+        "reference_view": (),
+        "images": (S, H, W, 3),
+        "motion": (S, H, W, 3),
+        "motion_conf": (S, H, W),
+        "preprocessing": (),
     }
     assert {k: r[k].shape for k in r.files} == expected
     assert r["depth"].dtype == np.float32 and r["images"].dtype == np.uint8
@@ -77,8 +89,22 @@ def test_predict_video_with_stride_and_max_frames(tmp_path):
     ck = tmp_path / "ck"
     save_checkpoint(FourRC(ModelConfig(preset="tiny")), ck)
     out = tmp_path / "v.npz"
-    rc = main(["predict", str(path), "--checkpoint", str(ck), "--resolution", "28", "--stride", "2",
-               "--max-frames", "3", "--out", str(out)])
+    rc = main(
+        [
+            "predict",
+            str(path),
+            "--checkpoint",
+            str(ck),
+            "--resolution",
+            "28",
+            "--stride",
+            "2",
+            "--max-frames",
+            "3",
+            "--out",
+            str(out),
+        ]
+    )
     assert rc == 0
     r = np.load(out)
     assert r["frame_indices"].tolist() == [0, 2, 4] and r["depth"].shape == (3, 14, 28)
@@ -90,13 +116,28 @@ def test_predict_refuses_motion_without_a_motion_head_and_bad_inputs(image_files
     ck = tmp_path / "geo-only"
     save_checkpoint(FourRC(ModelConfig(preset="tiny", time_token=False, motion_head=False)), ck)
     out = tmp_path / "r.npz"
-    rc = main(["predict", *image_files, "--checkpoint", str(ck), "--resolution", "28", "--out", str(out), "--motion-source", "0"])
+    rc = main(
+        [
+            "predict",
+            *image_files,
+            "--checkpoint",
+            str(ck),
+            "--resolution",
+            "28",
+            "--out",
+            str(out),
+            "--motion-source",
+            "0",
+        ]
+    )
     assert rc == 2 and "no motion head" in capsys.readouterr().err and not out.exists()
     assert main(["predict", str(tmp_path / "missing.png"), "--out", str(out)]) == 2
     assert main(["predict", *image_files, "--checkpoint", str(ck), "--out", str(out), "--motion-source", "7"]) == 2
 
 
-def test_predict_names_the_file_it_writes_and_refuses_a_tiny_resolution(image_files, tmp_path, untrained_default, capsys):
+def test_predict_names_the_file_it_writes_and_refuses_a_tiny_resolution(
+    image_files, tmp_path, untrained_default, capsys
+):
     with pytest.warns(RuntimeWarning, match="UNTRAINED"):
         assert main(["predict", *image_files, "--resolution", str(RES), "--out", str(tmp_path / "r")]) == 0
     assert (tmp_path / "r.npz").exists() and f"{tmp_path / 'r.npz'}:" in capsys.readouterr().out

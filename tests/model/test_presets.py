@@ -22,15 +22,33 @@ DA3_TABLE = {
 
 
 def test_da3_presets_have_da3s_architecture_numbers():
-    s, b, l, g = (PRESETS[n] for n in ("small", "base", "large", "giant"))
+    s, b, lg, g = (PRESETS[n] for n in ("small", "base", "large", "giant"))
     assert (s.embed_dim, s.depth, s.num_heads, s.out_layers, s.alt_start) == (384, 12, 6, (5, 7, 9, 11), 4)
-    assert (b.embed_dim, b.depth, b.num_heads, b.dpt_features, b.dpt_out_channels) == (768, 12, 12, 128, (96, 192, 384, 768))
-    assert (l.embed_dim, l.depth, l.out_layers, l.alt_start, l.global_blocks) == (
-        1024, 24, (11, 15, 19, 23), 8, tuple(range(9, 24, 2)))
-    assert (g.embed_dim, g.depth, g.num_heads, g.ffn, g.out_layers, g.alt_start) == (1536, 40, 24, "swiglu", (19, 27, 33, 39), 13)
+    assert (b.embed_dim, b.depth, b.num_heads, b.dpt_features, b.dpt_out_channels) == (
+        768,
+        12,
+        12,
+        128,
+        (96, 192, 384, 768),
+    )
+    assert (lg.embed_dim, lg.depth, lg.out_layers, lg.alt_start, lg.global_blocks) == (
+        1024,
+        24,
+        (11, 15, 19, 23),
+        8,
+        tuple(range(9, 24, 2)),
+    )
+    assert (g.embed_dim, g.depth, g.num_heads, g.ffn, g.out_layers, g.alt_start) == (
+        1536,
+        40,
+        24,
+        "swiglu",
+        (19, 27, 33, 39),
+        13,
+    )
     assert g.global_blocks[0] == 13 and len(g.global_blocks) == 14  # giant's first global block is alt_start itself
-    assert all(p.ffn == "mlp" for p in (s, b, l))
-    assert get_preset("da3-large") is l
+    assert all(p.ffn == "mlp" for p in (s, b, lg))
+    assert get_preset("da3-large") is lg
 
 
 def test_giant_is_the_papers_model_and_motion_scales_with_the_preset():
@@ -40,7 +58,14 @@ def test_giant_is_the_papers_model_and_motion_scales_with_the_preset():
         p = PRESETS[name]
         assert (p.motion_layers, p.motion_dim, p.motion_heads) == (4, p.embed_dim, p.embed_dim // 64)
     t = PRESETS["tiny"]
-    assert (t.embed_dim, t.depth, t.num_heads, t.head_dim, t.out_layers, t.alt_start) == (192, 10, 3, 64, (3, 5, 7, 9), 2)
+    assert (t.embed_dim, t.depth, t.num_heads, t.head_dim, t.out_layers, t.alt_start) == (
+        192,
+        10,
+        3,
+        64,
+        (3, 5, 7, 9),
+        2,
+    )
     assert t.global_blocks == (3, 5, 7, 9) and (t.dpt_features, t.dpt_out_channels) == (32, (24, 48, 96, 192))
 
 

@@ -13,12 +13,11 @@ import textwrap
 import numpy as np
 import pytest
 import torch
+from reference import compare_module, oracle
 
 from fourrc.model import FourRC, ModelConfig, load_checkpoint
 from fourrc.model.checkpoint import CheckpointError, save_released_checkpoint
 from fourrc.model.preprocess import normalize, processed_size, resize_frame, spec_for
-
-from reference import compare_module, oracle
 
 
 @pytest.fixture(scope="module")
@@ -41,8 +40,17 @@ def test_small_matches_the_official_forward(tmp_path):
     """fourrc on an official-layout checkpoint equals Arc.forward (3 views, non-square, source 1)."""
     ref, py = oracle()
     diffs = compare_module().compare(ref, py, "small", views=3, height=70, width=98, query=1, seed=5, workdir=tmp_path)
-    assert set(diffs) == {"depth", "depth_conf", "rays", "ray_conf", "intrinsics", "extrinsics", "points", "motion",
-                          "motion_conf"}
+    assert set(diffs) == {
+        "depth",
+        "depth_conf",
+        "rays",
+        "ray_conf",
+        "intrinsics",
+        "extrinsics",
+        "points",
+        "motion",
+        "motion_conf",
+    }
     assert max(diffs.values()) <= 1e-4, diffs
     ckpt = tmp_path / "checkpoint"
     assert json.loads((ckpt / "config.json").read_text())["motion_decoder_depth"] == 4
@@ -123,9 +131,18 @@ def _copy(directory, tmp_path, edit_weights=None, edit_config=None):
 @pytest.mark.parametrize(
     "edit, message",
     [
-        (lambda sd: sd.pop("track_head.scratch.output_conv2.2.weight"), "missing keys: track_head.scratch.output_conv2.2.weight"),
-        (lambda sd: sd.update({"motion_decoder.extra.weight": torch.zeros(2)}), "unexpected keys: motion_decoder.extra.weight"),
-        (lambda sd: sd.update({"cam_dec.fc_t.bias": torch.zeros(4)}), "mis-shaped keys: cam_dec.fc_t.bias (4,) (model: (3,))"),
+        (
+            lambda sd: sd.pop("track_head.scratch.output_conv2.2.weight"),
+            "missing keys: track_head.scratch.output_conv2.2.weight",
+        ),
+        (
+            lambda sd: sd.update({"motion_decoder.extra.weight": torch.zeros(2)}),
+            "unexpected keys: motion_decoder.extra.weight",
+        ),
+        (
+            lambda sd: sd.update({"cam_dec.fc_t.bias": torch.zeros(4)}),
+            "mis-shaped keys: cam_dec.fc_t.bias (4,) (model: (3,))",
+        ),
         (lambda sd: sd.update({"backbone.pretrained.cls_token": torch.zeros(1, 1, 200)}), "width 200 with 10 blocks"),
     ],
 )
@@ -158,16 +175,28 @@ def test_hf_spec_reads_the_hub_cache_offline(tiny_released, tmp_path, monkeypatc
     monkeypatch.setenv("HF_HUB_OFFLINE", "1")
     _, info = load_checkpoint("hf:Luo-Yihang/4RC")
     assert (info.format, info.preset) == ("4rc", "4rc-tiny") and info.path == str(snap)
-    with pytest.raises(CheckpointError, match="hf:Luo-Yihang/4RC_geofinetune: not reachable and not in the huggingface_hub cache"):
+    with pytest.raises(
+        CheckpointError, match="hf:Luo-Yihang/4RC_geofinetune: not reachable and not in the huggingface_hub cache"
+    ):
         load_checkpoint("hf:Luo-Yihang/4RC_geofinetune")
 
 
 def test_preprocessing_rules_per_design():
     released = spec_for(ModelConfig(preset="4rc-small"))
     assert (released.name, released.resize, released.normalization, released.resolution, released.max_frames) == (
-        "4rc", "crop", "unit", 512, 30)
+        "4rc",
+        "crop",
+        "unit",
+        512,
+        30,
+    )
     assert spec_for(ModelConfig(preset="tiny", default_resolution=112)).to_dict() == {
-        "name": "da3", "resize": "round", "normalization": "imagenet", "resolution": 112, "max_frames": None}
+        "name": "da3",
+        "resize": "round",
+        "normalization": "imagenet",
+        "resolution": 112,
+        "max_frames": None,
+    }
     # the official crop: 1080p -> 288x512 -> 280x504; a square frame keeps 3/4 of its height
     assert processed_size(1080, 1920, 512, "crop") == (280, 504)
     assert processed_size(600, 600, 512, "crop") == (378, 504)

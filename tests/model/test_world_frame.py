@@ -54,8 +54,13 @@ def test_numpy_and_torch_agree_and_keep_their_dtype():
 def test_rebase_outputs_moves_the_frame_dependent_outputs_only():
     rng = np.random.default_rng(2)
     E = _random_w2c(rng, 2)
-    out = {"extrinsics": E, "points": rng.normal(size=(2, 3, 4, 3)), "rays": rng.normal(size=(2, 2, 2, 6)),
-           "motion": rng.normal(size=(2, 3, 4, 3)), "depth": rng.uniform(1, 2, size=(2, 3, 4))}
+    out = {
+        "extrinsics": E,
+        "points": rng.normal(size=(2, 3, 4, 3)),
+        "rays": rng.normal(size=(2, 2, 2, 6)),
+        "motion": rng.normal(size=(2, 3, 4, 3)),
+        "depth": rng.uniform(1, 2, size=(2, 3, 4)),
+    }
     got = rebase_outputs(out, E[0])
     np.testing.assert_allclose(got["extrinsics"], rebase_extrinsics(E, E[0]))
     np.testing.assert_allclose(got["points"], rebase_points(out["points"], E[0]))

@@ -23,8 +23,13 @@ def session(tmp_path_factory):
     y = helper.make_tensor_value_info("y", TensorProto.FLOAT, ["B", "h", "w", "C"])
     two = helper.make_tensor("two", TensorProto.FLOAT, [], [2.0])
     one = helper.make_tensor("one", TensorProto.FLOAT, [], [1.0])
-    graph = helper.make_graph([helper.make_node("Mul", ["x", "two"], ["t"]), helper.make_node("Add", ["t", "one"], ["y"])],
-                              "affine", [x], [y], initializer=[two, one])
+    graph = helper.make_graph(
+        [helper.make_node("Mul", ["x", "two"], ["t"]), helper.make_node("Add", ["t", "one"], ["y"])],
+        "affine",
+        [x],
+        [y],
+        initializer=[two, one],
+    )
     model = helper.make_model(graph, opset_imports=[helper.make_opsetid("", 17)])
     path = tmp_path_factory.mktemp("onnx") / "affine.onnx"
     onnx.save(model, path)

@@ -5,11 +5,17 @@ from __future__ import annotations
 import cv2
 import numpy as np
 import pytest
-
 from support import TEST_DATA
+
 from fourrc.server.errors import Unprocessable
 from fourrc.server.ingest.decode import (
-    Sampling, UndecodableVideo, _repair_timestamps, _truncated, decode, probe, select_frames,
+    Sampling,
+    UndecodableVideo,
+    _repair_timestamps,
+    _truncated,
+    decode,
+    probe,
+    select_frames,
 )
 from fourrc.server.ingest.identity import video_id
 
@@ -74,8 +80,9 @@ def test_a_complete_vfr_matroska_is_not_truncated():
     assert not _truncated(count=5, span_s=0.2, announced=-1, rate=25.0)  # raw stream: nothing announced
 
 
-@pytest.mark.parametrize("bad", [dict(stride=2, fps=3.0), dict(max_frames=0), dict(fps=-1.0),
-                                 dict(start=2.0, end=1.0), dict(stride=0)])
+@pytest.mark.parametrize(
+    "bad", [dict(stride=2, fps=3.0), dict(max_frames=0), dict(fps=-1.0), dict(start=2.0, end=1.0), dict(stride=0)]
+)
 def test_invalid_sampling_is_422(bad):
     with pytest.raises(Unprocessable):
         Sampling(**bad)
@@ -126,6 +133,10 @@ def test_probe_rejects_non_videos_and_truncated_files(tmp_path):
 def test_video_id_depends_on_every_input():
     base = video_id("c" * 64, "m1", {"resolution": 252})
     assert base == video_id("c" * 64, "m1", {"resolution": 252})
-    others = {video_id("d" * 64, "m1", {"resolution": 252}), video_id("c" * 64, "m2", {"resolution": 252}),
-              video_id("c" * 64, "m1", {"resolution": 168}), video_id("c" * 64, "m1", {"resolution": 252}, "t")}
+    others = {
+        video_id("d" * 64, "m1", {"resolution": 252}),
+        video_id("c" * 64, "m2", {"resolution": 252}),
+        video_id("c" * 64, "m1", {"resolution": 168}),
+        video_id("c" * 64, "m1", {"resolution": 252}, "t"),
+    }
     assert base not in others and len(others) == 4

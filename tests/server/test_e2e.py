@@ -14,7 +14,6 @@ import time
 import httpx
 import numpy as np
 import pytest
-
 from live_server import Deployment, LiveServer
 from support import assert_error, metric_value, msgpack_arrays, wait_status, write_synthetic_video
 
@@ -119,8 +118,16 @@ def test_encode_once_then_query_everything(deployment, synthetic_video):
         assert mot["target"] == 4 and mot["requested_time"] == 0.33
         assert abs(mot["target_time"] - 4 / 12.0) < 1e-3
         m = mot["fields"]
-        assert set(m) == {"depth", "depth_conf", "extrinsics", "intrinsics", "points", "motion", "motion_conf",
-                          "points_target"}
+        assert set(m) == {
+            "depth",
+            "depth_conf",
+            "extrinsics",
+            "intrinsics",
+            "points",
+            "motion",
+            "motion_conf",
+            "points_target",
+        }
         assert m["motion"].shape == (H, W, 3) and m["motion_conf"].shape == (H, W)
         assert np.allclose(m["points_target"], m["points"] + m["motion"])
         assert np.allclose(m["points"], f["points"])  # the same frame's geometry, whichever query
@@ -132,9 +139,15 @@ def test_encode_once_then_query_everything(deployment, synthetic_video):
         assert set(jf) == {"motion", "extrinsics", "intrinsics"}
         assert np.allclose(np.array(jf["motion"], np.float32), m["motion"], atol=1e-6)
 
-        batch = post_mp(q, "/query", {"video_id": vid, "pairs": [{"source": 2, "target": 4}, {"source": 0, "target": 5},
-                                                                  {"source": 3, "target_time": 0.25}],
-                                      "fields": ["motion", "points_target"]})
+        batch = post_mp(
+            q,
+            "/query",
+            {
+                "video_id": vid,
+                "pairs": [{"source": 2, "target": 4}, {"source": 0, "target": 5}, {"source": 3, "target_time": 0.25}],
+                "fields": ["motion", "points_target"],
+            },
+        )
         assert [(p["source"], p["target"]) for p in batch["results"]] == [(2, 4), (0, 5), (3, 3)]
         assert np.allclose(batch["results"][0]["fields"]["motion"], m["motion"], atol=1e-5)
         assert not batch["results"][2]["fields"]["motion"].any()
@@ -192,13 +205,21 @@ def test_bad_input_gets_documented_errors_and_the_server_keeps_serving(embedded_
         check(http.post("/videos", params={"resolution": 30}, content=data), 422, "resolution_too_small")
         check(http.get("/videos/0123456789abcdef"), 404, "not_found")
         check(http.get("/query", params={"video_id": "nope", "source": 0}), 404, "not_found")
-        cut = (b'--xyz\r\nContent-Disposition: form-data; name="file"; filename="a.mp4"\r\n'
-               b"Content-Type: video/mp4\r\n\r\n" + data)  # no closing boundary
-        check(http.post("/videos", content=cut, headers={"Content-Type": "multipart/form-data; boundary=xyz"}),
-              400, "bad_multipart")
+        cut = (
+            b'--xyz\r\nContent-Disposition: form-data; name="file"; filename="a.mp4"\r\n'
+            b"Content-Type: video/mp4\r\n\r\n" + data
+        )  # no closing boundary
+        check(
+            http.post("/videos", content=cut, headers={"Content-Type": "multipart/form-data; boundary=xyz"}),
+            400,
+            "bad_multipart",
+        )
         # multipart works too
-        r = http.post("/videos", params={"max_frames": FRAMES, "resolution": RESOLUTION},
-                      files={"file": ("scene.mp4", data, "video/mp4")})
+        r = http.post(
+            "/videos",
+            params={"max_frames": FRAMES, "resolution": RESOLUTION},
+            files={"file": ("scene.mp4", data, "video/mp4")},
+        )
         assert r.status_code in (200, 202), r.text
         vid = r.json()["id"]
         wait_ready(http, vid)
@@ -206,16 +227,25 @@ def test_bad_input_gets_documented_errors_and_the_server_keeps_serving(embedded_
         check(http.get("/query", params={"video_id": vid, "source": 0, "target": 99}), 422, "frame_out_of_range")
         check(http.get("/query", params={"video_id": vid, "source": 0, "target_time": 50.0}), 422, "frame_out_of_range")
         check(http.get("/query", params={"video_id": vid, "source": -1}), 422, "invalid_request")
-        check(http.get("/query", params={"video_id": vid, "source": 0, "fields": "depth,colour"}), 422, "invalid_fields")
+        check(
+            http.get("/query", params={"video_id": vid, "source": 0, "fields": "depth,colour"}), 422, "invalid_fields"
+        )
         check(http.post("/query", json={"video_id": vid, "pairs": []}), 422, "invalid_request")
         json_type = {"Content-Type": "application/json"}
         check(http.post("/query", content=b"{not json", headers=json_type), 400, "malformed_body")
         check(http.post("/query", content=b'{"video_id": "\xff"}', headers=json_type), 400, "malformed_body")
         check(http.post("/query", content=b"", headers=json_type), 400, "empty_body")
-        check(http.post(f"/videos/{vid}/tracks", content=b'{"source": 0}', headers={"Content-Type": "text/plain"}),
-              415, "unsupported_media_type")
+        check(
+            http.post(f"/videos/{vid}/tracks", content=b'{"source": 0}', headers={"Content-Type": "text/plain"}),
+            415,
+            "unsupported_media_type",
+        )
         check(http.post("/query", content=b"[1, 2]", headers=json_type), 422, "invalid_request")  # JSON, wrong shape
-        check(http.post("/videos", content=data, headers={"Content-Type": b"application/\xe9"}), 415, "unsupported_media_type")
+        check(
+            http.post("/videos", content=data, headers={"Content-Type": b"application/\xe9"}),
+            415,
+            "unsupported_media_type",
+        )
         check(http.post(f"/videos/{vid}/tracks", json={"source": 0, "points": [[500, 5]]}), 422, "point_out_of_range")
         check(http.get("/no/such/route"), 404)
         # a misspelt parameter is refused, not ignored; the operations endpoints take none, and
@@ -309,7 +339,9 @@ def test_frames_are_the_pixels_the_model_saw_and_colour_the_points(deployment, s
         assert_error(q.get(f"/videos/{vid}/frames/0", params={"format": "gif"}), 422)
         assert_error(q.get("/videos/nope/frames/0"), 404, "not_found")
 
-        f = get_mp(q, "/query", params={"video_id": vid, "source": 3, "target": 5, "fields": "points_target,colors"})["fields"]
+        f = get_mp(q, "/query", params={"video_id": vid, "source": 3, "target": 5, "fields": "points_target,colors"})[
+            "fields"
+        ]
         assert f["colors"].dtype == np.uint8 and np.array_equal(f["colors"], seen[3])
         tracks = post_mp(q, f"/videos/{vid}/tracks", {"source": 3, "points": [[10, 20], [100.4, 70.6]]})
         assert np.array_equal(tracks["colors"], np.stack([seen[3][20, 10], seen[3][71, 100]]))
@@ -340,11 +372,18 @@ def test_root_redirects_to_the_docs_and_the_query_has_a_video_path(embedded_serv
             with pytest.raises(NotFoundError) as err:
                 sdk.get_video("0123456789abcdef0123456789abcdef")
         assert err.value.request_id and err.value.request_id in str(err.value)
-        r = http.post("/videos", params={"max_frames": FRAMES - 2, "resolution": RESOLUTION},
-                      content=synthetic_video.read_bytes(), headers={"Content-Type": "video/mp4", "X-Request-ID": "upload-7"})
+        r = http.post(
+            "/videos",
+            params={"max_frames": FRAMES - 2, "resolution": RESOLUTION},
+            content=synthetic_video.read_bytes(),
+            headers={"Content-Type": "video/mp4", "X-Request-ID": "upload-7"},
+        )
         assert r.status_code == 202 and r.headers["x-request-id"] == "upload-7"
-        accepted = [json.loads(line) for line in embedded_server.log_tail(400).splitlines()
-                    if line.startswith("{") and "upload accepted" in line]
+        accepted = [
+            json.loads(line)
+            for line in embedded_server.log_tail(400).splitlines()
+            if line.startswith("{") and "upload accepted" in line
+        ]
         assert any(doc.get("request_id") == "upload-7" for doc in accepted), accepted
         # CORS is off unless FOURRC_CORS_ORIGINS is set: no cross-origin grant
         pre = http.options("/limits", headers={"Origin": "https://app.example", "Access-Control-Request-Method": "GET"})

@@ -34,7 +34,9 @@ async def test_create_is_compare_and_set_on_generation(jobs):
 
 
 async def test_update_only_for_the_current_generation_and_round_trips_fields(jobs):
-    await jobs.create(JobRecord(video_id="v", generation="g", sampling={"stride": None}), replace_generation=None, index_ttl_s=60)
+    await jobs.create(
+        JobRecord(video_id="v", generation="g", sampling={"stride": None}), replace_generation=None, index_ttl_s=60
+    )
     rec = await jobs.update("v", "g", status="ready", progress=1.0, timestamps=[], image_size=[28, 42], error=None)
     assert rec.status == "ready" and rec.timestamps == [] and rec.image_size == [28, 42]
     got = await jobs.get("v")
@@ -46,8 +48,9 @@ async def test_update_only_for_the_current_generation_and_round_trips_fields(job
 async def test_delete_of_a_generation_keeps_a_record_that_replaced_it(jobs):
     # DELETE /videos read g1; an upload of the same file replaced the record (g2) before the delete
     await jobs.create(JobRecord(video_id="t.v", generation="g1", tenant="t"), replace_generation=None, index_ttl_s=60)
-    assert await jobs.create(JobRecord(video_id="t.v", generation="g2", tenant="t"), replace_generation="g1",
-                             index_ttl_s=60)
+    assert await jobs.create(
+        JobRecord(video_id="t.v", generation="g2", tenant="t"), replace_generation="g1", index_ttl_s=60
+    )
     assert not await jobs.delete("t.v", "g1")
     assert (await jobs.get("t.v")).generation == "g2"
     assert [r.video_id for r in (await jobs.list_videos("t", limit=10))[0]] == ["t.v"]
@@ -221,7 +224,11 @@ async def queue_for(request, redis_url, key_prefix):
     made = []
 
     def make(jobs):
-        q = MemoryJobQueue() if isinstance(jobs, MemoryJobStore) else RedisJobQueue.from_url(redis_url, prefix=key_prefix)
+        q = (
+            MemoryJobQueue()
+            if isinstance(jobs, MemoryJobStore)
+            else RedisJobQueue.from_url(redis_url, prefix=key_prefix)
+        )
         made.append(q)
         return q
 
@@ -234,8 +241,9 @@ async def test_create_enqueues_with_the_record_and_only_then(jobs, queue_for):
     queue = queue_for(jobs)
     rec = JobRecord(video_id="t.v1", generation="g1", tenant="t")
     assert await jobs.create(rec, replace_generation=None, index_ttl_s=60, queue=queue)
-    assert not await jobs.create(JobRecord(video_id="t.v1", generation="g2", tenant="t"), replace_generation=None,
-                                 index_ttl_s=60, queue=queue)  # lost the race: no message either
+    assert not await jobs.create(
+        JobRecord(video_id="t.v1", generation="g2", tenant="t"), replace_generation=None, index_ttl_s=60, queue=queue
+    )  # lost the race: no message either
     d = await queue.receive("w", block_ms=100)
     assert (d.video_id, d.generation) == ("t.v1", "g1")
     await queue.ack(d)
@@ -244,19 +252,32 @@ async def test_create_enqueues_with_the_record_and_only_then(jobs, queue_for):
 
 async def test_active_limit_listing_and_delete_per_tenant(jobs):
     for k in range(2):
-        await jobs.create(JobRecord(video_id=f"a.v{k}", generation="g", tenant="a", created_at=100 + k),
-                          replace_generation=None, index_ttl_s=60, max_active=2)
+        await jobs.create(
+            JobRecord(video_id=f"a.v{k}", generation="g", tenant="a", created_at=100 + k),
+            replace_generation=None,
+            index_ttl_s=60,
+            max_active=2,
+        )
     with pytest.raises(TooManyActive):
-        await jobs.create(JobRecord(video_id="a.v2", generation="g", tenant="a"), replace_generation=None,
-                          index_ttl_s=60, max_active=2)
+        await jobs.create(
+            JobRecord(video_id="a.v2", generation="g", tenant="a"),
+            replace_generation=None,
+            index_ttl_s=60,
+            max_active=2,
+        )
     assert await jobs.get("a.v2") is None  # refused: nothing stored
-    assert await jobs.create(JobRecord(video_id="b.v0", generation="g", tenant="b"), replace_generation=None,
-                             index_ttl_s=60, max_active=2)  # another tenant's allowance
+    assert await jobs.create(
+        JobRecord(video_id="b.v0", generation="g", tenant="b"), replace_generation=None, index_ttl_s=60, max_active=2
+    )  # another tenant's allowance
     assert await jobs.active_count("a") == 2 and await jobs.active_count("b") == 1
     await jobs.update("a.v0", "g", status="failed")  # no longer active
     assert await jobs.active_count("a") == 1
-    assert await jobs.create(JobRecord(video_id="a.v2", generation="g", tenant="a", created_at=102),
-                             replace_generation=None, index_ttl_s=60, max_active=2)
+    assert await jobs.create(
+        JobRecord(video_id="a.v2", generation="g", tenant="a", created_at=102),
+        replace_generation=None,
+        index_ttl_s=60,
+        max_active=2,
+    )
     records, total = await jobs.list_videos("a", limit=2)
     assert [r.video_id for r in records] == ["a.v2", "a.v1"] and total == 3  # newest first
     records, _ = await jobs.list_videos("a", limit=2, offset=2)
@@ -272,11 +293,17 @@ async def test_active_limit_listing_and_delete_per_tenant(jobs):
 async def test_orphan_uploads_are_removed(jobs, tmp_path):
     from fourrc.server.services import remove_orphan_uploads
 
-    await jobs.create(JobRecord(video_id="t.live", generation="g1", tenant="t"), replace_generation=None, index_ttl_s=60)
-    await jobs.create(JobRecord(video_id="t.done", generation="g1", tenant="t"), replace_generation=None, index_ttl_s=60)
+    await jobs.create(
+        JobRecord(video_id="t.live", generation="g1", tenant="t"), replace_generation=None, index_ttl_s=60
+    )
+    await jobs.create(
+        JobRecord(video_id="t.done", generation="g1", tenant="t"), replace_generation=None, index_ttl_s=60
+    )
     await jobs.update("t.done", "g1", status="ready")
-    files = {name: tmp_path / name for name in ("t.live-g1.video", "t.live-g0.video", "t.done-g1.video",
-                                                 "t.gone-g1.video", "upload-x.video")}
+    files = {
+        name: tmp_path / name
+        for name in ("t.live-g1.video", "t.live-g0.video", "t.done-g1.video", "t.gone-g1.video", "upload-x.video")
+    }
     for f in files.values():
         f.write_bytes(b"x")
     assert await remove_orphan_uploads(jobs, tmp_path, older_than_s=0) == 3
@@ -302,7 +329,9 @@ async def test_the_upload_folder_is_swept_while_the_server_runs(tmp_path, mode, 
     try:
         await asyncio.sleep(0.3)  # the first pass has run
         old = time.time() - 30
-        later = {name: tmp_path / name for name in ("gone-g1.video", "upload-y.part", "live-g1.video", "fresh-g2.video")}
+        later = {
+            name: tmp_path / name for name in ("gone-g1.video", "upload-y.part", "live-g1.video", "fresh-g2.video")
+        }
         for name, path in later.items():
             path.write_bytes(b"x")
             if name != "fresh-g2.video":
@@ -333,8 +362,11 @@ async def test_an_embedded_servers_unfinished_jobs_leave_no_upload_files_at_stop
     for vid, status in (("queued", "queued"), ("encoding", "encoding"), ("ready", "ready")):
         files[vid] = tmp_path / f"{vid}-g1.video"
         files[vid].write_bytes(b"x")
-        await services.jobs.create(JobRecord(video_id=vid, generation="g1", upload_path=str(files[vid])),
-                                   replace_generation=None, index_ttl_s=60)
+        await services.jobs.create(
+            JobRecord(video_id=vid, generation="g1", upload_path=str(files[vid])),
+            replace_generation=None,
+            index_ttl_s=60,
+        )
         if status != "queued":
             await services.jobs.update(vid, "g1", status=status)
     await services.jobs.create(JobRecord(video_id="no-file", generation="g1"), replace_generation=None, index_ttl_s=60)
@@ -347,13 +379,20 @@ async def test_concurrent_updates_of_one_record_are_merged_not_lost(jobs):
     each update's fields survive (the Redis store merged client-side and the last write won)."""
     await jobs.create(JobRecord(video_id="v", generation="g"), replace_generation=None, index_ttl_s=60)
     await asyncio.gather(
-        jobs.update("v", "g", stage="encoding"), jobs.update("v", "g", progress=0.5),
-        jobs.update("v", "g", frame_count=7), jobs.update("v", "g", error="first attempt lost"),
+        jobs.update("v", "g", stage="encoding"),
+        jobs.update("v", "g", progress=0.5),
+        jobs.update("v", "g", frame_count=7),
+        jobs.update("v", "g", error="first attempt lost"),
         jobs.update("v", "g", source_size=[30, 40]),
     )
     got = await jobs.get("v")
     assert (got.stage, got.progress, got.frame_count, got.error, got.source_size) == (
-        "encoding", 0.5, 7, "first attempt lost", [30, 40])
+        "encoding",
+        0.5,
+        7,
+        "first attempt lost",
+        [30, 40],
+    )
 
 
 async def test_reports_of_a_running_attempt_do_not_reopen_a_finished_record(jobs):
@@ -378,8 +417,9 @@ async def test_a_done_record_is_listed_as_long_as_it_lives(jobs):
     if isinstance(jobs, RedisJobStore):
         import redis as redis_sync
 
-        r = redis_sync.Redis(connection_pool=None, **{k: jobs._r.connection_pool.connection_kwargs[k]
-                                                      for k in ("host", "port", "db")})
+        r = redis_sync.Redis(
+            connection_pool=None, **{k: jobs._r.connection_pool.connection_kwargs[k] for k in ("host", "port", "db")}
+        )
         assert 50 < r.ttl(jobs._index_key("acme")) <= 60
         r.close()
 
@@ -409,8 +449,12 @@ async def test_a_run_is_claimed_once(jobs):
     the claim is a compare-and-set on it, so only one of them gets run 1 (they both did, and
     wrote the same latent generation)."""
     await jobs.create(JobRecord(video_id="v", generation="g"), replace_generation=None, index_ttl_s=60)
-    claims = await asyncio.gather(*(jobs.update("v", "g", status="encoding", runs=1, attempts=1, only_active=True,
-                                                expect={"runs": 0}) for _ in range(2)))
+    claims = await asyncio.gather(
+        *(
+            jobs.update("v", "g", status="encoding", runs=1, attempts=1, only_active=True, expect={"runs": 0})
+            for _ in range(2)
+        )
+    )
     assert sum(c is not None for c in claims) == 1
     assert (await jobs.get("v")).runs == 1
     assert await jobs.update("v", "g", runs=2, expect={"runs": 0}) is None

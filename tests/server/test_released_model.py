@@ -12,14 +12,12 @@ from __future__ import annotations
 import httpx
 import numpy as np
 import pytest
-import torch
-
-from fourrc.model.preprocess import resize_frame
-from fourrc.server.ingest.decode import Sampling, decode
-
 from live_server import LiveServer, LiveWorker
 from reference import compare_module, oracle
 from support import assert_error, msgpack_arrays, wait_status, write_synthetic_video
+
+from fourrc.model.preprocess import resize_frame
+from fourrc.server.ingest.decode import Sampling, decode
 
 RESOLUTION = 112  # 96 x 128 video -> 84 x 112 processed frames (patch grid 6 x 8)
 FRAMES = 4
@@ -59,8 +57,11 @@ def onnx_cache(tmp_path_factory):
 
 def _check_answers(http: httpx.Client, vid: str, official: dict, ours: dict) -> None:
     for k in range(FRAMES):
-        r = http.get("/query", params={"video_id": vid, "source": k, "fields": "depth,points,extrinsics,intrinsics,depth_conf"},
-                     headers=MSGPACK)
+        r = http.get(
+            "/query",
+            params={"video_id": vid, "source": k, "fields": "depth,points,extrinsics,intrinsics,depth_conf"},
+            headers=MSGPACK,
+        )
         f = msgpack_arrays(r)["fields"]
         for name in ("depth", "depth_conf", "points", "extrinsics", "intrinsics"):
             assert rel(f[name], official[name][k]) <= TOL, (k, name, rel(f[name], official[name][k]))
@@ -68,8 +69,11 @@ def _check_answers(http: httpx.Client, vid: str, official: dict, ours: dict) -> 
     for target in range(FRAMES):
         if target == SOURCE:
             continue
-        r = http.get("/query", params={"video_id": vid, "source": SOURCE, "target": target,
-                                       "fields": "motion,motion_conf,points_target"}, headers=MSGPACK)
+        r = http.get(
+            "/query",
+            params={"video_id": vid, "source": SOURCE, "target": target, "fields": "motion,motion_conf,points_target"},
+            headers=MSGPACK,
+        )
         f = msgpack_arrays(r)["fields"]
         for name in ("motion", "motion_conf"):
             assert rel(f[name], official[name][target]) <= TOL, (target, name, rel(f[name], official[name][target]))
@@ -77,8 +81,9 @@ def _check_answers(http: httpx.Client, vid: str, official: dict, ours: dict) -> 
         assert rel(f["points_target"], official["points_target"][target]) <= TOL
     # tracks at integer pixels (x, y) are the official track_world there (P_q itself at t_q)
     pixels = [(10, 20), (100, 70), (55, 3)]
-    tracks = msgpack_arrays(http.post(f"/videos/{vid}/tracks", json={"source": SOURCE, "points": pixels},
-                                      headers=MSGPACK))["tracks"]
+    tracks = msgpack_arrays(
+        http.post(f"/videos/{vid}/tracks", json={"source": SOURCE, "points": pixels}, headers=MSGPACK)
+    )["tracks"]
     expected = official["points_target"].copy()
     expected[SOURCE] = official["points"][SOURCE]
     want = np.stack([expected[:, y, x] for x, y in pixels], axis=1)  # (T, K, 3)
@@ -89,20 +94,31 @@ def _check_answers(http: httpx.Client, vid: str, official: dict, ours: dict) -> 
 
 
 def _upload(http: httpx.Client, video) -> str:
-    r = http.post("/videos", params={"max_frames": FRAMES, "resolution": RESOLUTION}, content=video.read_bytes(),
-                  headers={"Content-Type": "video/mp4"})
+    r = http.post(
+        "/videos",
+        params={"max_frames": FRAMES, "resolution": RESOLUTION},
+        content=video.read_bytes(),
+        headers={"Content-Type": "video/mp4"},
+    )
     assert r.status_code == 202, r.text
     return r.json()["id"]
 
 
 def test_embedded_server_answers_as_the_official_code(released, onnx_cache, tmp_path):
     video, ckpt, official, ours = released
-    with LiveServer(tmp_path, env={"FOURRC_CHECKPOINT": str(ckpt)}, onnx_cache_dir=onnx_cache) as server, \
-            httpx.Client(base_url=server.url, timeout=120) as http:
+    with (
+        LiveServer(tmp_path, env={"FOURRC_CHECKPOINT": str(ckpt)}, onnx_cache_dir=onnx_cache) as server,
+        httpx.Client(base_url=server.url, timeout=120) as http,
+    ):
         model = http.get("/model").json()
         assert (model["format"], model["preset"], model["motion"]) == ("4rc", "4rc-small", True)
-        assert model["preprocessing"] == {"name": "4rc", "resize": "crop", "normalization": "unit",
-                                          "resolution": 512, "max_frames": 30}
+        assert model["preprocessing"] == {
+            "name": "4rc",
+            "resize": "crop",
+            "normalization": "unit",
+            "resolution": 512,
+            "max_frames": 30,
+        }
         vid = _upload(http, video)
         doc = wait_status(http, vid, ("ready",), 600)
         assert doc["image_size"] == [84, 112] and doc["preprocessing"]["resolution"] == RESOLUTION
@@ -117,9 +133,13 @@ def test_two_checkpoints_on_one_redis(released, onnx_cache, tmp_path, redis_url)
     import uuid
 
     video, ckpt, official, ours = released
-    common = {"FOURRC_REDIS_URL": redis_url, "FOURRC_KEY_PREFIX": f"fourrc-test-{uuid.uuid4().hex[:8]}",
-              "FOURRC_UPLOAD_DIR": str(tmp_path / "uploads"), "FOURRC_JOB_CLAIM_IDLE_MS": "2000",
-              "FOURRC_JOB_HEARTBEAT_MS": "300"}
+    common = {
+        "FOURRC_REDIS_URL": redis_url,
+        "FOURRC_KEY_PREFIX": f"fourrc-test-{uuid.uuid4().hex[:8]}",
+        "FOURRC_UPLOAD_DIR": str(tmp_path / "uploads"),
+        "FOURRC_JOB_CLAIM_IDLE_MS": "2000",
+        "FOURRC_JOB_HEARTBEAT_MS": "300",
+    }
     released_env = {**common, "FOURRC_CHECKPOINT": str(ckpt)}
     api = LiveServer(tmp_path / "api-4rc", env=released_env, onnx_cache_dir=onnx_cache)
     other = LiveServer(tmp_path / "api-default", env=dict(common))  # the shipped default model
@@ -128,7 +148,10 @@ def test_two_checkpoints_on_one_redis(released, onnx_cache, tmp_path, redis_url)
         api.start(), other.start(), worker.start()
         worker.wait_started()
         api.wait_ready(), other.wait_ready()
-        with httpx.Client(base_url=api.url, timeout=120) as http, httpx.Client(base_url=other.url, timeout=120) as http2:
+        with (
+            httpx.Client(base_url=api.url, timeout=120) as http,
+            httpx.Client(base_url=other.url, timeout=120) as http2,
+        ):
             vid = _upload(http, video)
             wait_status(http, vid, ("ready",), 600)
             _check_answers(http, vid, official, ours)

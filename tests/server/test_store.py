@@ -21,16 +21,30 @@ pytestmark = pytest.mark.anyio
 
 def make_meta(video_id: str, n: int, nbytes: int, generation: str, extras=()) -> VideoMeta:
     return VideoMeta(
-        video_id=video_id, n_frames=n, timestamps=[i / 10 for i in range(n)], image_size=(28, 42),
-        patch_grid=(2, 3), source_size=(30, 40), source_indices=list(range(n)), model_hash="m",
-        preset="tiny", dtype="float16", frame_nbytes=nbytes, reference_view=0, has_time_token=True,
-        created_at=time.time(), generation=generation, extras=list(extras),
+        video_id=video_id,
+        n_frames=n,
+        timestamps=[i / 10 for i in range(n)],
+        image_size=(28, 42),
+        patch_grid=(2, 3),
+        source_size=(30, 40),
+        source_indices=list(range(n)),
+        model_hash="m",
+        preset="tiny",
+        dtype="float16",
+        frame_nbytes=nbytes,
+        reference_view=0,
+        has_time_token=True,
+        created_at=time.time(),
+        generation=generation,
+        extras=list(extras),
     )
 
 
 def frames_of(n: int, nbytes: int, seed: int = 0) -> dict[int, bytes]:
-    return {i: os.urandom(nbytes) if seed else bytes([(i * 7 + k) % 251 for k in range(64)]) * (nbytes // 64)
-            for i in range(n)}
+    return {
+        i: os.urandom(nbytes) if seed else bytes([(i * 7 + k) % 251 for k in range(64)]) * (nbytes // 64)
+        for i in range(n)
+    }
 
 
 @pytest.fixture(params=["memory", "redis"])
@@ -230,8 +244,9 @@ async def test_redis_writer_that_lost_the_video_mid_write_writes_nothing(redis_u
                 yield i, blob
 
     with pytest.raises(TakenOver, match="another encode took it over"):
-        await store.write_frames("v", TakenOverAfterFirstFrame({0: b"a" * 64, 1: b"b" * 64, 2: b"c" * 64}),
-                                 generation="stale")
+        await store.write_frames(
+            "v", TakenOverAfterFirstFrame({0: b"a" * 64, 1: b"b" * 64, 2: b"c" * 64}), generation="stale"
+        )
     assert sorted(f.decode() for f in r.hkeys(key)) == ["gen"] and r.hget(key, "gen") == b"newer"
     r.close()
     await store.close()

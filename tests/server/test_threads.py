@@ -55,16 +55,26 @@ def test_serve_stopped_during_its_first_start_export_exits_at_once(tmp_path):
     import time
 
     import httpx
-
     from support import ROOT, free_port
 
     port = free_port()
     env = {k: v for k, v in os.environ.items() if not k.startswith("FOURRC_")}
-    env.update({"FOURRC_ONNX_CACHE_DIR": str(tmp_path / "onnx"), "FOURRC_UPLOAD_DIR": str(tmp_path / "uploads"),
-                "FOURRC_TORCH_THREADS": "1", "OMP_NUM_THREADS": "1"})
+    env.update(
+        {
+            "FOURRC_ONNX_CACHE_DIR": str(tmp_path / "onnx"),
+            "FOURRC_UPLOAD_DIR": str(tmp_path / "uploads"),
+            "FOURRC_TORCH_THREADS": "1",
+            "OMP_NUM_THREADS": "1",
+        }
+    )
     log = open(tmp_path / "serve.log", "wb")
-    proc = subprocess.Popen([sys.executable, "-m", "fourrc.cli", "serve", "--port", str(port), "--log-level", "warning"],
-                            cwd=ROOT, env=env, stdout=log, stderr=subprocess.STDOUT)
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "fourrc.cli", "serve", "--port", str(port), "--log-level", "warning"],
+        cwd=ROOT,
+        env=env,
+        stdout=log,
+        stderr=subprocess.STDOUT,
+    )
     try:
         state, deadline = "", time.monotonic() + 120
         while state != "exporting heads" and time.monotonic() < deadline and proc.poll() is None:

@@ -45,13 +45,23 @@ class GatedEncoder:
             self.gate.wait(20)
         if progress:
             progress(1.0)
-        return types.SimpleNamespace(frames=[self.blob * 64] * 3, camera_tokens=b"c", reference_view=0,
-                                     patch_grid=(1, 1), image_size=(14, 14), has_time_token=True)
+        return types.SimpleNamespace(
+            frames=[self.blob * 64] * 3,
+            camera_tokens=b"c",
+            reference_view=0,
+            patch_grid=(1, 1),
+            image_size=(14, 14),
+            has_time_token=True,
+        )
 
 
 def _decoded(path, sampling, transform, *limits):
-    return types.SimpleNamespace(frames=np.zeros((3, 14, 14, 3), np.uint8), timestamps=np.arange(3.0) / 10,
-                                 source_size=(14, 14), source_indices=np.arange(3))
+    return types.SimpleNamespace(
+        frames=np.zeros((3, 14, 14, 3), np.uint8),
+        timestamps=np.arange(3.0) / 10,
+        source_size=(14, 14),
+        source_indices=np.arange(3),
+    )
 
 
 async def test_a_stalled_attempt_leaves_the_video_its_successor_finished(redis_url, key_prefix, monkeypatch):
@@ -60,8 +70,12 @@ async def test_a_stalled_attempt_leaves_the_video_its_successor_finished(redis_u
     queue = RedisJobQueue.from_url(redis_url, key_prefix, claim_idle_ms=200)
     store_a = RedisLatentStore.from_url(redis_url, prefix=key_prefix)
     store_b = RedisLatentStore.from_url(redis_url, prefix=key_prefix)
-    await jobs.create(JobRecord(video_id="v", generation="g", upload_path="/nonexistent"), replace_generation=None,
-                      index_ttl_s=60, queue=queue)
+    await jobs.create(
+        JobRecord(video_id="v", generation="g", upload_path="/nonexistent"),
+        replace_generation=None,
+        index_ttl_s=60,
+        queue=queue,
+    )
     gate = threading.Event()
     stalled = EncodeWorker(GatedEncoder(gate, b"a"), jobs, queue, store_a, heartbeat_ms=100_000, name="A")
     healthy = EncodeWorker(GatedEncoder(None, b"b"), jobs, queue, store_b, heartbeat_ms=100_000, name="B")
@@ -102,8 +116,12 @@ async def _publisher_that_stalls(redis_url, key_prefix, monkeypatch, **worker_op
     monkeypatch.setattr(worker_module, "decode", _decoded)
     jobs_a, queue, store_a = _backends(redis_url, key_prefix)
     jobs_b, _, store_b = _backends(redis_url, key_prefix)
-    await jobs_a.create(JobRecord(video_id="v", generation="g", upload_path="/nonexistent"), replace_generation=None,
-                        index_ttl_s=60, queue=queue)
+    await jobs_a.create(
+        JobRecord(video_id="v", generation="g", upload_path="/nonexistent"),
+        replace_generation=None,
+        index_ttl_s=60,
+        queue=queue,
+    )
     resume_a = _stall_before_ready(jobs_a, monkeypatch)
     a = EncodeWorker(GatedEncoder(None, b"a"), jobs_a, queue, store_a, heartbeat_ms=100_000, name="A", **worker_options)
     b = EncodeWorker(GatedEncoder(None, b"b"), jobs_b, queue, store_b, heartbeat_ms=100_000, name="B", **worker_options)
@@ -111,8 +129,11 @@ async def _publisher_that_stalls(redis_url, key_prefix, monkeypatch, **worker_op
 
 
 def _backends(redis_url, key_prefix, claim_idle_ms=200):
-    return (RedisJobStore.from_url(redis_url, key_prefix), RedisJobQueue.from_url(redis_url, key_prefix, claim_idle_ms),
-            RedisLatentStore.from_url(redis_url, prefix=key_prefix))
+    return (
+        RedisJobStore.from_url(redis_url, key_prefix),
+        RedisJobQueue.from_url(redis_url, key_prefix, claim_idle_ms),
+        RedisLatentStore.from_url(redis_url, prefix=key_prefix),
+    )
 
 
 async def test_a_run_that_meets_a_published_video_adopts_it(redis_url, key_prefix, monkeypatch):
@@ -120,7 +141,8 @@ async def test_a_run_that_meets_a_published_video_adopts_it(redis_url, key_prefi
     delivery.  Its first write used to replace run 1's published video (then a blip made run 2
     give up and the record said ready with no latents).  Now it adopts the published video."""
     jobs_a, jobs_b, queue, store_a, store_b, a, b, resume_a = await _publisher_that_stalls(
-        redis_url, key_prefix, monkeypatch)
+        redis_url, key_prefix, monkeypatch
+    )
     task_a = asyncio.create_task(a.process(await queue.receive("A", block_ms=100)))
     await asyncio.sleep(0.4)  # A has published and stalls; its delivery is idle past claim_idle_ms
     assert (await store_b.get_meta("v")).generation == "g.1"
@@ -143,8 +165,12 @@ async def test_a_stale_run_of_a_deleted_job_leaves_the_reuploads_video(redis_url
     monkeypatch.setattr(worker_module, "decode", _decoded)
     jobs, queue, store_a = _backends(redis_url, key_prefix)
     store_b = RedisLatentStore.from_url(redis_url, prefix=key_prefix)
-    await jobs.create(JobRecord(video_id="v", generation="g", upload_path="/nonexistent"), replace_generation=None,
-                      index_ttl_s=60, queue=queue)
+    await jobs.create(
+        JobRecord(video_id="v", generation="g", upload_path="/nonexistent"),
+        replace_generation=None,
+        index_ttl_s=60,
+        queue=queue,
+    )
     _, resume_a = _stall_first_call(store_a, "write_frames", monkeypatch)
     a = EncodeWorker(GatedEncoder(None, b"a"), jobs, queue, store_a, heartbeat_ms=50, name="A")
     b = EncodeWorker(GatedEncoder(None, b"b"), jobs, queue, store_b, heartbeat_ms=50, name="B")
@@ -152,8 +178,12 @@ async def test_a_stale_run_of_a_deleted_job_leaves_the_reuploads_video(redis_url
     await asyncio.sleep(0.3)
     await jobs.delete("v")  # DELETE /videos/v, then the same upload again: a new job
     await store_b.delete("v")
-    await jobs.create(JobRecord(video_id="v", generation="g2", upload_path="/nonexistent"), replace_generation=None,
-                      index_ttl_s=60, queue=queue)
+    await jobs.create(
+        JobRecord(video_id="v", generation="g2", upload_path="/nonexistent"),
+        replace_generation=None,
+        index_ttl_s=60,
+        queue=queue,
+    )
     await b.process(await queue.receive("B", block_ms=100))
     assert (await store_b.get_meta("v")).generation == "g2.1"
     resume_a.set()
@@ -171,7 +201,8 @@ async def test_a_job_out_of_attempts_adopts_the_video_its_stalled_run_published(
     worker finds the attempts used up.  It failed the job and deleted the published video, and
     then run 1 turned the failed record into a ready one without latents."""
     jobs_a, jobs_b, queue, store_a, store_b, a, b, resume_a = await _publisher_that_stalls(
-        redis_url, key_prefix, monkeypatch, max_attempts=1)
+        redis_url, key_prefix, monkeypatch, max_attempts=1
+    )
     task_a = asyncio.create_task(a.process(await queue.receive("A", block_ms=100)))
     await asyncio.sleep(0.4)
     await b.process(await queue.receive("B", block_ms=100))
@@ -202,7 +233,8 @@ def _stall_first_call(obj, name: str, monkeypatch) -> tuple[asyncio.Event, async
 
 
 async def test_a_stale_run_of_a_deleted_job_never_wipes_the_reuploads_half_written_video(
-        redis_url, key_prefix, monkeypatch):
+    redis_url, key_prefix, monkeypatch
+):
     """A run passes its ownership check and stalls before its first write; the user deletes the
     video and uploads it again, and the new job's worker is half-way through writing it.  The
     stale run's first write replaced (wiped) the half-written video, so the new job's next write
@@ -212,8 +244,12 @@ async def test_a_stale_run_of_a_deleted_job_never_wipes_the_reuploads_half_writt
     jobs, queue, store_a = _backends(redis_url, key_prefix)
     store_c = RedisLatentStore.from_url(redis_url, prefix=key_prefix)
     g, g2 = new_job_generation(), new_job_generation()
-    await jobs.create(JobRecord(video_id="v", generation=g, upload_path="/nonexistent"), replace_generation=None,
-                      index_ttl_s=60, queue=queue)
+    await jobs.create(
+        JobRecord(video_id="v", generation=g, upload_path="/nonexistent"),
+        replace_generation=None,
+        index_ttl_s=60,
+        queue=queue,
+    )
     a_reached, resume_a = _stall_first_call(store_a, "write_frames", monkeypatch)
     c_reached, resume_c = _stall_first_call(store_c, "write_extra", monkeypatch)
     a = EncodeWorker(GatedEncoder(None, b"a"), jobs, queue, store_a, heartbeat_ms=50, name="A", max_attempts=1)
@@ -222,8 +258,12 @@ async def test_a_stale_run_of_a_deleted_job_never_wipes_the_reuploads_half_writt
     await asyncio.wait_for(a_reached.wait(), 10)
     await jobs.delete("v")  # DELETE /videos/v, then the same upload again: a new job
     await store_c.discard("v", g)
-    await jobs.create(JobRecord(video_id="v", generation=g2, upload_path="/nonexistent"), replace_generation=None,
-                      index_ttl_s=60, queue=queue)
+    await jobs.create(
+        JobRecord(video_id="v", generation=g2, upload_path="/nonexistent"),
+        replace_generation=None,
+        index_ttl_s=60,
+        queue=queue,
+    )
     task_c = asyncio.create_task(c.process(await queue.receive("C", block_ms=100)))
     await asyncio.wait_for(c_reached.wait(), 10)  # C has written its frames, not yet its extra
     resume_a.set()
@@ -247,8 +287,12 @@ async def test_a_job_failed_while_its_stale_run_wrote_leaves_no_latents(redis_ur
     monkeypatch.setattr(worker_module, "decode", _decoded)
     jobs, queue, store_a = _backends(redis_url, key_prefix)
     store_b = RedisLatentStore.from_url(redis_url, prefix=key_prefix)
-    await jobs.create(JobRecord(video_id="v", generation=new_job_generation(), upload_path="/nonexistent"),
-                      replace_generation=None, index_ttl_s=60, queue=queue)
+    await jobs.create(
+        JobRecord(video_id="v", generation=new_job_generation(), upload_path="/nonexistent"),
+        replace_generation=None,
+        index_ttl_s=60,
+        queue=queue,
+    )
     reached, resume = _stall_first_call(store_a, "write_frames", monkeypatch)
     a = EncodeWorker(GatedEncoder(None, b"a"), jobs, queue, store_a, heartbeat_ms=100_000, name="A", max_attempts=1)
     b = EncodeWorker(GatedEncoder(None, b"b"), jobs, queue, store_b, heartbeat_ms=100_000, name="B", max_attempts=1)
@@ -274,16 +318,24 @@ async def test_a_delete_racing_a_reupload_leaves_the_video_the_new_job_adopted(r
     VID = "0" * 32  # a public id (the open server's storage id is the same)
     jobs, queue, store = _backends(redis_url, key_prefix)
     worker = EncodeWorker(GatedEncoder(None, b"a"), jobs, queue, store, heartbeat_ms=100_000, name="W")
-    await jobs.create(JobRecord(video_id=VID, generation=new_job_generation(), upload_path="/nonexistent"),
-                      replace_generation=None, index_ttl_s=60, queue=queue)
+    await jobs.create(
+        JobRecord(video_id=VID, generation=new_job_generation(), upload_path="/nonexistent"),
+        replace_generation=None,
+        index_ttl_s=60,
+        queue=queue,
+    )
     await worker.process(await queue.receive("W", block_ms=100))
     reached, resume = _stall_first_call(store, "discard", monkeypatch)
     services = types.SimpleNamespace(jobs=jobs, store=store, hot_cache=HotFrameCache(1 << 20))
     deleting = asyncio.create_task(delete_video(video_id=VID, services=services, tenant=""))
     await asyncio.wait_for(reached.wait(), 10)  # the record is gone, the latents not yet
     g2 = new_job_generation()
-    await jobs.create(JobRecord(video_id=VID, generation=g2, upload_path="/nonexistent"), replace_generation=None,
-                      index_ttl_s=60, queue=queue)
+    await jobs.create(
+        JobRecord(video_id=VID, generation=g2, upload_path="/nonexistent"),
+        replace_generation=None,
+        index_ttl_s=60,
+        queue=queue,
+    )
     await worker.process(await queue.receive("W", block_ms=100))  # adopts the published video
     assert (await jobs.get(VID)).status == "ready"
     resume.set()
@@ -298,8 +350,12 @@ async def test_a_job_that_fails_during_the_shutdown_grace_does_not_escape_the_lo
     """A job whose task raises while the worker waits out its grace (the state Redis lost, say)
     made ``run`` raise, so the embedded server's stop skipped closing its stores."""
     jobs, queue, store = MemoryJobStore(), MemoryJobQueue(), MemoryLatentStore(1 << 20)
-    await jobs.create(JobRecord(video_id="v", generation=new_job_generation(), upload_path="/nonexistent"),
-                      replace_generation=None, index_ttl_s=60, queue=queue)
+    await jobs.create(
+        JobRecord(video_id="v", generation=new_job_generation(), upload_path="/nonexistent"),
+        replace_generation=None,
+        index_ttl_s=60,
+        queue=queue,
+    )
     worker = EncodeWorker(GatedEncoder(None), jobs, queue, store, name="W")
     stop = asyncio.Event()
 
@@ -323,8 +379,12 @@ async def test_a_stale_job_with_a_clock_ahead_costs_the_current_job_one_retry(re
     jobs, queue, store = _backends(redis_url, key_prefix)
     ahead = new_job_generation(time.time_ns() + 60 * 10**9)  # a deleted job, from a clock 60 s ahead
     await store.write_frames("v", {0: b"x" * 64}, generation=f"{ahead}.1")
-    await jobs.create(JobRecord(video_id="v", generation=new_job_generation(), upload_path="/nonexistent"),
-                      replace_generation=None, index_ttl_s=60, queue=queue)
+    await jobs.create(
+        JobRecord(video_id="v", generation=new_job_generation(), upload_path="/nonexistent"),
+        replace_generation=None,
+        index_ttl_s=60,
+        queue=queue,
+    )
     worker = EncodeWorker(GatedEncoder(None, b"b"), jobs, queue, store, heartbeat_ms=100_000, name="W")
     await worker.process(await queue.receive("W", block_ms=100))
     record = await jobs.get("v")
@@ -346,10 +406,15 @@ async def test_a_job_that_hangs_past_its_timeout_fails_its_attempt_and_the_worke
     gate = threading.Event()
     monkeypatch.setattr(worker_module, "decode", _decoded)
     jobs, queue, store = MemoryJobStore(), MemoryJobQueue(), MemoryLatentStore(1 << 20)
-    await jobs.create(JobRecord(video_id="v", generation=new_job_generation(), upload_path="/nonexistent"),
-                      replace_generation=None, index_ttl_s=60, queue=queue)
-    worker = EncodeWorker(GatedEncoder(gate), jobs, queue, store, name="W", max_attempts=2, job_timeout_s=0.3,
-                          heartbeat_ms=50)
+    await jobs.create(
+        JobRecord(video_id="v", generation=new_job_generation(), upload_path="/nonexistent"),
+        replace_generation=None,
+        index_ttl_s=60,
+        queue=queue,
+    )
+    worker = EncodeWorker(
+        GatedEncoder(gate), jobs, queue, store, name="W", max_attempts=2, job_timeout_s=0.3, heartbeat_ms=50
+    )
     await asyncio.wait_for(worker.process(await queue.receive("W", block_ms=100)), 10)
     record = await jobs.get("v")
     assert record.status == "queued" and record.error_code == "encode_timeout" and worker.wedged
@@ -373,10 +438,15 @@ async def test_a_worker_told_to_exit_when_wedged_stops_taking_jobs(monkeypatch):
     monkeypatch.setattr(worker_module, "decode", _decoded)
     jobs, queue, store = MemoryJobStore(), MemoryJobQueue(), MemoryLatentStore(1 << 20)
     for vid in ("v", "w"):
-        await jobs.create(JobRecord(video_id=vid, generation=new_job_generation(), upload_path="/nonexistent"),
-                          replace_generation=None, index_ttl_s=60, queue=queue)
-    worker = EncodeWorker(GatedEncoder(gate), jobs, queue, store, name="W", max_attempts=1, job_timeout_s=0.3,
-                          exit_when_wedged=True)
+        await jobs.create(
+            JobRecord(video_id=vid, generation=new_job_generation(), upload_path="/nonexistent"),
+            replace_generation=None,
+            index_ttl_s=60,
+            queue=queue,
+        )
+    worker = EncodeWorker(
+        GatedEncoder(gate), jobs, queue, store, name="W", max_attempts=1, job_timeout_s=0.3, exit_when_wedged=True
+    )
     try:
         await asyncio.wait_for(worker.run(asyncio.Event()), 10)  # returns by itself
         assert worker.wedged
@@ -394,13 +464,21 @@ async def test_a_delete_removes_an_earlier_jobs_latents_that_no_live_job_owns(re
     VID = "1" * 32
     jobs, queue, store = _backends(redis_url, key_prefix)
     worker = EncodeWorker(GatedEncoder(None, b"a"), jobs, queue, store, heartbeat_ms=100_000, name="W")
-    await jobs.create(JobRecord(video_id=VID, generation=new_job_generation(), upload_path="/nonexistent"),
-                      replace_generation=None, index_ttl_s=60, queue=queue)
+    await jobs.create(
+        JobRecord(video_id=VID, generation=new_job_generation(), upload_path="/nonexistent"),
+        replace_generation=None,
+        index_ttl_s=60,
+        queue=queue,
+    )
     await worker.process(await queue.receive("W", block_ms=100))
     assert await store.get_meta(VID) is not None
     await jobs.delete(VID)  # the record is lost, the latents (another Redis) are not
-    await jobs.create(JobRecord(video_id=VID, generation=new_job_generation(), upload_path="/nonexistent"),
-                      replace_generation=None, index_ttl_s=60, queue=queue)  # the re-upload, queued
+    await jobs.create(
+        JobRecord(video_id=VID, generation=new_job_generation(), upload_path="/nonexistent"),
+        replace_generation=None,
+        index_ttl_s=60,
+        queue=queue,
+    )  # the re-upload, queued
     services = types.SimpleNamespace(jobs=jobs, store=store, hot_cache=HotFrameCache(1 << 20))
     assert (await delete_video(video_id=VID, services=services, tenant="")).status_code == 204
     assert await jobs.get(VID) is None and await store.get_meta(VID) is None
@@ -418,8 +496,12 @@ async def test_stuck_job_threads_are_not_the_event_loops_executor(monkeypatch):
     monkeypatch.setattr(worker_module, "decode", _decoded)
     asyncio.get_running_loop().set_default_executor(concurrent.futures.ThreadPoolExecutor(max_workers=1))
     jobs, queue, store = MemoryJobStore(), MemoryJobQueue(), MemoryLatentStore(1 << 20)
-    await jobs.create(JobRecord(video_id="v", generation=new_job_generation(), upload_path="/nonexistent"),
-                      replace_generation=None, index_ttl_s=60, queue=queue)
+    await jobs.create(
+        JobRecord(video_id="v", generation=new_job_generation(), upload_path="/nonexistent"),
+        replace_generation=None,
+        index_ttl_s=60,
+        queue=queue,
+    )
     worker = EncodeWorker(GatedEncoder(gate), jobs, queue, store, name="W", max_attempts=1, job_timeout_s=0.2)
     try:
         await asyncio.wait_for(worker.process(await queue.receive("W", block_ms=100)), 10)
@@ -439,8 +521,12 @@ async def test_an_encoders_own_timeout_error_is_not_read_as_the_job_timeout(monk
     encoder's own TimeoutError as the job timeout (error_code encode_timeout)."""
     monkeypatch.setattr(worker_module, "decode", _decoded)
     jobs, queue, store = MemoryJobStore(), MemoryJobQueue(), MemoryLatentStore(1 << 20)
-    await jobs.create(JobRecord(video_id="v", generation=new_job_generation(), upload_path="/nonexistent"),
-                      replace_generation=None, index_ttl_s=60, queue=queue)
+    await jobs.create(
+        JobRecord(video_id="v", generation=new_job_generation(), upload_path="/nonexistent"),
+        replace_generation=None,
+        index_ttl_s=60,
+        queue=queue,
+    )
     worker = EncodeWorker(_RaisesTimeoutError(), jobs, queue, store, name="W", max_attempts=1, job_timeout_s=60)
     await worker.process(await queue.receive("W", block_ms=100))
     record = await jobs.get("v")
@@ -462,8 +548,12 @@ async def test_a_handed_back_jobs_thread_does_not_rewrite_the_requeued_record(mo
     progress climbing, from a run nobody runs)."""
     monkeypatch.setattr(worker_module, "decode", _decoded)
     jobs, queue, store = MemoryJobStore(), MemoryJobQueue(), MemoryLatentStore(1 << 20)
-    await jobs.create(JobRecord(video_id="v", generation=new_job_generation(), upload_path="/nonexistent"),
-                      replace_generation=None, index_ttl_s=60, queue=queue)
+    await jobs.create(
+        JobRecord(video_id="v", generation=new_job_generation(), upload_path="/nonexistent"),
+        replace_generation=None,
+        index_ttl_s=60,
+        queue=queue,
+    )
     worker = EncodeWorker(_SlowReporter(), jobs, queue, store, name="W", heartbeat_ms=50)
     stop = asyncio.Event()
     running = asyncio.create_task(worker.run(stop, grace_s=0.1))
@@ -490,8 +580,12 @@ async def test_a_report_in_flight_at_the_hand_back_lands_before_it(monkeypatch):
 
     monkeypatch.setattr(worker_module, "decode", _decoded)
     jobs, queue, store = MemoryJobStore(), MemoryJobQueue(), MemoryLatentStore(1 << 20)
-    await jobs.create(JobRecord(video_id="v", generation=new_job_generation(), upload_path="/nonexistent"),
-                      replace_generation=None, index_ttl_s=60, queue=queue)
+    await jobs.create(
+        JobRecord(video_id="v", generation=new_job_generation(), upload_path="/nonexistent"),
+        replace_generation=None,
+        index_ttl_s=60,
+        queue=queue,
+    )
     real_update = jobs.update
 
     async def slow_progress(vid, gen, ttl_s=None, **kw):
@@ -524,8 +618,12 @@ async def test_a_stop_iteration_from_the_encoder_fails_the_attempt(monkeypatch):
 
     monkeypatch.setattr(worker_module, "decode", _decoded)
     jobs, queue, store = MemoryJobStore(), MemoryJobQueue(), MemoryLatentStore(1 << 20)
-    await jobs.create(JobRecord(video_id="v", generation=new_job_generation(), upload_path="/nonexistent"),
-                      replace_generation=None, index_ttl_s=60, queue=queue)
+    await jobs.create(
+        JobRecord(video_id="v", generation=new_job_generation(), upload_path="/nonexistent"),
+        replace_generation=None,
+        index_ttl_s=60,
+        queue=queue,
+    )
     worker = EncodeWorker(RaisesStopIteration(), jobs, queue, store, name="W", max_attempts=1, job_timeout_s=2)
     await asyncio.wait_for(worker.process(await queue.receive("W", block_ms=100)), 10)
     record = await jobs.get("v")

@@ -32,8 +32,22 @@ def test_save_load_round_trip(tmp_path):
 
 def test_cli_writes_a_scene(tmp_path, capsys):
     out = tmp_path / "clip"
-    rc = main(["synth", "--seed", "2", "--frames", "3", "--out", str(out), "--height", "24", "--width", "32",
-               "--static-camera"])
+    rc = main(
+        [
+            "synth",
+            "--seed",
+            "2",
+            "--frames",
+            "3",
+            "--out",
+            str(out),
+            "--height",
+            "24",
+            "--width",
+            "32",
+            "--static-camera",
+        ]
+    )
     assert rc == 0
     assert {p.name for p in out.iterdir()} == {"rgb.mp4", "scene.npz", "meta.json"}
     s = load(out)

@@ -146,11 +146,17 @@ def test_tracks_sample_the_dense_ground_truth(scene):
 def test_frame_indices_are_checked_not_wrapped(scene):
     # numpy indexing would read frame T-1 for -1 (and a float index would be truncated)
     T = scene.num_frames
-    for call in (lambda: scene.positions(-1, 0), lambda: scene.positions(0, -1),
-                 lambda: scene.positions_multi(0, [0, T]), lambda: scene.visibility(0, -2),
-                 lambda: scene.tracks(0, np.array([[1, 1]]), [-1]), lambda: scene.tracks(T, np.array([[1, 1]])),
-                 lambda: scene.track_visibility(0, np.array([[1, 1]]), [T]),
-                 lambda: scene.in_camera_frame(-1), lambda: scene.render(T)):
+    for call in (
+        lambda: scene.positions(-1, 0),
+        lambda: scene.positions(0, -1),
+        lambda: scene.positions_multi(0, [0, T]),
+        lambda: scene.visibility(0, -2),
+        lambda: scene.tracks(0, np.array([[1, 1]]), [-1]),
+        lambda: scene.tracks(T, np.array([[1, 1]])),
+        lambda: scene.track_visibility(0, np.array([[1, 1]]), [T]),
+        lambda: scene.in_camera_frame(-1),
+        lambda: scene.render(T),
+    ):
         with pytest.raises(IndexError, match="out of range"):
             call()
     with pytest.raises(TypeError):
@@ -169,8 +175,9 @@ def test_in_camera_frame_rebases_world_to_the_reference_camera(scene):
     np.testing.assert_allclose(p_ref[..., 2], scene.depth[ref], rtol=1e-6)
     # same physical motion, other coordinates: w' = E_ref w
     w = scene.positions(0, 5, dtype=np.float64)
-    np.testing.assert_allclose(c.positions(0, 5, dtype=np.float64), geometry.transform_points(scene.extrinsics[ref], w),
-                               atol=1e-9)
+    np.testing.assert_allclose(
+        c.positions(0, 5, dtype=np.float64), geometry.transform_points(scene.extrinsics[ref], w), atol=1e-9
+    )
     np.testing.assert_array_equal(c.visibility(0, 5), scene.visibility(0, 5))
     assert c.meta["world"] == "camera:3"
 
@@ -225,12 +232,20 @@ def test_a_perfect_prediction_reproduces_the_gt_point_maps_through_the_models_ge
         assert np.abs(pts[t][ok] - gt[ok]).max() < 1e-3
 
 
-@pytest.mark.parametrize("bad, says", [
-    ({"fps": float("inf")}, "fps"), ({"fps": -12.0}, "fps"), ({"fps": 1e-320}, "fps"),
-    ({"fov_range": (0.0, 0.0)}, "fov_range"), ({"fov_range": (180.0, 180.0)}, "fov_range"),
-    ({"object_speed": float("nan")}, "object_speed"), ({"camera_speed": float("inf")}, "camera_speed"),
-    ({"num_objects": 2.7}, "num_objects"), ({"ambient": 2.0}, "ambient"),
-])
+@pytest.mark.parametrize(
+    "bad, says",
+    [
+        ({"fps": float("inf")}, "fps"),
+        ({"fps": -12.0}, "fps"),
+        ({"fps": 1e-320}, "fps"),
+        ({"fov_range": (0.0, 0.0)}, "fov_range"),
+        ({"fov_range": (180.0, 180.0)}, "fov_range"),
+        ({"object_speed": float("nan")}, "object_speed"),
+        ({"camera_speed": float("inf")}, "camera_speed"),
+        ({"num_objects": 2.7}, "num_objects"),
+        ({"ambient": 2.0}, "ambient"),
+    ],
+)
 def test_bad_options_are_named(bad, says):
     """Each of these was a confusing error (NaN to integer, OverflowError), or rendered a scene
     with no finite depth, times running backwards, or a silently truncated object count."""

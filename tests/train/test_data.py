@@ -18,7 +18,11 @@ def test_clips_are_deterministic_per_seed_and_step():
     a = sample_clip(SMALL, AugmentConfig(blur_p=1.0, jitter_p=1.0), seed=1, step=5)
     b = sample_clip(SMALL, AugmentConfig(blur_p=1.0, jitter_p=1.0), seed=1, step=5)
     c = sample_clip(SMALL, AugmentConfig(blur_p=1.0, jitter_p=1.0), seed=1, step=6)
-    assert a.info == b.info and torch.equal(a.images, b.images) and torch.equal(a.positions.nan_to_num(), b.positions.nan_to_num())
+    assert (
+        a.info == b.info
+        and torch.equal(a.images, b.images)
+        and torch.equal(a.positions.nan_to_num(), b.positions.nan_to_num())
+    )
     assert a.info["scene_seed"] != c.info["scene_seed"]
 
 
@@ -85,8 +89,15 @@ def test_augmentation_frequencies_follow_the_config():
 
 
 def test_object_speed_range_scales_object_motion_and_leaves_the_rest_of_the_clip_alone():
-    fast_cfg = DataConfig(frames=[4, 4], stride=[1, 1], long_side=[56, 56], min_short_side=28,
-                          static_objects_p=0.0, static_camera_p=1.0, object_speed=[3.0, 3.0])
+    fast_cfg = DataConfig(
+        frames=[4, 4],
+        stride=[1, 1],
+        long_side=[56, 56],
+        min_short_side=28,
+        static_objects_p=0.0,
+        static_camera_p=1.0,
+        object_speed=[3.0, 3.0],
+    )
     slow_cfg = DataConfig(**{**vars(fast_cfg), "object_speed": [1.0, 1.0]})
     fast, slow = sample_clip(fast_cfg, None, seed=3, step=1), sample_clip(slow_cfg, None, seed=3, step=1)
     assert fast.info["object_speed"] == 3.0 and slow.info["object_speed"] == 1.0
@@ -103,8 +114,15 @@ def test_object_speed_range_scales_object_motion_and_leaves_the_rest_of_the_clip
 
 
 def test_camera_speed_range_scales_camera_motion_only():
-    fast_cfg = DataConfig(frames=[4, 4], stride=[1, 1], long_side=[56, 56], min_short_side=28,
-                          static_objects_p=1.0, static_camera_p=0.0, camera_speed=[3.0, 3.0])
+    fast_cfg = DataConfig(
+        frames=[4, 4],
+        stride=[1, 1],
+        long_side=[56, 56],
+        min_short_side=28,
+        static_objects_p=1.0,
+        static_camera_p=0.0,
+        camera_speed=[3.0, 3.0],
+    )
     slow_cfg = DataConfig(**{**vars(fast_cfg), "camera_speed": [1.0, 1.0]})
     fast, slow = sample_clip(fast_cfg, None, seed=3, step=1), sample_clip(slow_cfg, None, seed=3, step=1)
     assert fast.info["camera_speed"] == 3.0 and slow.info["camera_speed"] == 1.0

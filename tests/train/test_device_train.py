@@ -25,9 +25,26 @@ def test_device_train_brings_back_the_model_in_parts_that_rejoin_exactly(tmp_pat
     config.write_text(cfg.to_yaml())
     out, runs = tmp_path / "out", tmp_path / "runs"
     res = subprocess.run(
-        [sys.executable, str(SCRIPT), "--config", str(config), "--seconds", "0", "--out", str(out),
-         "--device", "cpu", "--workers", "0", "--run-dir", str(runs)],
-        cwd=tmp_path, capture_output=True, text=True, timeout=300,
+        [
+            sys.executable,
+            str(SCRIPT),
+            "--config",
+            str(config),
+            "--seconds",
+            "0",
+            "--out",
+            str(out),
+            "--device",
+            "cpu",
+            "--workers",
+            "0",
+            "--run-dir",
+            str(runs),
+        ],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=300,
     )
     assert res.returncode == 0, res.stderr[-3000:]
     # imported from the link folder, not from an installed package
@@ -38,7 +55,9 @@ def test_device_train_brings_back_the_model_in_parts_that_rejoin_exactly(tmp_pat
     assert {"config.json", "train_config.yaml", "train_summary.json", "log.jsonl"} <= {p.name for p in out.iterdir()}
     assert not (out / "model.safetensors").exists()
 
-    joined = subprocess.run([sys.executable, str(SCRIPT), "--join", str(out)], capture_output=True, text=True, timeout=60)
+    joined = subprocess.run(
+        [sys.executable, str(SCRIPT), "--join", str(out)], capture_output=True, text=True, timeout=60
+    )
     assert joined.returncode == 0, joined.stderr
     assert not list(out.glob("model.safetensors.part-*"))
     back, _ = load_checkpoint(out)

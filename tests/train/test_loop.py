@@ -153,7 +153,9 @@ def test_init_from_a_checkpoint_with_a_camera_encoder_drops_it(tmp_path):
     model = build_model(cfg)
     assert model.camera_encoder is None and model.config.default_resolution == cfg.default_resolution
     assert torch.equal(model.encoder.pos_embed, src.encoder.pos_embed)
-    assert torch.equal(model.motion_head.dpt.scratch.output_conv2[0].weight, src.motion_head.dpt.scratch.output_conv2[0].weight)
+    assert torch.equal(
+        model.motion_head.dpt.scratch.output_conv2[0].weight, src.motion_head.dpt.scratch.output_conv2[0].weight
+    )
 
 
 def test_resume_takes_every_weight_from_the_checkpoint_not_init_from(tmp_path):
@@ -241,7 +243,9 @@ def test_camera_reinit_revives_a_dead_camera_decoder_and_touches_nothing_else(tm
     assert 0.3 < float((h1 > 0).float().mean()) < 0.7
     pose = revived.geometry_head.camera(camera_tokens_of_clips(revived, cfg, n=4))
     assert (pose.std(0) > 0).all()  # depends on the token again
-    torch.testing.assert_close(pose.mean(0), torch.tensor([0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0]), atol=0.05, rtol=0)
+    torch.testing.assert_close(
+        pose.mean(0), torch.tensor([0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0]), atol=0.05, rtol=0
+    )
     fresh = build_model(TrainConfig.from_dict({**cfg.to_dict(), "camera_reinit": False}))
     for (name, a), (_, b) in zip(revived.state_dict().items(), fresh.state_dict().items()):
         if not name.startswith("geometry_head.camera."):

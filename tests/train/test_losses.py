@@ -153,7 +153,7 @@ def test_ray_targets_give_back_the_cameras(clip):
     # half a pixel off, which the rotation absorbs: at most atan(0.5 px / f).
     cos = ((R.transpose(-1, -2) @ c2w[:, :3, :3]).diagonal(dim1=-2, dim2=-1).sum(-1) - 1) / 2
     angle = torch.arccos(cos.clamp(-1, 1))
-    half_pixel = torch.atan(0.5 * 2 ** 0.5 / clip.intrinsics[:, 0, 0].float())
+    half_pixel = torch.atan(0.5 * 2**0.5 / clip.intrinsics[:, 0, 0].float())
     assert (angle <= 1.05 * half_pixel).all(), (angle, half_pixel)
     # centre ray of a centred principal point looks along the optical axis
     d = rays[..., :3] / rays[..., :3].norm(dim=-1, keepdim=True)

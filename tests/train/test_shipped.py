@@ -9,13 +9,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
+from support import readme_block
 
 from fourrc.eval import metrics as M
 from fourrc.model import default as default_mod
 from fourrc.model.preprocess import normalize
 from fourrc.synth import generate_scene
 from fourrc.train.config import TrainConfig
-from support import readme_block
 
 SHIPPED = Path(__file__).resolve().parents[2] / "weights" / "fourrc-tiny"
 
@@ -84,9 +84,18 @@ def test_shipped_evaluation_reproduces_on_a_scene(shipped):
     torch.set_num_threads(1)  # eval.json was made with --threads 1 (float sums depend on the split)
     seed = s["seeds"][0]
     try:
-        again = evaluate(model, EvalSettings(seeds=[seed], frames=s["frames"], resolution=s["resolution"],
-                                             tracks=s["tracks"], ransac_seed=s["ransac_seed"], methods=("model",),
-                                             scene_options=s["scene_options"]))
+        again = evaluate(
+            model,
+            EvalSettings(
+                seeds=[seed],
+                frames=s["frames"],
+                resolution=s["resolution"],
+                tracks=s["tracks"],
+                ransac_seed=s["ransac_seed"],
+                methods=("model",),
+                scene_options=s["scene_options"],
+            ),
+        )
     finally:
         torch.set_num_threads(threads)
     recorded = result["scenes"][0]["model"]
@@ -101,7 +110,9 @@ def test_shipped_evaluation_reproduces_on_a_scene(shipped):
                 assert fresh[family][key] == pytest.approx(value, rel=tol, abs=1e-6), (family, key)
 
 
-@pytest.mark.parametrize("committed, shipped_as", [("tiny-s1", "stage1"), ("tiny-s2", "stage2"), ("tiny-s3", "stage3"), ("tiny", "train")])
+@pytest.mark.parametrize(
+    "committed, shipped_as", [("tiny-s1", "stage1"), ("tiny-s2", "stage2"), ("tiny-s3", "stage3"), ("tiny", "train")]
+)
 def test_committed_configs_are_the_configs_the_shipped_stages_ran(committed, shipped_as):
     """configs/ reproduces the shipped checkpoint: each stage's committed config equals the config it
     ran with, but for the run name and the init_from path (the runs were named differently)."""

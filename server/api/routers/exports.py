@@ -20,17 +20,28 @@ from fourrc.server.query.fields import parse_fields
 
 router = APIRouter(tags=["exports"], dependencies=[Depends(get_tenant), Depends(reject_unknown_query)])
 
-MEDIA = {"glb": "model/gltf-binary", "ply": "application/octet-stream", "colmap": "application/zip",
-         "nerfstudio": "application/zip"}
+MEDIA = {
+    "glb": "model/gltf-binary",
+    "ply": "application/octet-stream",
+    "colmap": "application/zip",
+    "nerfstudio": "application/zip",
+}
 SUFFIX = {"glb": ".glb", "ply": ".ply", "colmap": ".zip", "nerfstudio": ".zip"}
 
 
-def _build(fmt: str, results: list[dict], cams: dict, images: list[bytes], stride: int,
-           min_confidence: float | None) -> bytes:
+def _build(
+    fmt: str, results: list[dict], cams: dict, images: list[bytes], stride: int, min_confidence: float | None
+) -> bytes:
     with tempfile.TemporaryDirectory(prefix="fourrc-export-") as tmp:
-        out = write_export(fmt, Path(tmp) / ("export" if fmt in FOLDER_FORMATS else f"export{SUFFIX[fmt]}"),
-                           [QueryResult.from_dict(r) for r in results], Cameras.from_dict(cams), images,
-                           stride, min_confidence)
+        out = write_export(
+            fmt,
+            Path(tmp) / ("export" if fmt in FOLDER_FORMATS else f"export{SUFFIX[fmt]}"),
+            [QueryResult.from_dict(r) for r in results],
+            Cameras.from_dict(cams),
+            images,
+            stride,
+            min_confidence,
+        )
         if out.is_file():
             return out.read_bytes()
         buf = io.BytesIO()  # a folder (COLMAP model, nerfstudio dataset): one zip
@@ -45,14 +56,20 @@ def _build(fmt: str, results: list[dict], cams: dict, images: list[bytes], strid
     "/videos/{video_id}/export",
     summary="The video's coloured points and cameras as GLB, PLY, a COLMAP text model or a nerfstudio dataset",
     response_class=Response,
-    responses={200: {"content": {m: {} for m in sorted(set(MEDIA.values()))},
-                     "description": "glb / ply: the file; colmap / nerfstudio: a zip of the folder (with images/)"},
-               **errors(401, 404, 409, 410, 422, 429, 503)},
+    responses={
+        200: {
+            "content": {m: {} for m in sorted(set(MEDIA.values()))},
+            "description": "glb / ply: the file; colmap / nerfstudio: a zip of the folder (with images/)",
+        },
+        **errors(401, 404, 409, 410, 422, 429, 503),
+    },
 )
 async def export(
     video_id: str,
     format: str = Query("glb", pattern="^(" + "|".join(FORMATS) + ")$", description=", ".join(FORMATS)),
-    target: int | None = Query(None, ge=0, description="every frame's points at this frame's time (default: each its own)"),
+    target: int | None = Query(
+        None, ge=0, description="every frame's points at this frame's time (default: each its own)"
+    ),
     stride: int = Query(1, ge=1, le=64, description="keep every stride-th pixel of each point map"),
     min_confidence: float | None = Query(None, ge=0, description="drop points of lower confidence"),
     caller: QueryCaller = Depends(query_caller),
@@ -65,8 +82,9 @@ async def export(
         results = await query.query_pairs(meta, export_pairs(meta.n_frames, target), parse_fields(EXPORT_FIELDS, True))
         cams = await query.cameras(meta)
         cams.update(video_id=video_id, image_size=list(meta.image_size))
-        images = ([await query.frame_png(meta, i) for i in range(meta.n_frames)]
-                  if format in FOLDER_FORMATS else [])
+        images = [await query.frame_png(meta, i) for i in range(meta.n_frames)] if format in FOLDER_FORMATS else []
         body = await asyncio.to_thread(_build, format, results, cams, images, stride, min_confidence)
         name = f"{video_id}{SUFFIX[format]}"
-        return Response(body, media_type=MEDIA[format], headers={"Content-Disposition": f'attachment; filename="{name}"'})
+        return Response(
+            body, media_type=MEDIA[format], headers={"Content-Disposition": f'attachment; filename="{name}"'}
+        )

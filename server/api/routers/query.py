@@ -30,7 +30,9 @@ class PairParams:
 
     source: int = Query(ge=0, description="source frame index i")
     target: int | None = Query(None, ge=0, description="target frame index (default: the source)")
-    target_time: float | None = Query(None, ge=0, le=1e7, description="target time in seconds, snapped to the nearest frame")
+    target_time: float | None = Query(
+        None, ge=0, le=1e7, description="target time in seconds, snapped to the nearest frame"
+    )
     fields: str | None = Query(None, description=FIELDS_DOC)
 
 
@@ -51,8 +53,12 @@ async def _answer_pair(request: Request, video_id: str, p: PairParams, caller: Q
     summary="Geometry of frame `source` and, when the target differs, its motion to the target time",
     responses={200: with_msgpack(QueryResult), **errors(401, 404, 409, 410, 422, 429, 503)},
 )
-async def get_query(request: Request, video_id: str = Query(description="id from POST /videos"),
-                    p: PairParams = Depends(), caller: QueryCaller = Depends(query_caller)):
+async def get_query(
+    request: Request,
+    video_id: str = Query(description="id from POST /videos"),
+    p: PairParams = Depends(),
+    caller: QueryCaller = Depends(query_caller),
+):
     return await _answer_pair(request, video_id, p, caller)
 
 
@@ -61,8 +67,9 @@ async def get_query(request: Request, video_id: str = Query(description="id from
     summary="GET /query with the video in the path",
     responses={200: with_msgpack(QueryResult), **errors(401, 404, 409, 410, 422, 429, 503)},
 )
-async def get_video_query(request: Request, video_id: str, p: PairParams = Depends(),
-                          caller: QueryCaller = Depends(query_caller)):
+async def get_video_query(
+    request: Request, video_id: str, p: PairParams = Depends(), caller: QueryCaller = Depends(query_caller)
+):
     return await _answer_pair(request, video_id, p, caller)
 
 
@@ -75,8 +82,7 @@ async def post_query(body: BatchQuery, request: Request, caller: QueryCaller = D
     with caller.timer("batch"):
         query = caller.query
         if len(body.pairs) > query.max_batch_pairs:
-            raise Unprocessable(f"{len(body.pairs)} pairs; the limit is {query.max_batch_pairs}",
-                                code="too_many_pairs")
+            raise Unprocessable(f"{len(body.pairs)} pairs; the limit is {query.max_batch_pairs}", code="too_many_pairs")
         meta = await caller.video(body.video_id)
         pairs, requested = [], []
         for p in body.pairs:

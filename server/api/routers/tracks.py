@@ -23,8 +23,10 @@ def source_to_processed(xy: np.ndarray, source_size: tuple[int, int], image_size
     decoded)."""
     (H0, W0), (H, W) = source_size, image_size
     if xy.size and (xy.min() < 0 or (xy[:, 0] > W0 - 1).any() or (xy[:, 1] > H0 - 1).any()):
-        raise Unprocessable(f"points must lie inside the source frame: 0 <= x <= {W0 - 1}, 0 <= y <= {H0 - 1}",
-                            code="point_out_of_range")
+        raise Unprocessable(
+            f"points must lie inside the source frame: 0 <= x <= {W0 - 1}, 0 <= y <= {H0 - 1}",
+            code="point_out_of_range",
+        )
     out = (xy + 0.5) * np.array([W / W0, H / H0]) - 0.5
     return np.clip(out, 0.0, np.array([W - 1, H - 1], dtype=np.float64))
 
@@ -41,14 +43,17 @@ async def tracks(video_id: str, body: TracksRequest, request: Request, caller: Q
     with caller.timer("tracks"):
         query = caller.query
         if len(body.points) > query.max_track_points:
-            raise Unprocessable(f"{len(body.points)} points requested; the limit is {query.max_track_points}",
-                                code="too_many_points")
+            raise Unprocessable(
+                f"{len(body.points)} points requested; the limit is {query.max_track_points}", code="too_many_points"
+            )
         meta = await caller.video(video_id)
         query.frame_index(meta, body.source, "source")
         targets = list(range(meta.n_frames)) if body.targets is None else body.targets
         if len(targets) > meta.n_frames:
-            raise Unprocessable(f"{len(targets)} targets; the video has {meta.n_frames} frames, so at most "
-                                f"{meta.n_frames} targets", code="too_many_targets")
+            raise Unprocessable(
+                f"{len(targets)} targets; the video has {meta.n_frames} frames, so at most {meta.n_frames} targets",
+                code="too_many_targets",
+            )
         for t in targets:
             query.frame_index(meta, t, "target")
         xy = np.asarray(body.points, dtype=np.float64).reshape(-1, 2)
@@ -76,9 +81,13 @@ async def cameras(video_id: str, request: Request, caller: QueryCaller = Depends
     "/videos/{video_id}/frames/{index}",
     summary="Frame `index` as the encoder saw it (processed size, exact pixels), PNG or JPEG",
     response_class=Response,
-    responses={200: {"content": {"image/png": {}, "image/jpeg": {}},
-                     "description": "the (H, W) = image_size frame; PNG is lossless (the pixels the model saw)"},
-               **errors(401, 404, 409, 410, 422, 429, 503)},
+    responses={
+        200: {
+            "content": {"image/png": {}, "image/jpeg": {}},
+            "description": "the (H, W) = image_size frame; PNG is lossless (the pixels the model saw)",
+        },
+        **errors(401, 404, 409, 410, 422, 429, 503),
+    },
 )
 async def frame(
     video_id: str,

@@ -12,7 +12,8 @@ import logging
 import time
 from pathlib import Path
 
-from fastapi import APIRouter, Depends, Path as PathParam, Query, Request, Response
+from fastapi import APIRouter, Depends, Query, Request, Response
+from fastapi import Path as PathParam
 from fastapi.responses import JSONResponse, StreamingResponse
 
 from fourrc.export.manifest import MIN_FRAME_SIDE
@@ -43,8 +44,11 @@ UPLOAD_BODY = {
             "video/*": {"schema": {"type": "string", "format": "binary"}},
             "application/octet-stream": {"schema": {"type": "string", "format": "binary"}},
             "multipart/form-data": {
-                "schema": {"type": "object", "properties": {"file": {"type": "string", "format": "binary"}},
-                           "required": ["file"]}
+                "schema": {
+                    "type": "object",
+                    "properties": {"file": {"type": "string", "format": "binary"}},
+                    "required": ["file"],
+                }
             },
         },
     }
@@ -56,8 +60,11 @@ SSE_EVENT = {
     "type": "object",
     "properties": {
         "event": {"type": "string", "enum": ["status", "deleted"]},
-        "data": {"type": "string", "contentMediaType": "application/json",
-                 "description": "a VideoStatus document (status), {} (deleted)"},
+        "data": {
+            "type": "string",
+            "contentMediaType": "application/json",
+            "description": "a VideoStatus document (status), {} (deleted)",
+        },
     },
     "required": ["event", "data"],
 }
@@ -71,16 +78,36 @@ def status_of(record: JobRecord, services) -> VideoStatus:
     if status == "ready" and record.expires_at is not None and record.expires_at <= time.time():
         status = "expired"
     return VideoStatus(
-        id=public_id(record.video_id), status=status, stage=record.stage, progress=record.progress,
-        error=record.error, error_code=record.error_code, attempts=record.attempts, frame_count=record.frame_count,
-        timestamps=record.timestamps, image_size=record.image_size, patch_grid=record.patch_grid,
-        source_size=record.source_size, sampling=record.sampling, resolution=record.resolution,
-        preprocessing=(info.preprocessing.model_copy(update={"resolution": record.resolution})
-                       if info is not None and info.preprocessing is not None and info.hash == record.model_hash else None),
-        model=ModelInfo(hash=record.model_hash, preset=record.preset, trained=info.trained if info else True,
-                        motion=info.motion if info else True),
-        upload_bytes=record.upload_bytes, created_at=record.created_at, updated_at=record.updated_at,
-        expires_at=record.expires_at, encode_seconds=record.encode_seconds,
+        id=public_id(record.video_id),
+        status=status,
+        stage=record.stage,
+        progress=record.progress,
+        error=record.error,
+        error_code=record.error_code,
+        attempts=record.attempts,
+        frame_count=record.frame_count,
+        timestamps=record.timestamps,
+        image_size=record.image_size,
+        patch_grid=record.patch_grid,
+        source_size=record.source_size,
+        sampling=record.sampling,
+        resolution=record.resolution,
+        preprocessing=(
+            info.preprocessing.model_copy(update={"resolution": record.resolution})
+            if info is not None and info.preprocessing is not None and info.hash == record.model_hash
+            else None
+        ),
+        model=ModelInfo(
+            hash=record.model_hash,
+            preset=record.preset,
+            trained=info.trained if info else True,
+            motion=info.motion if info else True,
+        ),
+        upload_bytes=record.upload_bytes,
+        created_at=record.created_at,
+        updated_at=record.updated_at,
+        expires_at=record.expires_at,
+        encode_seconds=record.encode_seconds,
     )
 
 
@@ -104,8 +131,10 @@ async def _guard(coro):
     status_code=202,
     summary="Upload a video; it is encoded once and cached",
     response_model=VideoStatus,
-    responses={200: {"model": VideoStatus, "description": "this exact upload is already encoded (or encoding)"},
-               **errors(400, 401, 413, 415, 422, 429, 503)},
+    responses={
+        200: {"model": VideoStatus, "description": "this exact upload is already encoded (or encoding)"},
+        **errors(400, 401, 413, 415, 422, 429, 503),
+    },
     openapi_extra=UPLOAD_BODY,
     description="Limits (see GET /limits): 413 too_large above FOURRC_MAX_UPLOAD_BYTES; 422 "
     "too_many_frames, resolution_too_large, video_too_long (duration or frame count), frame_too_large "
@@ -128,25 +157,32 @@ async def upload_video(
         raise Unavailable(f"the server is starting ({services.init_state}); retry shortly", retry_after_s=2)
     max_frames = max_frames or min(services.default_max_frames, settings.max_frames)
     if max_frames > settings.max_frames:
-        raise Unprocessable(f"max_frames {max_frames} exceeds the limit of {settings.max_frames}",
-                            code="too_many_frames")
+        raise Unprocessable(
+            f"max_frames {max_frames} exceeds the limit of {settings.max_frames}", code="too_many_frames"
+        )
     resolution = resolution or services.default_resolution
     if resolution > settings.max_resolution:
-        raise Unprocessable(f"resolution {resolution} exceeds the limit of {settings.max_resolution}",
-                            code="resolution_too_large")
+        raise Unprocessable(
+            f"resolution {resolution} exceeds the limit of {settings.max_resolution}", code="resolution_too_large"
+        )
     sampling = Sampling(max_frames=max_frames, stride=stride, fps=fps, start=start, end=end)
     upload = await receive_upload(request, settings.upload_dir, settings.max_upload_bytes)
     try:
         try:
-            found = await asyncio.to_thread(probe, upload.path, settings.max_source_frames,
-                                            settings.max_duration_s, settings.max_source_pixels)
+            found = await asyncio.to_thread(
+                probe, upload.path, settings.max_source_frames, settings.max_duration_s, settings.max_source_pixels
+            )
         except UndecodableVideo:
             services.metrics.uploads.labels(outcome="undecodable").inc()
             raise
         check_processed_size(found.height, found.width, resolution, services.preprocessing.resize)
         info = services.model_info
-        pid = derive_video_id(upload.sha256, info.hash, {"sampling": sampling.to_dict(), "resolution": resolution},
-                              tenant_salt=services.tenant_salt(tenant))
+        pid = derive_video_id(
+            upload.sha256,
+            info.hash,
+            {"sampling": sampling.to_dict(), "resolution": resolution},
+            tenant_salt=services.tenant_salt(tenant),
+        )
         vid = storage_id(pid, tenant)
         existing = await _guard(services.jobs.get(vid))
         if existing is not None and existing.status == "queued" and not Path(existing.upload_path).exists():
@@ -166,15 +202,29 @@ async def upload_video(
         upload.path = path
         now = time.time()
         record = JobRecord(
-            video_id=vid, generation=generation, upload_path=str(path), upload_bytes=upload.nbytes,
-            content_sha256=upload.sha256, sampling=sampling.to_dict(), resolution=resolution,
-            model_hash=info.hash, preset=info.preset, tenant=tenant, created_at=now, updated_at=now,
+            video_id=vid,
+            generation=generation,
+            upload_path=str(path),
+            upload_bytes=upload.nbytes,
+            content_sha256=upload.sha256,
+            sampling=sampling.to_dict(),
+            resolution=resolution,
+            model_hash=info.hash,
+            preset=info.preset,
+            tenant=tenant,
+            created_at=now,
+            updated_at=now,
         )
         try:  # the record and its queue message, together
-            created = await _guard(services.jobs.create(
-                record, replace_generation=existing.generation if existing else None,
-                index_ttl_s=settings.video_ttl_s + settings.record_keep_s,
-                max_active=settings.max_encodes_per_tenant, queue=services.queue))
+            created = await _guard(
+                services.jobs.create(
+                    record,
+                    replace_generation=existing.generation if existing else None,
+                    index_ttl_s=settings.video_ttl_s + settings.record_keep_s,
+                    max_active=settings.max_encodes_per_tenant,
+                    queue=services.queue,
+                )
+            )
         except TooManyActive:
             services.metrics.uploads.labels(outcome="limited").inc()
             raise too_many_encodes(settings.max_encodes_per_tenant) from None
@@ -205,7 +255,9 @@ def check_processed_size(height: int, width: int, resolution: int, resize: str =
     if min(H, W) < MIN_FRAME_SIDE:
         raise Unprocessable(
             f"a {width}x{height} video at resolution {resolution} gives {W}x{H} processed frames; both sides "
-            f"must be at least {MIN_FRAME_SIDE} px: ask for a larger resolution", code="resolution_too_small")
+            f"must be at least {MIN_FRAME_SIDE} px: ask for a larger resolution",
+            code="resolution_too_small",
+        )
 
 
 async def _record(services, video_id: str, tenant: str) -> JobRecord:
@@ -216,8 +268,9 @@ async def _record(services, video_id: str, tenant: str) -> JobRecord:
     return record
 
 
-@router.get("/videos", response_model=VideoList, summary="The caller's videos, newest first",
-            responses=errors(401, 422, 503))
+@router.get(
+    "/videos", response_model=VideoList, summary="The caller's videos, newest first", responses=errors(401, 422, 503)
+)
 async def list_videos(
     limit: int = Query(100, ge=1, le=1000, description="videos per page"),
     offset: int = Query(0, ge=0, le=1_000_000, description="videos to skip"),
@@ -229,8 +282,9 @@ async def list_videos(
     return VideoList(videos=videos, total=total, limit=limit, offset=offset)
 
 
-@router.get("/videos/{video_id}", response_model=VideoStatus, summary="Status of a video",
-            responses=errors(401, 404, 410, 503))
+@router.get(
+    "/videos/{video_id}", response_model=VideoStatus, summary="Status of a video", responses=errors(401, 404, 410, 503)
+)
 async def get_video(video_id: str = VideoId, services=Depends(get_services), tenant: str = Depends(get_tenant)):
     key = video_key(video_id, tenant)
     record = await _record(services, key, tenant)
@@ -240,8 +294,12 @@ async def get_video(video_id: str = VideoId, services=Depends(get_services), ten
     return status
 
 
-@router.delete("/videos/{video_id}", status_code=204, summary="Delete a video and its cached latents",
-               responses=errors(401, 404, 503))
+@router.delete(
+    "/videos/{video_id}",
+    status_code=204,
+    summary="Delete a video and its cached latents",
+    responses=errors(401, 404, 503),
+)
 async def delete_video(video_id: str = VideoId, services=Depends(get_services), tenant: str = Depends(get_tenant)):
     key = video_key(video_id, tenant)
     record = await _record(services, key, tenant)
@@ -261,13 +319,18 @@ async def delete_video(video_id: str = VideoId, services=Depends(get_services), 
 @router.get(
     "/videos/{video_id}/events",
     summary="Progress as server-sent events until ready or failed",
-    responses={200: {"content": {"text/event-stream": {"schema": SSE_EVENT}},
-                     "description": "`event: status` messages whose data is a VideoStatus JSON; a last "
-                     "`event: deleted` if the video is deleted meanwhile"},
-               **errors(401, 404, 503)},
+    responses={
+        200: {
+            "content": {"text/event-stream": {"schema": SSE_EVENT}},
+            "description": "`event: status` messages whose data is a VideoStatus JSON; a last "
+            "`event: deleted` if the video is deleted meanwhile",
+        },
+        **errors(401, 404, 503),
+    },
 )
-async def video_events(request: Request, video_id: str = VideoId, services=Depends(get_services),
-                       tenant: str = Depends(get_tenant)):
+async def video_events(
+    request: Request, video_id: str = VideoId, services=Depends(get_services), tenant: str = Depends(get_tenant)
+):
     video_id = video_key(video_id, tenant)
     record = await _record(services, video_id, tenant)  # 404 before the stream starts
 
@@ -293,8 +356,9 @@ async def video_events(request: Request, video_id: str = VideoId, services=Depen
             except StoreUnavailable:
                 continue
             if current is None:
-                yield 'event: deleted\ndata: {}\n\n'
+                yield "event: deleted\ndata: {}\n\n"
                 return
 
-    return StreamingResponse(stream(), media_type="text/event-stream",
-                             headers={"Cache-Control": "no-cache", "X-Accel-Buffering": "no"})
+    return StreamingResponse(
+        stream(), media_type="text/event-stream", headers={"Cache-Control": "no-cache", "X-Accel-Buffering": "no"}
+    )
