@@ -94,7 +94,7 @@ services:
       - ./deploy/nginx.conf:/etc/nginx/nginx.conf:ro
     ports:
       # This host only: the file configures no API keys, so the API is open to whoever reaches
-      # it.  Set FOURRC_API_KEYS_FILE (README, "API keys and tenants") before publishing it wider.
+      # it.  Set FOURRC_API_KEYS_FILE (docs/user-guide.md, "API keys and tenants") before publishing it wider.
       - "127.0.0.1:8000:8000"
     depends_on:
       api:

@@ -47,7 +47,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def display_path(path: str | None) -> str | None:
     """``path`` relative to the working directory when it lies below it (results that get
-    committed, like the README's table, must not name this machine's folders), else as is."""
+    committed, like the model card's table, must not name this machine's folders), else as is."""
     if not path:
         return path
     p = Path(path).resolve()

@@ -3,7 +3,7 @@
     python scripts/camera_probe.py CHECKPOINT [--seeds 500-515] [--strides 1 3 5] [--frames 8] [--camera-speed 1]
 
 CHECKPOINT is a model directory (ours) or a run's ``checkpoint.pt``.  On validation scenes (seeds
-below 10^6, never trained on; 500-515 are not in the README's evaluation 0-19), 8 frames
+below 10^6, never trained on; 500-515 are not in the model card's evaluation 0-19), 8 frames
 (``--frames``) of 84 x 112 at 12 / stride fps (camera rates x ``--camera-speed``), against the GT
 in the model's reference frame (``fourrc.train.targets``):
 

@@ -41,7 +41,7 @@ def settings_from_args(args: argparse.Namespace) -> Settings:
 
 
 def settings_table() -> str:
-    """The README's configuration table (markdown)."""
+    """The settings table of docs/configuration.md (markdown)."""
     rows = ["| variable | default | meaning |", "|---|---|---|"]
     for name, field in Settings.model_fields.items():
         default = field.default

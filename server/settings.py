@@ -1,6 +1,6 @@
 """All server settings, read from ``FOURRC_*`` environment variables (one pydantic-settings class).
 
-``fourrc serve --help`` and the README's configuration table are generated from this class, so a
+``fourrc serve --help`` and the settings table of docs/configuration.md are generated from this class, so a
 setting documented here is documented everywhere.
 """
 

@@ -139,9 +139,10 @@ def msgpack_arrays(r: httpx.Response):
     return arrays(msgpack.unpackb(r.content))
 
 
-def readme_block(name: str) -> str:
-    """The README text between ``<!-- NAME:begin -->`` and ``<!-- NAME:end -->`` (blocks a test keeps current)."""
-    text = (ROOT / "README.md").read_text()
+def readme_block(name: str, doc: str = "README.md") -> str:
+    """The text of ``doc`` (a markdown file, relative to the repository root) between
+    ``<!-- NAME:begin -->`` and ``<!-- NAME:end -->``: blocks a test keeps current."""
+    text = (ROOT / doc).read_text()
     begin, end = f"<!-- {name}:begin -->", f"<!-- {name}:end -->"
-    assert begin in text and end in text, f"README has no {name} block"
+    assert begin in text and end in text, f"{doc} has no {name} block"
     return text[text.index(begin) + len(begin) : text.index(end)].strip("\n")

@@ -60,9 +60,9 @@ def test_shipped_model_predicts_better_depth_than_a_constant(shipped):
 EVAL_JSON = SHIPPED / "eval.json"
 
 
-def test_readme_eval_table_is_the_shipped_checkpoints_evaluation(shipped):
-    """The README's table is ``fourrc eval``'s table of ``eval.json``, which belongs to this checkpoint
-    and covers at least 20 held-out scenes."""
+def test_model_card_eval_table_is_the_shipped_checkpoints_evaluation(shipped):
+    """The model card's table is ``fourrc eval``'s table of ``eval.json``, which belongs to this
+    checkpoint and covers at least 20 held-out scenes."""
     from fourrc.eval.evaluate import markdown_table
 
     _, info = shipped
@@ -70,7 +70,7 @@ def test_readme_eval_table_is_the_shipped_checkpoints_evaluation(shipped):
     assert result["checkpoint"]["hash"] == info.hash and result["checkpoint"]["path"] == "weights/fourrc-tiny"
     seeds = result["settings"]["seeds"]
     assert len(seeds) >= 20 and max(seeds) < 1_000_000  # held out: training scene seeds are >= 1e6
-    assert markdown_table(result) in readme_block("eval-table")
+    assert markdown_table(result) in readme_block("eval-table", "weights/fourrc-tiny/README.md")
 
 
 def test_shipped_evaluation_reproduces_on_a_scene(shipped):
