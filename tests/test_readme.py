@@ -1,12 +1,16 @@
-"""The README's curl and SDK quickstarts, extracted from README.md itself and run against a live
-server, so the README cannot drift from what the server does."""
+"""The README's curl, shell and SDK quickstarts, extracted from README.md itself and run against a
+live server, so the README cannot drift from what the server does; and the documentation's shape:
+the README stays short, every relative link in it and in docs/ resolves."""
 
 from __future__ import annotations
 
 import json
+import os
 import re
+import shutil
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -35,11 +39,18 @@ def localise(code: str, server: LiveServer) -> str:
     return code.replace(README_URL, server.url).replace("tests/data/", f"{TEST_DATA}/")
 
 
-def test_curl_quickstart(server, tmp_path):
-    code = localise(snippet("curl"), server)
-    proc = subprocess.run(
-        ["bash", "-euo", "pipefail", "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=900
+def run_shell(code: str, cwd: Path, server: LiveServer) -> subprocess.CompletedProcess:
+    """``code`` under ``bash -euo pipefail`` (a script's settings), with this venv's ``fourrc`` first
+    on the path and no FOURRC_* variable of the caller but the server's URL."""
+    env = {k: v for k, v in os.environ.items() if not k.startswith("FOURRC_")}
+    env.update(FOURRC_URL=server.url, PATH=f"{Path(sys.executable).parent}{os.pathsep}{env.get('PATH', '')}")
+    return subprocess.run(
+        ["bash", "-euo", "pipefail", "-c", code], cwd=cwd, capture_output=True, text=True, timeout=900, env=env
     )
+
+
+def test_curl_quickstart(server, tmp_path):
+    proc = run_shell(localise(snippet("curl"), server), tmp_path, server)
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.startswith("depth 98 x 168") or proc.stdout.startswith("depth ")
     frame3 = json.loads((tmp_path / "frame3.json").read_text())
@@ -54,15 +65,7 @@ def test_curl_quickstart(server, tmp_path):
 
 
 def test_shell_quickstart(server, tmp_path):
-    import os
-    from pathlib import Path
-
-    code = localise(snippet("shell"), server)
-    env = {k: v for k, v in os.environ.items() if not k.startswith("FOURRC_")}
-    env.update(FOURRC_URL=server.url, PATH=f"{Path(sys.executable).parent}{os.pathsep}{env.get('PATH', '')}")
-    proc = subprocess.run(
-        ["bash", "-euo", "pipefail", "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=900, env=env
-    )
+    proc = run_shell(localise(snippet("shell"), server), tmp_path, server)
     assert proc.returncode == 0, proc.stderr
     assert "100% done" in proc.stderr
     assert json.loads((tmp_path / "status.json").read_text())["status"] == "ready"
@@ -81,9 +84,152 @@ def test_sdk_quickstart(server, tmp_path):
         assert (tmp_path / name).read_bytes().startswith(b"ply\nformat binary_little_endian 1.0\n")
 
 
+def failing(code: str, sampling: str) -> str:
+    """``code`` with its upload's ``sampling`` asking to start past the clip's end: the server accepts
+    the upload (202) and its encode fails (``empty_sampling``)."""
+    assert sampling in code
+    return code.replace(sampling, sampling + ("&start=999" if "=" in sampling else " --start 999"))
+
+
+def test_curl_quickstart_stops_when_the_encode_fails(server, tmp_path):
+    proc = run_shell(failing(localise(snippet("curl"), server), "max_frames=16"), tmp_path, server)
+    assert proc.returncode != 0, proc.stdout
+    assert '"status":"failed"' in proc.stderr  # the last event, shown
+    assert not (tmp_path / "frame3.json").exists()
+
+
+def test_shell_quickstart_stops_when_the_encode_fails(server, tmp_path):
+    proc = run_shell(failing(localise(snippet("shell"), server), "--max-frames 16"), tmp_path, server)
+    assert proc.returncode == 1, proc.stdout
+    assert "fourrc upload:" in proc.stderr
+    assert not (tmp_path / "status.json").exists()
+
+
+def test_sdk_quickstart_from_the_repository_root_with_a_client_only_install(server, tmp_path):
+    """``pip install "./[client]"`` (not editable) into a fresh venv, then the SDK quickstart run from
+    the repository root: no folder of the checkout may shadow the installed ``fourrc``, and the
+    client needs neither torch nor the server stack."""
+    source = tmp_path / "checkout"  # a copy, so that the build leaves nothing in the checkout
+    shutil.copytree(
+        ROOT,
+        source,
+        ignore=shutil.ignore_patterns(
+            ".git", ".venv", ".cache", "tests", "weights", "runs", "build", "*.egg-info", "__pycache__", "node_modules"
+        ),
+    )
+    venv = tmp_path / "venv"
+    subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True, timeout=300)
+    python = venv / "bin" / "python"
+    env = {k: v for k, v in os.environ.items() if not k.startswith(("FOURRC_", "PYTHON", "VIRTUAL_ENV"))}
+    pip = subprocess.run(
+        [str(python), "-m", "pip", "install", "--quiet", f"{source}[client]"],
+        capture_output=True,
+        text=True,
+        timeout=900,
+        env=env,
+    )
+    assert pip.returncode == 0, pip.stdout + pip.stderr
+    absent = subprocess.run(
+        [
+            str(python),
+            "-c",
+            "import importlib.util as u; print([m for m in ('torch', 'fastapi', 'onnxruntime', "
+            "'redis', 'cv2') if u.find_spec(m)])",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        env=env,
+    )
+    assert absent.stdout.strip() == "[]", absent.stdout + absent.stderr
+
+    site = subprocess.run(
+        [str(python), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
+        capture_output=True,
+        text=True,
+        check=True,
+        env=env,
+    ).stdout.strip()
+    # The imports happen with the repository root as the working directory (sys.path[0] for -c);
+    # the quickstart's files are then written elsewhere.
+    prelude = (
+        "import os, fourrc, fourrc.client\n"
+        f"assert fourrc.client.__file__.startswith({site!r}), fourrc.client.__file__\n"
+        f"os.chdir({str(tmp_path)!r})\n"
+    )
+    proc = subprocess.run(
+        [str(python), "-c", prelude + localise(snippet("sdk"), server)],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=900,
+        env=env,
+    )
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.startswith("16 frames of")
+    for name in ("frame0.ply", "frame0_at_8.ply", "tracks.ply"):
+        assert (tmp_path / name).read_bytes().startswith(b"ply\nformat binary_little_endian 1.0\n")
+
+
 def test_configuration_table_is_current():
     from fourrc.server.cli_settings import settings_table
 
-    assert readme_block("settings-table") == settings_table(), (
-        "README's configuration table is stale: regenerate it from fourrc.server.cli_settings.settings_table()"
+    assert readme_block("settings-table", "docs/configuration.md") == settings_table(), (
+        "docs/configuration.md's settings table is stale: regenerate it from "
+        "fourrc.server.cli_settings.settings_table()"
     )
+
+
+def test_readme_is_short():
+    assert len(README.splitlines()) < 200, "the README is the newcomer's page: move details into docs/"
+
+
+def test_readme_says_nothing_about_the_projects_own_machines_or_ci():
+    found = re.findall(r".{0,40}(?:\bCI\b|\.ci/|our machines|this machine|project's machines).{0,40}", README)
+    assert not found, found
+
+
+# Pages the README links that other branches add; each entry goes once its file exists (the test
+# below fails until then, so the list cannot outlive its reason).
+PENDING = {"docs/viewer.png", "docs/viewer.md", "docs/exports.md", "docs/performance.md"}
+
+
+def markdown_pages() -> list[Path]:
+    return [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md")), *sorted((ROOT / "weights").glob("*/README.md"))]
+
+
+def heading_anchors(page: Path) -> set[str]:
+    """GitHub's anchors of the page's headings: lower case, punctuation dropped, spaces to '-'."""
+    text = re.sub(r"```.*?```", "", page.read_text(), flags=re.S)
+    anchors = set()
+    for heading in re.findall(r"^#{1,6} +(.+?) *$", text, re.M):
+        anchors.add(re.sub(r"[^\w\- ]", "", heading.lower()).replace(" ", "-"))
+    return anchors
+
+
+def relative_links(page: Path) -> list[str]:
+    text = re.sub(r"```.*?```", "", page.read_text(), flags=re.S)
+    text = re.sub(r"`[^`\n]*`", "", text)
+    targets = re.findall(r"\]\(([^)\s]+)(?: \"[^\"]*\")?\)", text)
+    return [t for t in targets if not re.match(r"[a-z]+:", t)]
+
+
+def test_every_relative_link_in_the_docs_resolves():
+    broken = []
+    for page in markdown_pages():
+        for target in relative_links(page):
+            path, _, anchor = target.partition("#")
+            resolved = (page.parent / path).resolve() if path else page
+            rel = resolved.relative_to(ROOT).as_posix() if resolved.is_relative_to(ROOT) else str(resolved)
+            if not resolved.exists():
+                if rel not in PENDING:
+                    broken.append(f"{page.relative_to(ROOT)}: {target}")
+            elif anchor and resolved.suffix == ".md" and anchor not in heading_anchors(resolved):
+                broken.append(f"{page.relative_to(ROOT)}: {target} (no such heading)")
+    assert not broken, broken
+    assert markdown_pages()[0] == ROOT / "README.md" and len(markdown_pages()) >= 6
+
+
+def test_pending_links_are_still_pending():
+    arrived = sorted(p for p in PENDING if (ROOT / p).exists())
+    assert not arrived, f"{arrived} now exist: remove them from PENDING in tests/test_readme.py"
