@@ -1,5 +1,5 @@
 # syntax=docker/dockerfile:1
-# fourrc server image: the same `make setup` / `make heads` steps the README uses.
+# fourrc server image: the same `make setup` / `make heads` steps as a checkout (docs/user-guide.md).
 #   docker build -t fourrc .                                   # CPU torch (default)
 #   docker build -t fourrc:cuda --build-arg TORCH_PIP_ARGS= .  # PyPI's CUDA build of torch
 ARG PYTHON_IMAGE=python:3.11-slim-bookworm
