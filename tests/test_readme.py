@@ -105,6 +105,7 @@ def test_shell_quickstart_stops_when_the_encode_fails(server, tmp_path):
     assert not (tmp_path / "status.json").exists()
 
 
+@pytest.mark.slow
 def test_sdk_quickstart_from_the_repository_root_with_a_client_only_install(server, tmp_path):
     """``pip install "./[client]"`` (not editable) into a fresh venv, then the SDK quickstart run from
     the repository root: no folder of the checkout may shadow the installed ``fourrc``, and the
