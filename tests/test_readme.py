@@ -120,37 +120,20 @@ def test_sdk_quickstart_from_the_repository_root_with_a_client_only_install(serv
     )
     venv = tmp_path / "venv"
     subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True, timeout=300)
-    python = venv / "bin" / "python"
     env = {k: v for k, v in os.environ.items() if not k.startswith(("FOURRC_", "PYTHON", "VIRTUAL_ENV"))}
-    pip = subprocess.run(
-        [str(python), "-m", "pip", "install", "--quiet", f"{source}[client]"],
-        capture_output=True,
-        text=True,
-        timeout=900,
-        env=env,
-    )
-    assert pip.returncode == 0, pip.stdout + pip.stderr
-    absent = subprocess.run(
-        [
-            str(python),
-            "-c",
-            "import importlib.util as u; print([m for m in ('torch', 'fastapi', 'onnxruntime', "
-            "'redis', 'cv2') if u.find_spec(m)])",
-        ],
-        capture_output=True,
-        text=True,
-        timeout=60,
-        env=env,
-    )
-    assert absent.stdout.strip() == "[]", absent.stdout + absent.stderr
 
-    site = subprocess.run(
-        [str(python), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
-        capture_output=True,
-        text=True,
-        check=True,
-        env=env,
-    ).stdout.strip()
+    def python(*args: str, cwd: Path = tmp_path) -> subprocess.CompletedProcess:
+        return subprocess.run(
+            [str(venv / "bin" / "python"), *args], cwd=cwd, capture_output=True, text=True, timeout=900, env=env
+        )
+
+    pip = python("-m", "pip", "install", "--quiet", f"{source}[client]")
+    assert pip.returncode == 0, pip.stdout + pip.stderr
+    server_stack = "('torch', 'fastapi', 'onnxruntime', 'redis', 'cv2')"
+    absent = python("-c", f"import importlib.util as u; print([m for m in {server_stack} if u.find_spec(m)])")
+    assert absent.stdout.strip() == "[]", absent.stdout + absent.stderr
+    site = python("-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])").stdout.strip()
+
     # The imports happen with the repository root as the working directory (sys.path[0] for -c);
     # the quickstart's files are then written elsewhere.
     prelude = (
@@ -158,14 +141,7 @@ def test_sdk_quickstart_from_the_repository_root_with_a_client_only_install(serv
         f"assert fourrc.client.__file__.startswith({site!r}), fourrc.client.__file__\n"
         f"os.chdir({str(tmp_path)!r})\n"
     )
-    proc = subprocess.run(
-        [str(python), "-c", prelude + localise(snippet("sdk"), server)],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        timeout=900,
-        env=env,
-    )
+    proc = python("-c", prelude + localise(snippet("sdk"), server), cwd=ROOT)
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.startswith("16 frames of")
     for name in ("frame0.ply", "frame0_at_8.ply", "tracks.ply"):
