@@ -14,7 +14,7 @@ EXTRAS ?= server,dev
 TESTDATA := tests/data
 ONNX_CACHE_DIR ?= $(HOME)/.cache/fourrc/onnx
 
-.PHONY: setup serve test lint format testdata heads openapi clean
+.PHONY: setup serve test lint format testdata heads openapi viewer-vendor clean
 
 setup: $(VENV)/.installed
 
@@ -60,6 +60,11 @@ serve: setup
 
 openapi: setup
 	$(PY) -m fourrc.server.openapi > openapi/openapi.json
+
+# Rebuild the viewer's bundled browser libraries (server/viewer/static/vendor/) from the versions
+# pinned in server/viewer/package-lock.json; needs npm.  The bundle is committed: serving needs none.
+viewer-vendor:
+	server/viewer/vendor.sh
 
 clean:
 	rm -rf $(VENV) .cache $(TESTDATA)

@@ -87,6 +87,46 @@ def test_every_endpoint_but_health_needs_a_valid_key(tenants):
         assert b.get("/limits").status_code == 200
 
 
+# Routes that answer without a key: the probes, the API documentation and the viewer's pages and
+# scripts (they hold no data; the viewer's calls to the API carry the key).
+OPEN_ROUTES = {
+    "/healthz": "/healthz",
+    "/readyz": "/readyz",
+    "/": "/",
+    "/docs": "/docs",
+    "/docs/oauth2-redirect": "/docs/oauth2-redirect",
+    "/redoc": "/redoc",
+    "/openapi.json": "/openapi.json",
+    "/viewer": "/viewer",
+    "/viewer/{video_id}": "/viewer/" + "0" * 32,
+    "/viewer/static": "/viewer/static/viewer.js",
+}
+
+
+def route_paths(routes):
+    """Every path an app answers (FastAPI keeps an included router's routes inside it)."""
+    for route in routes:
+        if hasattr(route, "path"):
+            yield route.path
+        else:
+            yield from route_paths(route.original_router.routes)
+
+
+def test_only_the_probes_docs_and_viewer_pages_are_open(tenants):
+    from fourrc.server.app import create_app
+
+    d, _, _ = tenants
+    routes = set(route_paths(create_app(start_services=False).routes))
+    documented = set(spec()["paths"])  # each needs a key but the probes (the test above)
+    assert routes - documented == set(OPEN_ROUTES) - {"/healthz", "/readyz"}, routes - documented
+    with client(d.url) as anon:
+        for path in OPEN_ROUTES.values():
+            r = anon.get(path, follow_redirects=False)
+            assert r.status_code in (200, 307), (path, r.status_code)
+        page = anon.get("/viewer/" + "0" * 32).text
+        assert "0" * 32 not in page  # the same page for every id: it holds nothing of the video
+
+
 def test_tenants_never_see_each_others_videos(tenants, tmp_path):
     from support import write_synthetic_video
 
