@@ -104,7 +104,7 @@ let home = { center: [0, 0, 1], radius: 1 }; // the sphere the start view fits (
 function resetView() {
   // from behind, above and right of frame 0's camera, far enough for the scene to fit the view
   const { center, radius } = home;
-  const dir = [0.35, -0.45, -1];
+  const dir = [0.3, -0.35, -1];
   const norm = Math.hypot(...dir);
   const distance = (0.8 * radius) / Math.sin(THREE.MathUtils.degToRad(camera.fov / 2));
   camera.near = distance / 1000;
@@ -215,12 +215,13 @@ function lineSegments(positions, color, opacity = 1) {
 function drawCameras() {
   cameraLines.clear();
   const depth = 0.12 * scale;
-  const frustum = (j) => G.frustumSegments(cams.extrinsics.subarray(12 * j, 12 * j + 12), cams.intrinsics.subarray(9 * j, 9 * j + 9), H, W, depth);
+  const frustum = (j, size = depth) => G.frustumSegments(cams.extrinsics.subarray(12 * j, 12 * j + 12), cams.intrinsics.subarray(9 * j, 9 * j + 9), H, W, size);
   const others = [];
   for (let j = 0; j < S; j++) if (j !== state.source && j !== state.target) others.push(...frustum(j));
   if (others.length) cameraLines.add(lineSegments(others, COLORS.frustum, 0.6));
   const target = lineSegments(frustum(state.target), COLORS.target);
-  const source = lineSegments(frustum(state.source), COLORS.source);
+  // the source's a little larger: it stays visible where the two cameras (nearly) coincide
+  const source = lineSegments(frustum(state.source, 1.25 * depth), COLORS.source);
   target.renderOrder = source.renderOrder = 2;
   cameraLines.add(target, source);
   const path = [];
