@@ -331,6 +331,33 @@ def test_without_the_key_the_page_asks_for_it(viewer, browser):
         context.close()
 
 
+def test_the_list_and_the_errors_a_person_sees(viewer, browser):
+    _, video_id, _, d, key = viewer
+    context = browser.new_context()
+    page = context.new_page()
+    # the browser reports each error answer as a "failed to load" console error
+    console = Console(page, allow=("status of 404", "status of 422"))
+    try:
+        page.goto(f"{d.url}/viewer/{'f' * 32}#key={key}")
+        page.wait_for_selector("body[data-state=error]", timeout=WAIT_MS)
+        assert f"no video with id {'f' * 32}" in page.inner_text("#message")
+        page.goto(f"{d.url}/viewer")  # the key stays with the tab
+        page.wait_for_selector("body[data-state=ready]", timeout=WAIT_MS)
+        assert page.locator(f"a[href='/viewer/{video_id}']").count() == 1
+        assert page.inner_text("#video-count") == "(1)" and "ready" in page.inner_text("#videos tbody")
+        noise = {"name": "noise.mp4", "mimeType": "video/mp4", "buffer": np.random.default_rng(0).bytes(50_000)}
+        page.set_input_files("#file", files=[noise])
+        page.click("#upload-button")
+        page.wait_for_function(
+            "() => document.getElementById('upload-text').textContent.startsWith('upload failed')", timeout=WAIT_MS
+        )
+        assert "undecodable_video, HTTP 422" in page.inner_text("#upload-text")
+        assert page.url == f"{d.url}/viewer" and page.is_enabled("#upload-button")
+        assert console.errors == []
+    finally:
+        context.close()
+
+
 def test_pages_and_scripts_are_served_with_their_headers(deployment):
     d, _ = deployment
     with httpx.Client(base_url=d.url) as http:

@@ -164,6 +164,29 @@ function loadSource(i) {
   return sources.get(i);
 }
 
+// The motion answers kept, least recently shown first: going back to a time is free within this
+// budget; past it the least recently shown time is dropped (and asked again if shown again).
+const MOTION_CACHE_BYTES = 192e6;
+const kept = new Map(); // "source:target" -> {src, j, bytes}, in the order they were last shown
+let keptBytes = 0;
+
+function touch(src, j, bytes) {
+  const key = `${src.index}:${j}`;
+  const had = kept.get(key);
+  if (had) {
+    kept.delete(key);
+    keptBytes -= had.bytes;
+  }
+  kept.set(key, { src, j, bytes });
+  keptBytes += bytes;
+  while (keptBytes > MOTION_CACHE_BYTES && kept.size > 1) {
+    const [oldest, entry] = kept.entries().next().value;
+    kept.delete(oldest);
+    keptBytes -= entry.bytes;
+    entry.src.atTarget.delete(entry.j);
+  }
+}
+
 /** P_i(τ_j) in the source's draw order: one motion query the first time, then kept. */
 function positionsAt(src, j) {
   if (!src.atTarget.has(j)) {
@@ -179,7 +202,9 @@ function positionsAt(src, j) {
     promise.catch(() => src.atTarget.delete(j));
     src.atTarget.set(j, promise);
   }
-  return src.atTarget.get(j);
+  const positions = src.atTarget.get(j);
+  if (j !== src.index) positions.then((p) => touch(src, j, p.byteLength), () => {});
+  return positions;
 }
 
 const frameURLs = new Map();
