@@ -7,6 +7,10 @@ import { msgpackDecode } from "./vendor/vendor.js";
 
 const KEY_STORAGE = "fourrc.apiKey";
 const MSGPACK = "application/msgpack";
+// Rate limited or briefly unavailable: tried again after the server's Retry-After.
+const RETRY_STATUSES = new Set([429, 503]);
+const MAX_RETRIES = 3;
+const MAX_RETRY_AFTER_S = 10;
 
 /** An error answer of the API: its HTTP status, error code and message. */
 export class ApiError extends Error {
@@ -150,13 +154,22 @@ export class Api {
     await this.keyPrompt;
   }
 
-  /** fetch() with the key; a 401 asks for a key and tries again; other errors throw ApiError. */
+  /** fetch() with the key; a 401 asks for a key and tries again; a 429 or 503 is tried again
+   * after its Retry-After (as the SDK does, a few times, never for a long wait); other errors
+   * throw ApiError. */
   async fetch(path, init = {}) {
-    for (;;) {
+    for (let retries = 0; ; ) {
       const response = await fetch(this.base + path, { ...init, headers: this.headers(init.headers) });
       if (response.status === 401) {
         const err = await errorOf(response);
         await this.renewKey(this.key ? `This key was refused: ${err.message}` : "This server needs an API key.");
+        continue;
+      }
+      const wait = Number(response.headers.get("retry-after") ?? NaN);
+      if (RETRY_STATUSES.has(response.status) && retries < MAX_RETRIES && wait >= 0 && wait <= MAX_RETRY_AFTER_S) {
+        retries++;
+        await response.body?.cancel();
+        await new Promise((resolve) => setTimeout(resolve, 1000 * Math.max(wait, 0.25)));
         continue;
       }
       if (!response.ok) throw await errorOf(response);
