@@ -219,6 +219,26 @@ def test_time_slider_runs_one_motion_query_per_new_time_and_never_the_encoder(vi
     assert console.errors == []
 
 
+def test_play_asks_each_time_once(viewer):
+    page, _, console, d, key = viewer
+    before, counts = metrics(d, key), stats(page)
+    page.click("#play-button")
+    # frames 0 (the source) and the last are known already: the loop asks the other ones, once
+    page.wait_for_function(
+        f"() => window.fourrcViewer.stats.motion === {counts['motion'] + FRAMES - 2}", timeout=WAIT_MS
+    )
+    page.wait_for_function("() => window.fourrcViewer.target === 0", timeout=WAIT_MS)  # a second loop
+    page.click("#play-button")
+    page.wait_for_timeout(400)  # the step under way ends
+    page.fill("#time", str(FRAMES - 1))
+    wait_idle(page)
+    after = metrics(d, key)
+    assert stats(page)["motion"] == counts["motion"] + FRAMES - 2
+    assert after["motion"] == before["motion"] + FRAMES - 2 and after["encoder_runs"] == before["encoder_runs"]
+    assert page.inner_text("#play-button") == "▶ Play τ"
+    assert console.errors == []
+
+
 def test_a_click_on_the_frame_tracks_that_pixel_through_every_frame(viewer):
     page, video_id, console, d, key = viewer
     H, W = page.evaluate("window.fourrcViewer.video.image_size")

@@ -337,6 +337,32 @@ async function setTarget(j) {
   applyConfidence();
 }
 
+// Play: τ steps through the frames in a loop (the first loop asks each τ once, later loops nothing).
+let playing = null;
+function togglePlay() {
+  const button = $("play-button");
+  if (playing) {
+    playing = null;
+    button.textContent = "▶ Play τ";
+    return;
+  }
+  const token = {};
+  playing = token;
+  button.textContent = "⏸ Pause";
+  (async () => {
+    while (playing === token) {
+      const j = (state.target + 1) % S;
+      $("time").value = String(j);
+      await setTarget(j);
+      await new Promise((resolve) => setTimeout(resolve, 250));
+    }
+  })().catch((err) => {
+    playing = null;
+    button.textContent = "▶ Play τ";
+    fail(err);
+  });
+}
+
 /** Tracks of processed-frame pixels of the shown source frame: one /tracks call. */
 async function track(pixels) {
   const source = state.source;
@@ -434,6 +460,7 @@ async function start() {
   for (const id of ["source", "time"]) $(id).max = String(S - 1);
   if (video.model && video.model.motion === false) {
     $("time").disabled = true;
+    $("play-button").disabled = true;
     say("This model has no motion head: the time slider is off.");
   }
   $("controls").hidden = false;
@@ -457,6 +484,7 @@ async function start() {
   $("frame-image").addEventListener("click", onFrameClick);
   canvas.addEventListener("pointerdown", onCanvasDown);
   canvas.addEventListener("pointerup", onCanvasUp);
+  $("play-button").addEventListener("click", togglePlay);
   $("grid-button").addEventListener("click", () => track(G.pixelGrid(6, 8, W, H)).catch(fail));
   $("clear-button").addEventListener("click", () => {
     state.tracks = [];
