@@ -168,7 +168,7 @@ def test_readme_says_nothing_about_the_projects_own_machines_or_ci():
 
 # Pages the README links that other branches add; each entry goes once its file exists (the test
 # below fails until then, so the list cannot outlive its reason).
-PENDING = {"docs/viewer.png", "docs/viewer.md", "docs/exports.md", "docs/performance.md"}
+PENDING = {"docs/exports.md", "docs/performance.md"}
 
 
 def markdown_pages() -> list[Path]:
