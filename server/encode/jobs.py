@@ -20,7 +20,8 @@ import redis.asyncio as aioredis
 from redis.exceptions import RedisError, WatchError
 
 from fourrc.server.ingest.identity import tenant_tag
-from fourrc.server.store.base import StoreUnavailable, new_job_generation
+from fourrc.server.jobs.generation import new_job_generation
+from fourrc.server.store.base import StoreUnavailable
 from fourrc.server.store.redis_errors import unavailable
 
 Status = Literal["queued", "encoding", "ready", "failed"]
@@ -131,7 +132,7 @@ class JobStore(abc.ABC):
         replaced the record meanwhile keeps its record (the delete came first)."""
 
     async def new_generation(self) -> str:
-        """A new job's generation (:func:`~fourrc.server.store.base.new_job_generation`) on this
+        """A new job's generation (:func:`~fourrc.server.jobs.generation.new_job_generation`) on this
         store's clock: every process that creates jobs in it shares the clock, so the order of two
         jobs of one video id (a deleted job and its re-upload) is never an artefact of two
         replicas' clock skew."""

@@ -41,6 +41,7 @@ from fourrc.server.encode.jobs import ACTIVE, JobRecord, JobStore
 from fourrc.server.encode.queue import Delivery, JobQueue
 from fourrc.server.errors import APIError, model_mismatch
 from fourrc.server.ingest.decode import Sampling, decode
+from fourrc.server.jobs.generation import job_of, same_job
 from fourrc.server.store.base import (
     AlreadyCommitted,
     IncompleteVideo,
@@ -48,8 +49,6 @@ from fourrc.server.store.base import (
     StoreFull,
     TakenOver,
     VideoMeta,
-    job_of,
-    same_job,
 )
 from fourrc.server.store.frame_images import encode_png, image_name
 

@@ -3,9 +3,6 @@
 from __future__ import annotations
 
 import abc
-import re
-import secrets
-import time
 from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass, field
 from typing import Any
@@ -21,58 +18,6 @@ class VideoGone(Exception):
 
 class IncompleteVideo(Exception):
     """A commit found frames missing (evicted while being written); nothing was published."""
-
-
-_RUN = re.compile(r"(.+)\.([0-9]+)")
-_JOB = re.compile(r"t([0-9]{19})x[0-9a-f]{12}")
-
-
-def new_job_generation(now_ns: int | None = None) -> str:
-    """A new job's generation, ``"t{creation time, ns, 19 digits}x{48 random bits, hex}"``:
-    unique, and ordered by creation, so that the latent store can tell the later of two jobs of
-    one video id (a deleted job and the re-upload that followed) without reading the job records,
-    which may live in another Redis.  The API takes the time from the job store
-    (:meth:`JobStore.new_generation`: the state Redis's clock, shared by every replica); should
-    that clock step back (a failover to another host) by more than the time between a DELETE
-    and the re-upload, the new job only loses a retry (the worker discards what the stale job
-    wrote)."""
-    return f"t{time.time_ns() if now_ns is None else now_ns:019d}x{secrets.token_hex(6)}"
-
-
-def job_of(generation: str) -> str:
-    """The job generation of latent ``generation`` ``"{job}.{run}"`` (itself when it has no run)."""
-    run = _RUN.fullmatch(generation)
-    return run[1] if run else generation
-
-
-def supersedes(current: str, new: str) -> bool:
-    """Whether a half-written video of generation ``current`` must not be replaced by the first
-    write of generation ``new``: ``current`` is a later run of the same job, or a run of a later
-    job (both jobs' generations from :func:`new_job_generation`).  The worker writes run n of job
-    generation g as ``"{g}.{n}"``; a stalled run whose job another worker took over, or whose job
-    was deleted and uploaded again, must not wipe the newer video, even on its first write.
-    Generations of any other form (jobs made before the order existed) order only by run.  (The
-    Redis store's Lua script applies the same rule.)"""
-    cur, new_ = _RUN.fullmatch(current), _RUN.fullmatch(new)
-    if not (cur and new_):
-        return False
-    if cur[1] == new_[1]:
-        return int(cur[2]) > int(new_[2])
-    cur_job, new_job = _JOB.fullmatch(cur[1]), _JOB.fullmatch(new_[1])
-    return bool(cur_job and new_job and int(cur_job[1]) > int(new_job[1]))
-
-
-def later_job(job: str, than: str) -> bool:
-    """Whether job generation ``job`` was created after job ``than`` (both from
-    :func:`new_job_generation`; a job of that form is later than any of another form, which
-    predate it)."""
-    a, b = _JOB.fullmatch(job), _JOB.fullmatch(than)
-    return bool(a and (not b or int(a[1]) > int(b[1])))
-
-
-def same_job(generation: str, job_generation: str) -> bool:
-    """Whether latent ``generation`` belongs to job ``job_generation`` (is it, or one of its runs)."""
-    return generation == job_generation or generation.startswith(job_generation + ".")
 
 
 class TakenOver(IncompleteVideo):
@@ -162,7 +107,8 @@ class LatentStore(abc.ABC):
         """Store serialised frames; ``generation`` identifies this encode (a restart starts a new one).
 
         The first write of a generation replaces a half-written video of another generation,
-        unless that is a later run of the same job or a run of a later job (:func:`supersedes`);
+        unless that is a later run of the same job or a run of a later job
+        (:func:`~fourrc.server.jobs.generation.supersedes`);
         it never replaces a published one (:class:`AlreadyCommitted`).  A later write of the same
         generation by this store object continues it.  Both raise :class:`TakenOver` (writing
         nothing) when the video belongs to another attempt (a later one, or any other once this
@@ -173,7 +119,8 @@ class LatentStore(abc.ABC):
         """Delete the video only if it belongs to job ``job_generation`` (written by any of its
         runs, and not adopted by another job since): a worker's cleanup must not remove what a
         newer job of the same video id wrote or adopted.  ``or_earlier`` (DELETE, once the record
-        is gone): also when it belongs to an earlier job (:func:`later_job`), which cannot be live
+        is gone): also when it belongs to an earlier job
+        (:func:`~fourrc.server.jobs.generation.later_job`), which cannot be live
         any more; only a later job's (a racing re-upload) is kept."""
         raise NotImplementedError
 

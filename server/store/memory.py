@@ -8,6 +8,7 @@ from collections import OrderedDict
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
+from fourrc.server.jobs.generation import discardable, supersedes
 from fourrc.server.store.base import (
     AlreadyCommitted,
     IncompleteVideo,
@@ -16,10 +17,6 @@ from fourrc.server.store.base import (
     TakenOver,
     VideoGone,
     VideoMeta,
-    job_of,
-    later_job,
-    same_job,
-    supersedes,
 )
 
 
@@ -116,9 +113,7 @@ class MemoryLatentStore(LatentStore):
             if entry is None:
                 return False
             owner = entry.adopted_by or entry.generation
-            if not same_job(owner, job_generation) and (not or_earlier or later_job(job_of(owner), job_generation)):
-                return False
-            return self._drop(video_id)
+            return discardable(owner, job_generation, or_earlier) and self._drop(video_id)
 
     async def adopt(self, video_id: str, generation: str, job_generation: str) -> bool:
         with self._lock:

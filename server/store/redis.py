@@ -25,6 +25,7 @@ import msgpack
 import redis.asyncio as aioredis
 from redis.exceptions import OutOfMemoryError, RedisError
 
+from fourrc.server.jobs import generation
 from fourrc.server.store.base import (
     AlreadyCommitted,
     IncompleteVideo,
@@ -43,31 +44,17 @@ PENDING_TTL_S = 3600
 # Bound the bytes buffered by one pipeline (redis-py buffers a pipeline in memory).
 PIPELINE_BYTES = 32 * 1024 * 1024
 
-# Lua: ``job``, the pattern of a job generation with its creation time captured (base._JOB), for
-# the scripts that order jobs.
-_LUA_JOB = "local job = '^t(' .. string.rep('%d', 19) .. ')x' .. string.rep('[0-9a-f]', 12) .. '$'\n"
-
 # The first write of a generation: replace what the key holds, writing nothing instead when that
-# is a published video (-3: base.AlreadyCommitted) or a later run "{job}.{n}" of the same job or a
-# run of a later job ({-1, holder}: base.supersedes; job times are fixed-width digit strings, so
-# they compare as strings).  ARGV: generation, pending ttl.
+# is a published video (-3: base.AlreadyCommitted) or a generation that supersedes this one
+# ({-1, holder}).  ARGV: generation, pending ttl.
 _WRITE_PREFIX = (
-    _LUA_JOB
+    generation.LUA
     + """
 local g = redis.call('HGET', KEYS[1], 'gen')
 if g == ARGV[1] then return 0 end
 if g then
   if redis.call('HEXISTS', KEYS[1], 'meta') == 1 then return -3 end
-  local gj, ga = string.match(g, '^(.+)%.(%d+)$')
-  local nj, na = string.match(ARGV[1], '^(.+)%.(%d+)$')
-  if gj and nj then
-    if gj == nj then
-      if tonumber(ga) > tonumber(na) then return {-1, g} end
-    else
-      local gt, nt = string.match(gj, job), string.match(nj, job)
-      if gt and nt and gt > nt then return {-1, g} end
-    end
-  end
+  if supersedes(g, ARGV[1]) then return {-1, g} end
 end
 redis.call('UNLINK', KEYS[1])
 redis.call('HSET', KEYS[1], 'gen', ARGV[1])
@@ -112,21 +99,13 @@ redis.call('HSET', KEYS[1], 'job', ARGV[2])
 return 1
 """
 
-# Delete the key only if it belongs to job ARGV[1]: its adopter's job if it has one, else its
-# generation is ARGV[1] or one of its runs ("{job}.{n}").
+# Delete the key only if job ARGV[1] may (generation.discardable; its owner is the job that
+# adopted it, else its generation).  ARGV: job, or_earlier ('1' or '0').
 _DISCARD = (
-    _LUA_JOB
+    generation.LUA
     + """
 local g = redis.call('HGET', KEYS[1], 'job') or redis.call('HGET', KEYS[1], 'gen')
-if not g then return 0 end
-if g == ARGV[1] or string.sub(g, 1, #ARGV[1] + 1) == ARGV[1] .. '.' then
-  return redis.call('UNLINK', KEYS[1])
-end
-if ARGV[2] == '1' then  -- or_earlier: keep only a later job's (base.later_job)
-  local gt = string.match(string.match(g, '^(.+)%.%d+$') or g, job)
-  local dt = string.match(ARGV[1], job)
-  if not (gt and (not dt or gt > dt)) then return redis.call('UNLINK', KEYS[1]) end
-end
+if g and discardable(g, ARGV[1], ARGV[2] == '1') then return redis.call('UNLINK', KEYS[1]) end
 return 0
 """
 )

@@ -67,7 +67,7 @@ async def test_job_generations_use_the_state_redis_clock_not_the_replicas(redis_
     they share: a re-upload through a replica 60 s behind is later than the deleted job."""
     import redis.asyncio as aioredis
 
-    from fourrc.server.store.base import later_job
+    from fourrc.server.jobs.generation import later_job
 
     jobs = RedisJobStore.from_url(redis_url, prefix=key_prefix)
     direct = aioredis.Redis.from_url(redis_url)

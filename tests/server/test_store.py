@@ -11,8 +11,8 @@ import msgpack
 import pytest
 import redis as redis_sync
 
+from fourrc.server.jobs.generation import job_of, new_job_generation, supersedes
 from fourrc.server.store import AlreadyCommitted, HotFrameCache, IncompleteVideo, TakenOver, VideoGone, VideoMeta
-from fourrc.server.store.base import job_of, new_job_generation, supersedes
 from fourrc.server.store.memory import MemoryLatentStore
 from fourrc.server.store.redis import RedisLatentStore, part_count
 
