@@ -3,7 +3,7 @@ state Redis so that every replica draws from the same bucket, or in process memo
 embedded server) and the number of encodes a tenant may have queued or running.
 
 The encode limit is enforced atomically where the job is created
-(:meth:`~fourrc.server.encode.jobs.JobStore.create`), after the upload is received: only then is
+(:meth:`~fourrc.server.jobs.records.JobStore.create`), after the upload is received: only then is
 its id known, and an upload of a video that is already queued, encoding or encoded is answered
 200 with that video at any limit (clients replay uploads whose answer they lost).
 On an open server every caller is the one anonymous tenant ``""``.

@@ -18,10 +18,10 @@ from fourrc.model.preprocess import spec_for
 from fourrc.server import threads
 from fourrc.server.api.schemas import ModelInfo, Preprocessing
 from fourrc.server.auth import ApiKeyAuth, KeyRing
-from fourrc.server.encode.jobs import ACTIVE, JobStore, MemoryJobStore, RedisJobStore
-from fourrc.server.encode.queue import JobQueue, MemoryJobQueue, RedisJobQueue
 from fourrc.server.encode.worker import ENCODER_RUNS, EncodeWorker
 from fourrc.server.heads.batcher import DirectHead, HeadBatcher
+from fourrc.server.jobs.queue import JobQueue, MemoryJobQueue, RedisJobQueue
+from fourrc.server.jobs.records import ACTIVE, JobStore, MemoryJobStore, RedisJobStore
 from fourrc.server.limits import MemoryTokenBucket, RedisTokenBucket, TenantLimits
 from fourrc.server.metrics import Metrics, SharedStateCollector
 from fourrc.server.query.service import Heads, QueryService

@@ -1,1 +1,1 @@
-"""Encoding: job state, the job queue (in-process or Redis Streams) and the encode worker."""
+"""Encoding: the model wrapper and the encode worker."""

@@ -37,11 +37,11 @@ from typing import Protocol
 import numpy as np
 
 from fourrc.server import threads
-from fourrc.server.encode.jobs import ACTIVE, JobRecord, JobStore
-from fourrc.server.encode.queue import Delivery, JobQueue
 from fourrc.server.errors import APIError, model_mismatch
 from fourrc.server.ingest.decode import Sampling, decode
 from fourrc.server.jobs.generation import job_of, same_job
+from fourrc.server.jobs.queue import Delivery, JobQueue
+from fourrc.server.jobs.records import ACTIVE, JobRecord, JobStore
 from fourrc.server.store.base import (
     AlreadyCommitted,
     IncompleteVideo,

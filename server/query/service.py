@@ -19,10 +19,10 @@ import numpy as np
 
 from fourrc.model.latent import FrameLatent, LatentFormatError
 from fourrc.model.world_frame import rebase_extrinsics, rebase_outputs
-from fourrc.server.encode.jobs import ACTIVE, JobStore
 from fourrc.server.errors import NotReady, Unavailable, Unprocessable, model_mismatch, unknown_video, video_gone
 from fourrc.server.heads.batcher import DirectHead, HeadBatcher, Overloaded
 from fourrc.server.ingest.identity import public_id
+from fourrc.server.jobs.records import ACTIVE, JobStore
 from fourrc.server.query.fields import GEOMETRY_FIELDS, MOTION_FIELDS
 from fourrc.server.query.sampling import bilinear
 from fourrc.server.store import HotFrameCache, LatentStore, StoreUnavailable, VideoGone, VideoMeta

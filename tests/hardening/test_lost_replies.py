@@ -19,7 +19,7 @@ import redis
 from hardening_support import Deployment, assert_error, client, upload, videos, wait_status
 from support import free_port
 
-from fourrc.server.encode.jobs import _CREATE
+from fourrc.server.jobs.records import _CREATE
 
 pytestmark = pytest.mark.redis
 

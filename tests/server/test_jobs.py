@@ -8,8 +8,8 @@ import time
 
 import pytest
 
-from fourrc.server.encode.jobs import JobRecord, MemoryJobStore, RedisJobStore, TooManyActive
-from fourrc.server.encode.queue import MemoryJobQueue, RedisJobQueue
+from fourrc.server.jobs.queue import MemoryJobQueue, RedisJobQueue
+from fourrc.server.jobs.records import JobRecord, MemoryJobStore, RedisJobStore, TooManyActive
 
 pytestmark = pytest.mark.anyio
 

@@ -280,7 +280,7 @@ def redis_url_of(store: RedisLatentStore) -> str:
 async def test_a_read_only_redis_is_unavailable_not_an_error(redis_server_factory):
     """A replica after a failover answers READONLY to writes: that is a 503 (StoreUnavailable),
     for the latent store, the job store and the rate limiter alike, not a 500."""
-    from fourrc.server.encode.jobs import JobRecord, RedisJobStore
+    from fourrc.server.jobs.records import JobRecord, RedisJobStore
     from fourrc.server.limits import RedisTokenBucket
     from fourrc.server.store import StoreUnavailable
 
@@ -351,7 +351,7 @@ async def test_a_redis_that_refuses_writes_after_a_failed_save_is_unavailable(re
     caused error: MISCONF ..." (it escaped as a ResponseError: a 500 for DELETE /videos/{id})."""
     import shutil
 
-    from fourrc.server.encode.jobs import JobRecord, RedisJobStore
+    from fourrc.server.jobs.records import JobRecord, RedisJobStore
     from fourrc.server.store import StoreUnavailable
 
     data = tmp_path / "rdb"

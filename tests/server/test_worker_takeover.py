@@ -18,10 +18,10 @@ import pytest
 
 import fourrc.server.encode.worker as worker_module
 from fourrc.server.api.routers.videos import delete_video
-from fourrc.server.encode.jobs import JobRecord, MemoryJobStore, RedisJobStore
-from fourrc.server.encode.queue import MemoryJobQueue, RedisJobQueue
 from fourrc.server.encode.worker import EncodeWorker
 from fourrc.server.jobs.generation import new_job_generation
+from fourrc.server.jobs.queue import MemoryJobQueue, RedisJobQueue
+from fourrc.server.jobs.records import JobRecord, MemoryJobStore, RedisJobStore
 from fourrc.server.store import HotFrameCache, StoreUnavailable
 from fourrc.server.store.memory import MemoryLatentStore
 from fourrc.server.store.redis import RedisLatentStore

@@ -21,12 +21,12 @@ from fourrc.model.preprocess import processed_size
 from fourrc.server.api.deps import get_services, get_tenant, reject_unknown_query, video_key
 from fourrc.server.api.docs import errors
 from fourrc.server.api.schemas import ModelInfo, VideoList, VideoStatus
-from fourrc.server.encode.jobs import ACTIVE, JobRecord, TooManyActive
 from fourrc.server.errors import Unavailable, Unprocessable, unknown_video, video_gone
 from fourrc.server.ingest.decode import Sampling, UndecodableVideo, probe
 from fourrc.server.ingest.identity import public_id, storage_id
 from fourrc.server.ingest.identity import video_id as derive_video_id
 from fourrc.server.ingest.upload import receive_upload
+from fourrc.server.jobs.records import ACTIVE, JobRecord, TooManyActive
 from fourrc.server.limits import too_many_encodes
 from fourrc.server.store import StoreUnavailable
 
