@@ -18,7 +18,7 @@ from fourrc.model.preprocess import spec_for
 from fourrc.server import threads
 from fourrc.server.api.schemas import ModelInfo, Preprocessing
 from fourrc.server.auth import ApiKeyAuth, KeyRing
-from fourrc.server.encode.worker import ENCODER_RUNS, EncodeWorker
+from fourrc.server.encode.worker import ENCODER_RUNS, EncodeWorker, WorkerOptions
 from fourrc.server.heads.batcher import DirectHead, HeadBatcher
 from fourrc.server.jobs.queue import JobQueue, MemoryJobQueue, RedisJobQueue
 from fourrc.server.jobs.records import ACTIVE, JobStore, MemoryJobStore, RedisJobStore
@@ -119,16 +119,7 @@ def build_worker(
         jobs,
         queue,
         store,
-        latent_dtype=settings.latent_dtype,
-        video_ttl_s=settings.video_ttl_s,
-        record_keep_s=settings.record_keep_s,
-        max_attempts=settings.job_max_attempts,
-        heartbeat_ms=settings.job_heartbeat_ms,
-        max_scan_frames=settings.max_source_frames,
-        max_duration_s=settings.max_duration_s,
-        max_pixels=settings.max_source_pixels,
-        job_timeout_s=settings.job_timeout_s,
-        exit_when_wedged=exit_when_wedged,
+        WorkerOptions.from_settings(settings, exit_when_wedged=exit_when_wedged),
         name=name,
         metrics=metrics,
     )

@@ -18,7 +18,7 @@ import pytest
 
 import fourrc.server.encode.worker as worker_module
 from fourrc.server.api.routers.videos import delete_video
-from fourrc.server.encode.worker import EncodeWorker
+from fourrc.server.encode.worker import EncodeWorker, WorkerOptions
 from fourrc.server.jobs.generation import new_job_generation
 from fourrc.server.jobs.queue import MemoryJobQueue, RedisJobQueue
 from fourrc.server.jobs.records import JobRecord, MemoryJobStore, RedisJobStore
@@ -77,8 +77,12 @@ async def test_a_stalled_attempt_leaves_the_video_its_successor_finished(redis_u
         queue=queue,
     )
     gate = threading.Event()
-    stalled = EncodeWorker(GatedEncoder(gate, b"a"), jobs, queue, store_a, heartbeat_ms=100_000, name="A")
-    healthy = EncodeWorker(GatedEncoder(None, b"b"), jobs, queue, store_b, heartbeat_ms=100_000, name="B")
+    stalled = EncodeWorker(
+        GatedEncoder(gate, b"a"), jobs, queue, store_a, WorkerOptions(heartbeat_ms=100_000), name="A"
+    )
+    healthy = EncodeWorker(
+        GatedEncoder(None, b"b"), jobs, queue, store_b, WorkerOptions(heartbeat_ms=100_000), name="B"
+    )
     task_a = asyncio.create_task(stalled.process(await queue.receive("A", block_ms=100)))
     await asyncio.sleep(0.4)  # A sends no heartbeat: its delivery is idle past claim_idle_ms
     await healthy.process(await queue.receive("B", block_ms=100))  # reclaimed, encoded, ready
@@ -123,8 +127,22 @@ async def _publisher_that_stalls(redis_url, key_prefix, monkeypatch, **worker_op
         queue=queue,
     )
     resume_a = _stall_before_ready(jobs_a, monkeypatch)
-    a = EncodeWorker(GatedEncoder(None, b"a"), jobs_a, queue, store_a, heartbeat_ms=100_000, name="A", **worker_options)
-    b = EncodeWorker(GatedEncoder(None, b"b"), jobs_b, queue, store_b, heartbeat_ms=100_000, name="B", **worker_options)
+    a = EncodeWorker(
+        GatedEncoder(None, b"a"),
+        jobs_a,
+        queue,
+        store_a,
+        WorkerOptions(heartbeat_ms=100_000, **worker_options),
+        name="A",
+    )
+    b = EncodeWorker(
+        GatedEncoder(None, b"b"),
+        jobs_b,
+        queue,
+        store_b,
+        WorkerOptions(heartbeat_ms=100_000, **worker_options),
+        name="B",
+    )
     return jobs_a, jobs_b, queue, store_a, store_b, a, b, resume_a
 
 
@@ -172,8 +190,8 @@ async def test_a_stale_run_of_a_deleted_job_leaves_the_reuploads_video(redis_url
         queue=queue,
     )
     _, resume_a = _stall_first_call(store_a, "write_frames", monkeypatch)
-    a = EncodeWorker(GatedEncoder(None, b"a"), jobs, queue, store_a, heartbeat_ms=50, name="A")
-    b = EncodeWorker(GatedEncoder(None, b"b"), jobs, queue, store_b, heartbeat_ms=50, name="B")
+    a = EncodeWorker(GatedEncoder(None, b"a"), jobs, queue, store_a, WorkerOptions(heartbeat_ms=50), name="A")
+    b = EncodeWorker(GatedEncoder(None, b"b"), jobs, queue, store_b, WorkerOptions(heartbeat_ms=50), name="B")
     task_a = asyncio.create_task(a.process(await queue.receive("A", block_ms=100)))
     await asyncio.sleep(0.3)
     await jobs.delete("v")  # DELETE /videos/v, then the same upload again: a new job
@@ -252,8 +270,12 @@ async def test_a_stale_run_of_a_deleted_job_never_wipes_the_reuploads_half_writt
     )
     a_reached, resume_a = _stall_first_call(store_a, "write_frames", monkeypatch)
     c_reached, resume_c = _stall_first_call(store_c, "write_extra", monkeypatch)
-    a = EncodeWorker(GatedEncoder(None, b"a"), jobs, queue, store_a, heartbeat_ms=50, name="A", max_attempts=1)
-    c = EncodeWorker(GatedEncoder(None, b"c"), jobs, queue, store_c, heartbeat_ms=50, name="C", max_attempts=1)
+    a = EncodeWorker(
+        GatedEncoder(None, b"a"), jobs, queue, store_a, WorkerOptions(heartbeat_ms=50, max_attempts=1), name="A"
+    )
+    c = EncodeWorker(
+        GatedEncoder(None, b"c"), jobs, queue, store_c, WorkerOptions(heartbeat_ms=50, max_attempts=1), name="C"
+    )
     task_a = asyncio.create_task(a.process(await queue.receive("A", block_ms=100)))
     await asyncio.wait_for(a_reached.wait(), 10)
     await jobs.delete("v")  # DELETE /videos/v, then the same upload again: a new job
@@ -294,8 +316,12 @@ async def test_a_job_failed_while_its_stale_run_wrote_leaves_no_latents(redis_ur
         queue=queue,
     )
     reached, resume = _stall_first_call(store_a, "write_frames", monkeypatch)
-    a = EncodeWorker(GatedEncoder(None, b"a"), jobs, queue, store_a, heartbeat_ms=100_000, name="A", max_attempts=1)
-    b = EncodeWorker(GatedEncoder(None, b"b"), jobs, queue, store_b, heartbeat_ms=100_000, name="B", max_attempts=1)
+    a = EncodeWorker(
+        GatedEncoder(None, b"a"), jobs, queue, store_a, WorkerOptions(heartbeat_ms=100_000, max_attempts=1), name="A"
+    )
+    b = EncodeWorker(
+        GatedEncoder(None, b"b"), jobs, queue, store_b, WorkerOptions(heartbeat_ms=100_000, max_attempts=1), name="B"
+    )
     task_a = asyncio.create_task(a.process(await queue.receive("A", block_ms=100)))
     await asyncio.wait_for(reached.wait(), 10)
     await asyncio.sleep(0.4)  # A's delivery idles past claim_idle_ms
@@ -317,7 +343,7 @@ async def test_a_delete_racing_a_reupload_leaves_the_video_the_new_job_adopted(r
     monkeypatch.setattr(worker_module, "decode", _decoded)
     VID = "0" * 32  # a public id (the open server's storage id is the same)
     jobs, queue, store = _backends(redis_url, key_prefix)
-    worker = EncodeWorker(GatedEncoder(None, b"a"), jobs, queue, store, heartbeat_ms=100_000, name="W")
+    worker = EncodeWorker(GatedEncoder(None, b"a"), jobs, queue, store, WorkerOptions(heartbeat_ms=100_000), name="W")
     await jobs.create(
         JobRecord(video_id=VID, generation=new_job_generation(), upload_path="/nonexistent"),
         replace_generation=None,
@@ -385,7 +411,7 @@ async def test_a_stale_job_with_a_clock_ahead_costs_the_current_job_one_retry(re
         index_ttl_s=60,
         queue=queue,
     )
-    worker = EncodeWorker(GatedEncoder(None, b"b"), jobs, queue, store, heartbeat_ms=100_000, name="W")
+    worker = EncodeWorker(GatedEncoder(None, b"b"), jobs, queue, store, WorkerOptions(heartbeat_ms=100_000), name="W")
     await worker.process(await queue.receive("W", block_ms=100))
     record = await jobs.get("v")
     assert record.status == "queued" and "TakenOver" in record.error  # retried, the stale video gone
@@ -413,7 +439,12 @@ async def test_a_job_that_hangs_past_its_timeout_fails_its_attempt_and_the_worke
         queue=queue,
     )
     worker = EncodeWorker(
-        GatedEncoder(gate), jobs, queue, store, name="W", max_attempts=2, job_timeout_s=0.3, heartbeat_ms=50
+        GatedEncoder(gate),
+        jobs,
+        queue,
+        store,
+        WorkerOptions(max_attempts=2, job_timeout_s=0.3, heartbeat_ms=50),
+        name="W",
     )
     await asyncio.wait_for(worker.process(await queue.receive("W", block_ms=100)), 10)
     record = await jobs.get("v")
@@ -445,7 +476,12 @@ async def test_a_worker_told_to_exit_when_wedged_stops_taking_jobs(monkeypatch):
             queue=queue,
         )
     worker = EncodeWorker(
-        GatedEncoder(gate), jobs, queue, store, name="W", max_attempts=1, job_timeout_s=0.3, exit_when_wedged=True
+        GatedEncoder(gate),
+        jobs,
+        queue,
+        store,
+        WorkerOptions(max_attempts=1, job_timeout_s=0.3, exit_when_wedged=True),
+        name="W",
     )
     try:
         await asyncio.wait_for(worker.run(asyncio.Event()), 10)  # returns by itself
@@ -463,7 +499,7 @@ async def test_a_delete_removes_an_earlier_jobs_latents_that_no_live_job_owns(re
     monkeypatch.setattr(worker_module, "decode", _decoded)
     VID = "1" * 32
     jobs, queue, store = _backends(redis_url, key_prefix)
-    worker = EncodeWorker(GatedEncoder(None, b"a"), jobs, queue, store, heartbeat_ms=100_000, name="W")
+    worker = EncodeWorker(GatedEncoder(None, b"a"), jobs, queue, store, WorkerOptions(heartbeat_ms=100_000), name="W")
     await jobs.create(
         JobRecord(video_id=VID, generation=new_job_generation(), upload_path="/nonexistent"),
         replace_generation=None,
@@ -502,7 +538,9 @@ async def test_stuck_job_threads_are_not_the_event_loops_executor(monkeypatch):
         index_ttl_s=60,
         queue=queue,
     )
-    worker = EncodeWorker(GatedEncoder(gate), jobs, queue, store, name="W", max_attempts=1, job_timeout_s=0.2)
+    worker = EncodeWorker(
+        GatedEncoder(gate), jobs, queue, store, WorkerOptions(max_attempts=1, job_timeout_s=0.2), name="W"
+    )
     try:
         await asyncio.wait_for(worker.process(await queue.receive("W", block_ms=100)), 10)
         assert worker.wedged and (await jobs.get("v")).error_code == "encode_timeout"
@@ -527,7 +565,9 @@ async def test_an_encoders_own_timeout_error_is_not_read_as_the_job_timeout(monk
         index_ttl_s=60,
         queue=queue,
     )
-    worker = EncodeWorker(_RaisesTimeoutError(), jobs, queue, store, name="W", max_attempts=1, job_timeout_s=60)
+    worker = EncodeWorker(
+        _RaisesTimeoutError(), jobs, queue, store, WorkerOptions(max_attempts=1, job_timeout_s=60), name="W"
+    )
     await worker.process(await queue.receive("W", block_ms=100))
     record = await jobs.get("v")
     assert record.status == "failed" and record.error_code == "attempts_exhausted"
@@ -554,7 +594,7 @@ async def test_a_handed_back_jobs_thread_does_not_rewrite_the_requeued_record(mo
         index_ttl_s=60,
         queue=queue,
     )
-    worker = EncodeWorker(_SlowReporter(), jobs, queue, store, name="W", heartbeat_ms=50)
+    worker = EncodeWorker(_SlowReporter(), jobs, queue, store, WorkerOptions(heartbeat_ms=50), name="W")
     stop = asyncio.Event()
     running = asyncio.create_task(worker.run(stop, grace_s=0.1))
     await asyncio.sleep(0.2)
@@ -624,7 +664,9 @@ async def test_a_stop_iteration_from_the_encoder_fails_the_attempt(monkeypatch):
         index_ttl_s=60,
         queue=queue,
     )
-    worker = EncodeWorker(RaisesStopIteration(), jobs, queue, store, name="W", max_attempts=1, job_timeout_s=2)
+    worker = EncodeWorker(
+        RaisesStopIteration(), jobs, queue, store, WorkerOptions(max_attempts=1, job_timeout_s=2), name="W"
+    )
     await asyncio.wait_for(worker.process(await queue.receive("W", block_ms=100)), 10)
     record = await jobs.get("v")
     assert record.status == "failed" and record.error_code == "attempts_exhausted" and not worker.wedged
