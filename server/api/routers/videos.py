@@ -25,9 +25,9 @@ from fourrc.server.errors import Unavailable, Unprocessable, unknown_video, vide
 from fourrc.server.ingest.decode import Sampling, UndecodableVideo, probe
 from fourrc.server.ingest.identity import public_id, storage_id
 from fourrc.server.ingest.identity import video_id as derive_video_id
-from fourrc.server.ingest.upload import receive_upload
-from fourrc.server.jobs.records import ACTIVE, JobRecord, TooManyActive
-from fourrc.server.limits import too_many_encodes
+from fourrc.server.ingest.upload import ReceivedUpload, receive_upload
+from fourrc.server.jobs.records import ACTIVE, JobRecord
+from fourrc.server.jobs.submit import JobSubmitter
 from fourrc.server.store import StoreUnavailable
 
 router = APIRouter(tags=["videos"], dependencies=[Depends(get_tenant), Depends(reject_unknown_query)])
@@ -119,13 +119,6 @@ def _status_response(record: JobRecord, services, status_code: int) -> JSONRespo
     )
 
 
-async def _guard(coro):
-    try:
-        return await coro
-    except StoreUnavailable as exc:
-        raise Unavailable(str(exc), retry_after_s=2) from exc
-
-
 @router.post(
     "/videos",
     status_code=202,
@@ -168,84 +161,34 @@ async def upload_video(
     sampling = Sampling(max_frames=max_frames, stride=stride, fps=fps, start=start, end=end)
     upload = await receive_upload(request, settings.upload_dir, settings.max_upload_bytes)
     try:
-        try:
-            found = await asyncio.to_thread(
-                probe, upload.path, settings.max_source_frames, settings.max_duration_s, settings.max_source_pixels
-            )
-        except UndecodableVideo:
-            services.metrics.uploads.labels(outcome="undecodable").inc()
-            raise
-        check_processed_size(found.height, found.width, resolution, services.preprocessing.resize)
-        info = services.model_info
-        pid = derive_video_id(
-            upload.sha256,
-            info.hash,
-            {"sampling": sampling.to_dict(), "resolution": resolution},
-            tenant_salt=services.tenant_salt(tenant),
+        vid = await _video_id_of(upload, sampling, resolution, services, tenant)
+    except BaseException:
+        upload.discard()
+        raise
+    submitter = JobSubmitter(services.jobs, services.queue, services.store, settings, services.metrics)
+    submitted = await submitter.submit(upload, vid, sampling, resolution, services.model_info, tenant)
+    return _status_response(submitted.record, services, 202 if submitted.accepted else 200)
+
+
+async def _video_id_of(upload: ReceivedUpload, sampling: Sampling, resolution: int, services, tenant: str) -> str:
+    """The storage id of the upload's video: 422 unless it decodes within the limits and its
+    processed frames are large enough for the heads."""
+    settings = services.settings
+    try:
+        found = await asyncio.to_thread(
+            probe, upload.path, settings.max_source_frames, settings.max_duration_s, settings.max_source_pixels
         )
-        vid = storage_id(pid, tenant)
-        existing = await _guard(services.jobs.get(vid))
-        if existing is not None and existing.status == "queued" and not Path(existing.upload_path).exists():
-            # a job whose upload file is gone (removed from the upload folder, or a folder the
-            # replicas do not share) can never run: this upload replaces it
-            log.warning("replacing a queued job without its upload file", extra={"video_id": vid})
-        elif existing is not None:
-            if existing.status in ACTIVE:
-                services.metrics.uploads.labels(outcome="duplicate").inc()
-                return _status_response(existing, services, 200)
-            if existing.status == "ready" and await _guard(services.store.get_meta(vid)) is not None:
-                services.metrics.uploads.labels(outcome="cached").inc()
-                return _status_response(existing, services, 200)
-        generation = await _guard(services.jobs.new_generation())
-        path = upload.path.with_name(f"{vid}-{generation}.video")
-        upload.path.rename(path)
-        upload.path = path
-        now = time.time()
-        record = JobRecord(
-            video_id=vid,
-            generation=generation,
-            upload_path=str(path),
-            upload_bytes=upload.nbytes,
-            content_sha256=upload.sha256,
-            sampling=sampling.to_dict(),
-            resolution=resolution,
-            model_hash=info.hash,
-            preset=info.preset,
-            tenant=tenant,
-            created_at=now,
-            updated_at=now,
-        )
-        try:  # the record and its queue message, together
-            created = await _guard(
-                services.jobs.create(
-                    record,
-                    replace_generation=existing.generation if existing else None,
-                    index_ttl_s=settings.video_ttl_s + settings.record_keep_s,
-                    max_active=settings.max_encodes_per_tenant,
-                    queue=services.queue,
-                )
-            )
-        except TooManyActive:
-            services.metrics.uploads.labels(outcome="limited").inc()
-            raise too_many_encodes(settings.max_encodes_per_tenant) from None
-        except Unavailable:
-            # the outcome is unknown (a lost reply): the record may exist and point at the file,
-            # so leave it (remove_orphan_uploads deletes it later if no job took it)
-            upload = None
-            raise
-        if not created:  # another request for the same video won the race
-            current = await _guard(services.jobs.get(vid))
-            services.metrics.uploads.labels(outcome="duplicate").inc()
-            if current is None:
-                raise Unavailable("concurrent upload of the same video; retry", retry_after_s=1)
-            return _status_response(current, services, 200)
-        upload = None  # the worker owns the file now
-        services.metrics.uploads.labels(outcome="accepted").inc()
-        log.info("upload accepted (%d bytes)", record.upload_bytes, extra={"video_id": vid})
-        return _status_response(record, services, 202)
-    finally:
-        if upload is not None:
-            upload.discard()
+    except UndecodableVideo:
+        services.metrics.uploads.labels(outcome="undecodable").inc()
+        raise
+    check_processed_size(found.height, found.width, resolution, services.preprocessing.resize)
+    pid = derive_video_id(
+        upload.sha256,
+        services.model_info.hash,
+        {"sampling": sampling.to_dict(), "resolution": resolution},
+        tenant_salt=services.tenant_salt(tenant),
+    )
+    return storage_id(pid, tenant)
 
 
 def check_processed_size(height: int, width: int, resolution: int, resize: str = "round") -> None:
@@ -262,7 +205,7 @@ def check_processed_size(height: int, width: int, resolution: int, resize: str =
 
 async def _record(services, video_id: str, tenant: str) -> JobRecord:
     """The caller's record of ``video_id`` (a storage id), or the one 404 for every other case."""
-    record = await _guard(services.jobs.get(video_id))
+    record = await services.jobs.get(video_id)
     if record is None or record.tenant != tenant:
         raise unknown_video(video_id)
     return record
@@ -277,7 +220,7 @@ async def list_videos(
     services=Depends(get_services),
     tenant: str = Depends(get_tenant),
 ):
-    records, total = await _guard(services.jobs.list_videos(tenant, limit, offset))
+    records, total = await services.jobs.list_videos(tenant, limit, offset)
     videos = [status_of(r, services) for r in records if r.tenant == tenant]
     return VideoList(videos=videos, total=total, limit=limit, offset=offset)
 
@@ -289,7 +232,7 @@ async def get_video(video_id: str = VideoId, services=Depends(get_services), ten
     key = video_key(video_id, tenant)
     record = await _record(services, key, tenant)
     status = status_of(record, services)
-    if status.status == "expired" or (record.status == "ready" and await _guard(services.store.get_meta(key)) is None):
+    if status.status == "expired" or (record.status == "ready" and await services.store.get_meta(key) is None):
         raise video_gone(key)
     return status
 
@@ -305,11 +248,11 @@ async def delete_video(video_id: str = VideoId, services=Depends(get_services), 
     record = await _record(services, key, tenant)
     # only the record read: an upload of the same file that replaced it meanwhile stands (this
     # DELETE came first)
-    await _guard(services.jobs.delete(key, record.generation))
+    await services.jobs.delete(key, record.generation)
     # this job's latents (its runs', or a video it adopted) and an earlier job's (a record lost, a
     # stale run's late publish): only a new upload of the same file, accepted since the record
     # went, may have adopted or written the video meanwhile
-    await _guard(services.store.discard(key, record.generation, or_earlier=True))
+    await services.store.discard(key, record.generation, or_earlier=True)
     services.hot_cache.drop_video(key)
     if record.status in ACTIVE:
         Path(record.upload_path).unlink(missing_ok=True)
