@@ -25,7 +25,7 @@ import httpx
 import msgpack
 import numpy as np
 
-from fourrc import __version__
+from fourrc import __version__, arrays
 
 from .errors import (
     APIConnectionError,
@@ -245,23 +245,11 @@ class _UploadBody:
 
 
 # -- wire decoding ---------------------------------------------------------------------------
-def decode_arrays(obj: Any) -> Any:
-    """msgpack document -> the same tree with every ``{dtype, shape, data}`` map as a numpy array
-    (zero-copy, read-only)."""
-    if isinstance(obj, dict):
-        if len(obj) == 3 and "dtype" in obj and "shape" in obj and "data" in obj and isinstance(obj["data"], bytes):
-            return np.frombuffer(obj["data"], dtype=np.dtype(obj["dtype"])).reshape(obj["shape"])
-        return {k: decode_arrays(v) for k, v in obj.items()}
-    if isinstance(obj, list):
-        return [decode_arrays(v) for v in obj]
-    return obj
-
-
 def read_document(response: httpx.Response) -> Any:
     """The decoded body: msgpack (arrays as numpy) or JSON (arrays as nested lists)."""
     ctype = response.headers.get("content-type", "").split(";")[0].strip().lower()
     if ctype in ("application/msgpack", "application/x-msgpack", "application/vnd.msgpack"):
-        return decode_arrays(msgpack.unpackb(response.content, raw=False))
+        return arrays.decode_tree(msgpack.unpackb(response.content, raw=False))
     return response.json()
 
 

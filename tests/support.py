@@ -9,7 +9,6 @@ import time
 from pathlib import Path
 
 import httpx
-import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -126,17 +125,10 @@ def assert_error(r: httpx.Response, status: int, code: str | None = None) -> dic
 def msgpack_arrays(r: httpx.Response):
     import msgpack
 
-    def arrays(doc):
-        if isinstance(doc, dict) and set(doc) == {"dtype", "shape", "data"}:
-            return np.frombuffer(doc["data"], dtype=np.dtype(doc["dtype"])).reshape(doc["shape"])
-        if isinstance(doc, dict):
-            return {k: arrays(v) for k, v in doc.items()}
-        if isinstance(doc, list):
-            return [arrays(v) for v in doc]
-        return doc
+    from fourrc import arrays
 
     assert r.status_code == 200, r.text
-    return arrays(msgpack.unpackb(r.content))
+    return arrays.decode_tree(msgpack.unpackb(r.content))
 
 
 def readme_block(name: str) -> str:

@@ -1,8 +1,9 @@
 """Response encoding: JSON (arrays as nested lists) or msgpack (arrays as raw bytes).
 
 ``Accept: application/msgpack`` (also ``application/x-msgpack``, ``application/vnd.msgpack``)
-gives every numpy array as a map ``{"dtype": "<f4", "shape": [...], "data": <bytes>}`` with the
-raw little-endian bytes; anything else gets JSON with arrays as nested lists.
+gives every numpy array as a map ``{"dtype": "<f4", "shape": [...], "data": <bytes>}``
+(:mod:`fourrc.arrays`: raw bytes, little-endian, C order); anything else gets JSON with arrays as
+nested lists.
 """
 
 from __future__ import annotations
@@ -16,32 +17,14 @@ import numpy as np
 from starlette.requests import Request
 from starlette.responses import Response
 
+from fourrc import arrays
+
 MSGPACK_TYPES = ("application/msgpack", "application/x-msgpack", "application/vnd.msgpack")
 
 
 def wants_msgpack(request: Request) -> bool:
     accept = request.headers.get("accept", "").lower()
     return any(t in accept for t in MSGPACK_TYPES)
-
-
-def _le(a: np.ndarray) -> np.ndarray:
-    a = np.ascontiguousarray(a)
-    return a.astype(a.dtype.newbyteorder("<"), copy=False)
-
-
-def _to_msgpack_tree(obj: Any) -> Any:
-    if isinstance(obj, np.ndarray):
-        a = _le(obj)
-        # (memoryview cannot cast an empty array: no bytes to give, e.g. tracks with no targets)
-        data = memoryview(a).cast("B") if a.size else b""
-        return {"dtype": a.dtype.str, "shape": list(a.shape), "data": data}
-    if isinstance(obj, dict):
-        return {k: _to_msgpack_tree(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [_to_msgpack_tree(v) for v in obj]
-    if isinstance(obj, np.generic):
-        return obj.item()
-    return obj
 
 
 def _finite(x: float) -> float | None:
@@ -68,7 +51,7 @@ class MsgpackResponse(Response):
     media_type = "application/msgpack"
 
     def render(self, content: Any) -> bytes:
-        return msgpack.packb(_to_msgpack_tree(content), use_bin_type=True)
+        return msgpack.packb(arrays.encode_tree(content), use_bin_type=True)
 
 
 class ArrayJSONResponse(Response):
@@ -81,14 +64,3 @@ class ArrayJSONResponse(Response):
 def array_response(request: Request, content: Any, status_code: int = 200, headers=None) -> Response:
     cls = MsgpackResponse if wants_msgpack(request) else ArrayJSONResponse
     return cls(content, status_code=status_code, headers=headers)
-
-
-def decode_msgpack_arrays(obj: Any) -> Any:
-    """Inverse of the msgpack encoding (used by tests and the SDK's mirror of it)."""
-    if isinstance(obj, dict) and set(obj) == {"dtype", "shape", "data"}:
-        return np.frombuffer(obj["data"], dtype=np.dtype(obj["dtype"])).reshape(obj["shape"])
-    if isinstance(obj, dict):
-        return {k: decode_msgpack_arrays(v) for k, v in obj.items()}
-    if isinstance(obj, list):
-        return [decode_msgpack_arrays(v) for v in obj]
-    return obj

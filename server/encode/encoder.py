@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from fourrc.server.query.service import pack_array
+from fourrc import arrays
 
 
 @dataclass
@@ -79,7 +79,7 @@ class ModelEncoder:
         first = records[0]
         return Encoded(
             frames=blobs,
-            camera_tokens=pack_array(cams),
+            camera_tokens=arrays.pack(cams),
             reference_view=int(latent.reference_view),
             patch_grid=tuple(first.patch_grid),
             image_size=tuple(first.image_size),

@@ -14,9 +14,9 @@ from __future__ import annotations
 import asyncio
 from dataclasses import dataclass
 
-import msgpack
 import numpy as np
 
+from fourrc import arrays
 from fourrc.model.latent import FrameLatent, LatentFormatError
 from fourrc.model.world_frame import rebase_extrinsics, rebase_outputs
 from fourrc.server.errors import NotReady, Unavailable, Unprocessable, model_mismatch, unknown_video, video_gone
@@ -27,17 +27,6 @@ from fourrc.server.query.fields import GEOMETRY_FIELDS, MOTION_FIELDS
 from fourrc.server.query.sampling import bilinear
 from fourrc.server.store import HotFrameCache, LatentStore, StoreUnavailable, VideoGone, VideoMeta
 from fourrc.server.store.frame_images import decode_png, image_name
-
-
-def pack_array(a: np.ndarray) -> bytes:
-    """A small self-describing array blob (used for per-video extras such as camera tokens)."""
-    a = np.ascontiguousarray(a)
-    return msgpack.packb({"dtype": a.dtype.str, "shape": list(a.shape), "data": a.tobytes()})
-
-
-def unpack_array(blob: bytes) -> np.ndarray:
-    d = msgpack.unpackb(blob)
-    return np.frombuffer(d["data"], dtype=np.dtype(d["dtype"])).reshape(d["shape"])
 
 
 @dataclass
@@ -311,7 +300,7 @@ class QueryService:
         if cached is None:
             blob = await self._read_extra(meta, "cams")
             try:
-                tokens = unpack_array(blob).astype(np.float32)
+                tokens = arrays.unpack(blob).astype(np.float32)
                 if tokens.ndim != 2 or tokens.shape[0] != meta.n_frames:
                     raise ValueError(f"camera tokens of shape {tokens.shape}")
             except Exception as exc:
