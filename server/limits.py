@@ -18,9 +18,8 @@ import time
 import redis.asyncio as aioredis
 from redis.exceptions import RedisError
 
-from fourrc.server.errors import RateLimited, Unavailable
+from fourrc.server.errors import RateLimited
 from fourrc.server.ingest.identity import tenant_tag
-from fourrc.server.store.base import StoreUnavailable
 from fourrc.server.store.redis_errors import unavailable
 
 
@@ -108,10 +107,7 @@ class TenantLimits:
     async def before_query(self, tenant: str) -> None:
         if self.bucket is None:
             return
-        try:
-            wait = await self.bucket.take(f"q:{tenant_tag(tenant) or '_'}")
-        except StoreUnavailable as exc:
-            raise Unavailable(str(exc), retry_after_s=2) from exc
+        wait = await self.bucket.take(f"q:{tenant_tag(tenant) or '_'}")
         if wait > 0:
             raise RateLimited(
                 f"query rate limit of {self.bucket.rate:g}/s (burst {self.bucket.burst}) reached; "

@@ -72,7 +72,7 @@ def install(app: FastAPI) -> None:
 
     @app.exception_handler(StoreUnavailable)
     async def store_unavailable(request: Request, exc: StoreUnavailable):
-        # a safety net: the routers turn these into 503 themselves where they can
+        # the one place a store that cannot be reached becomes a 503: code below the routers raises it as is
         return await api_error(request, Unavailable(str(exc), retry_after_s=2))
 
     @app.exception_handler(RequestValidationError)

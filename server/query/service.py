@@ -63,15 +63,12 @@ class QueryService:
     async def meta(self, video_id: str) -> VideoMeta:
         """The committed video, or the documented miss: 404 unknown, 409 not ready or encoded by
         another model (``model_mismatch``), 410 gone."""
-        try:
-            meta = await self.store.get_meta(video_id)
-            if meta is not None:
-                if self.model_hash and meta.model_hash != self.model_hash:
-                    raise model_mismatch(video_id, meta.model_hash, self.model_hash)
-                return meta
-            record = await self.jobs.get(video_id)
-        except StoreUnavailable as exc:
-            raise Unavailable(str(exc), retry_after_s=2) from exc
+        meta = await self.store.get_meta(video_id)
+        if meta is not None:
+            if self.model_hash and meta.model_hash != self.model_hash:
+                raise model_mismatch(video_id, meta.model_hash, self.model_hash)
+            return meta
+        record = await self.jobs.get(video_id)
         if self.metrics is not None:
             self.metrics.cache_misses.inc()
         if record is None:
@@ -125,8 +122,6 @@ class QueryService:
                 blobs = await self.store.read_frames(meta, missing)
             except VideoGone as exc:
                 raise video_gone(meta.video_id) from exc
-            except StoreUnavailable as exc:
-                raise Unavailable(str(exc), retry_after_s=2) from exc
             for i, blob in zip(missing, blobs):
                 try:
                     frame = FrameLatent.from_bytes(blob)
@@ -316,8 +311,6 @@ class QueryService:
             return await self.store.read_extra(meta, name)
         except VideoGone as exc:
             raise video_gone(meta.video_id) from exc
-        except StoreUnavailable as exc:
-            raise Unavailable(str(exc), retry_after_s=2) from exc
 
     async def frame_png(self, meta: VideoMeta, index: int) -> bytes:
         """Frame ``index`` as the encoder saw it, PNG (``store.frame_images``)."""
