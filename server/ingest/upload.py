@@ -94,66 +94,72 @@ async def receive_upload(request: Request, upload_dir: Path, max_bytes: int) -> 
     return ReceivedUpload(path=final, sha256=sink.hash.hexdigest(), nbytes=sink.nbytes, filename=filename)
 
 
-async def _receive_multipart(request: Request, sink: _Sink, boundary: bytes | None) -> str | None:
-    if not boundary:
-        raise BadRequest("multipart/form-data without a boundary", code="bad_multipart")
-    state = {
-        "headers": {},
-        "field": b"",
-        "value": b"",
-        "target": False,
-        "taken": False,
-        "filename": None,
-        "done": False,
-    }
+class _FilePart:
+    """The multipart parser's callbacks: the video's part goes to ``sink``, the others nowhere."""
 
-    def on_part_begin():
-        state["headers"] = {}
+    CALLBACKS = (
+        "on_part_begin",
+        "on_header_field",
+        "on_header_value",
+        "on_header_end",
+        "on_headers_finished",
+        "on_part_data",
+        "on_part_end",
+        "on_end",
+    )
 
-    def on_header_field(data, start, end):
-        state["field"] += data[start:end]
+    def __init__(self, sink: _Sink):
+        self.sink = sink
+        self.headers: dict[str, bytes] = {}
+        self.field, self.value = b"", b""
+        self.target = False  # the part being parsed is the video
+        self.taken = False  # the video's part has begun
+        self.filename: str | None = None
+        self.done = False  # the closing boundary was read
 
-    def on_header_value(data, start, end):
-        state["value"] += data[start:end]
+    def callbacks(self) -> dict:
+        return {name: getattr(self, name) for name in self.CALLBACKS}
 
-    def on_header_end():
-        state["headers"][state["field"].decode("latin-1").lower()] = state["value"]
-        state["field"], state["value"] = b"", b""
+    def on_part_begin(self):
+        self.headers = {}
 
-    def on_headers_finished():
-        _, disp = parse_options_header(state["headers"].get("content-disposition", b""))
+    def on_header_field(self, data, start, end):
+        self.field += data[start:end]
+
+    def on_header_value(self, data, start, end):
+        self.value += data[start:end]
+
+    def on_header_end(self):
+        self.headers[self.field.decode("latin-1").lower()] = self.value
+        self.field, self.value = b"", b""
+
+    def on_headers_finished(self):
+        _, disp = parse_options_header(self.headers.get("content-disposition", b""))
         is_file = b"filename" in disp
         name = disp.get(b"name", b"")
         # The video is the part named "file", else the first part that carries a file name.
-        state["target"] = not state["taken"] and (name == b"file" or is_file)
-        if state["target"]:
-            state["taken"] = True
+        self.target = not self.taken and (name == b"file" or is_file)
+        if self.target:
+            self.taken = True
             fn = disp.get(b"filename")
-            state["filename"] = fn.decode("utf-8", "replace") if fn else None
+            self.filename = fn.decode("utf-8", "replace") if fn else None
 
-    def on_part_data(data, start, end):
-        if state["target"]:
-            sink.write(data[start:end])
+    def on_part_data(self, data, start, end):
+        if self.target:
+            self.sink.write(data[start:end])
 
-    def on_part_end():
-        state["target"] = False
+    def on_part_end(self):
+        self.target = False
 
-    def on_end():
-        state["done"] = True
+    def on_end(self):
+        self.done = True
 
-    parser = MultipartParser(
-        boundary,
-        {
-            "on_part_begin": on_part_begin,
-            "on_header_field": on_header_field,
-            "on_header_value": on_header_value,
-            "on_header_end": on_header_end,
-            "on_headers_finished": on_headers_finished,
-            "on_part_data": on_part_data,
-            "on_part_end": on_part_end,
-            "on_end": on_end,
-        },
-    )
+
+async def _receive_multipart(request: Request, sink: _Sink, boundary: bytes | None) -> str | None:
+    if not boundary:
+        raise BadRequest("multipart/form-data without a boundary", code="bad_multipart")
+    part = _FilePart(sink)
+    parser = MultipartParser(boundary, part.callbacks())
     try:
         async for chunk in request.stream():
             parser.write(chunk)
@@ -162,8 +168,8 @@ async def _receive_multipart(request: Request, sink: _Sink, boundary: bytes | No
         raise
     except Exception as exc:  # python-multipart raises its own parse errors
         raise BadRequest(f"malformed multipart body: {exc}", code="bad_multipart") from exc
-    if not state["taken"]:
+    if not part.taken:
         raise BadRequest("multipart body has no 'file' part", code="bad_multipart")
-    if not state["done"]:  # no closing boundary: the body was cut short
+    if not part.done:  # no closing boundary: the body was cut short
         raise BadRequest("multipart body ends before its closing boundary", code="bad_multipart")
-    return state["filename"]
+    return part.filename
