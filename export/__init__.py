@@ -3,7 +3,7 @@
 Names are exported lazily, so that the API process can ``load_heads`` (numpy + onnxruntime) without
 importing torch, which only the exporter needs::
 
-    from fourrc.export import load_heads, Heads, HeadSession, StaleExportError   # no torch
+    from fourrc.export import load_heads, HeadSessions, HeadSession, StaleExportError   # no torch
     from fourrc.export import export_heads, ensure_export                        # torch
 """
 
@@ -26,7 +26,7 @@ _EXPORTS: dict[str, str] = {
     "check_export": "manifest",
     # runtime (numpy + onnxruntime)
     "load_heads": "runtime",
-    "Heads": "runtime",
+    "HeadSessions": "runtime",
     "HeadSession": "runtime",
     "TensorSpec": "runtime",
     "session_options": "runtime",

@@ -190,7 +190,7 @@ class HeadSession:
 
 
 @dataclass
-class Heads:
+class HeadSessions:
     """The loaded head sessions of one export: ``geometry``, ``camera``, ``motion`` (None when the
     checkpoint has no motion head), the ``manifest`` dict and the ``export_dir``."""
 
@@ -220,7 +220,7 @@ def load_heads(
     providers: Sequence | None = None,
     warmup: bool = True,
     spinning: bool = False,
-) -> Heads:
+) -> HeadSessions:
     """Open the export at ``export_dir``: one ``InferenceSession`` per head, each warmed up once.
 
     ``checkpoint_hash``: the ``CheckpointInfo.hash`` of the checkpoint the server loaded; an
@@ -244,7 +244,9 @@ def load_heads(
         if warmup:
             sess.run(sess.example_feeds())  # first run allocates the arenas
         sessions[name] = sess
-    heads = Heads(export_dir=export_dir, manifest=manifest, providers=tuple(sessions["geometry"].providers), **sessions)
+    heads = HeadSessions(
+        export_dir=export_dir, manifest=manifest, providers=tuple(sessions["geometry"].providers), **sessions
+    )
     log.info(
         "fourrc export %s loaded (checkpoint %s, providers %s, %d intra-op threads)",
         export_dir,

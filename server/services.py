@@ -13,6 +13,7 @@ import hashlib
 import logging
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from fourrc.model.preprocess import spec_for
 from fourrc.server import threads
@@ -24,11 +25,14 @@ from fourrc.server.jobs.queue import JobQueue, MemoryJobQueue, RedisJobQueue
 from fourrc.server.jobs.records import ACTIVE, JobStore, MemoryJobStore, RedisJobStore
 from fourrc.server.limits import MemoryTokenBucket, RedisTokenBucket, TenantLimits
 from fourrc.server.metrics import Metrics, SharedStateCollector
-from fourrc.server.query.service import Heads, QueryService
+from fourrc.server.query.service import HeadBatchers, QueryService
 from fourrc.server.settings import Settings
 from fourrc.server.store import HotFrameCache, LatentStore
 from fourrc.server.store.memory import MemoryLatentStore
 from fourrc.server.store.redis import RedisLatentStore
+
+if TYPE_CHECKING:  # onnxruntime is imported when the sessions load, not with this module
+    from fourrc.export import HeadSessions
 
 log = logging.getLogger("fourrc.server")
 
@@ -142,7 +146,7 @@ class Services:
         self.default_max_frames = settings.default_max_frames or 0
         self.preprocessing = None  # the model's PreprocessSpec, once loaded
         self.query: QueryService | None = None
-        self.heads = None
+        self.sessions: HeadSessions | None = None  # the heads' ONNX Runtime sessions, once loaded
         self.worker: EncodeWorker | None = None
         self.init_state = "starting"
         self.shared_snapshot: dict | None = None
@@ -198,26 +202,7 @@ class Services:
         try:
             self.init_state = "loading model"
             model, info = await threads.in_thread(load_model, self.settings, name="load-model")
-            spec = spec_for(model.config)
-            self.preprocessing = spec
-            self.default_resolution = (
-                self.settings.default_resolution
-                or model.config.default_resolution
-                or (spec.resolution if model.preset.released_design else 252)
-            )  # 252: an untrained fourrc model's
-            self.default_max_frames = self.settings.default_max_frames or spec.max_frames or 32
-            self.model_info = ModelInfo(
-                hash=info.hash,
-                preset=info.preset,
-                trained=bool(getattr(info, "trained", True)),
-                motion=model.motion_head is not None,
-                format=info.format,
-                preprocessing=Preprocessing(
-                    **{**spec.to_dict(), "resolution": self.default_resolution, "max_frames": self.default_max_frames}
-                ),
-            )
-            if not self.model_info.trained:
-                log.warning("serving an UNTRAINED model: answers have the right shapes but no meaning")
+            self._describe_model(model, info)
             self.init_state = "exporting heads"
             from fourrc.export import ensure_export, load_heads
 
@@ -225,43 +210,12 @@ class Services:
                 ensure_export, model, info, self.settings.onnx_cache_dir, name="export"
             )
             self.init_state = "loading ONNX sessions"
-            self.heads = await threads.in_thread(
+            self.sessions = await threads.in_thread(
                 load_heads, Path(export_dir), info.hash, self.settings.ort_threads, name="load-heads"
             )
-            s = self.settings
-
-            def mk(name, sess):
-                return HeadBatcher(
-                    name,
-                    sess.run,
-                    max_batch=s.batch_max_size,
-                    max_wait_ms=s.batch_max_wait_ms,
-                    max_queue=s.query_queue_max,
-                    metrics=self.metrics,
-                )
-
-            batchers = Heads(
-                geometry=mk("geometry", self.heads.geometry),
-                camera=DirectHead("camera", self.heads.camera.run, self.metrics),
-                motion=mk("motion", self.heads.motion) if self.heads.motion is not None else None,
-            )
-            self.query = QueryService(
-                self.store,
-                self.jobs,
-                batchers,
-                self.hot_cache,
-                self.metrics,
-                max_track_points=s.max_track_points,
-                max_batch_pairs=s.max_batch_pairs,
-                model_hash=info.hash,
-            )
-            if s.runs_embedded_worker:
-                self.worker = build_worker(
-                    s, model, info, self.jobs, self.queue, self.store, self.metrics, name="embedded"
-                )
-                self._tasks.append(
-                    asyncio.create_task(self.worker.run(self._stop, grace_s=s.worker_grace_s), name="fourrc-worker")
-                )
+            self.query = self._query_service(self.sessions, info.hash)
+            if self.settings.runs_embedded_worker:
+                self._start_worker(model, info)
             else:
                 del model  # the API answers with ONNX Runtime only
                 log.info(
@@ -273,6 +227,65 @@ class Services:
         except Exception as exc:
             self.init_state = f"failed: {type(exc).__name__}: {exc}"
             log.exception("start-up failed")
+
+    def _describe_model(self, model, info) -> None:
+        """What the API tells about the loaded model: its preprocessing, defaults and identity."""
+        spec = spec_for(model.config)
+        self.preprocessing = spec
+        self.default_resolution = (
+            self.settings.default_resolution
+            or model.config.default_resolution
+            or (spec.resolution if model.preset.released_design else 252)
+        )  # 252: an untrained fourrc model's
+        self.default_max_frames = self.settings.default_max_frames or spec.max_frames or 32
+        self.model_info = ModelInfo(
+            hash=info.hash,
+            preset=info.preset,
+            trained=bool(getattr(info, "trained", True)),
+            motion=model.motion_head is not None,
+            format=info.format,
+            preprocessing=Preprocessing(
+                **{**spec.to_dict(), "resolution": self.default_resolution, "max_frames": self.default_max_frames}
+            ),
+        )
+        if not self.model_info.trained:
+            log.warning("serving an UNTRAINED model: answers have the right shapes but no meaning")
+
+    def _query_service(self, sessions: HeadSessions, model_hash: str) -> QueryService:
+        s = self.settings
+
+        def batcher(name, session):
+            return HeadBatcher(
+                name,
+                session.run,
+                max_batch=s.batch_max_size,
+                max_wait_ms=s.batch_max_wait_ms,
+                max_queue=s.query_queue_max,
+                metrics=self.metrics,
+            )
+
+        batchers = HeadBatchers(
+            geometry=batcher("geometry", sessions.geometry),
+            camera=DirectHead("camera", sessions.camera.run, self.metrics),
+            motion=batcher("motion", sessions.motion) if sessions.motion is not None else None,
+        )
+        return QueryService(
+            self.store,
+            self.jobs,
+            batchers,
+            self.hot_cache,
+            self.metrics,
+            max_track_points=s.max_track_points,
+            max_batch_pairs=s.max_batch_pairs,
+            model_hash=model_hash,
+        )
+
+    def _start_worker(self, model, info) -> None:
+        s = self.settings
+        self.worker = build_worker(s, model, info, self.jobs, self.queue, self.store, self.metrics, name="embedded")
+        self._tasks.append(
+            asyncio.create_task(self.worker.run(self._stop, grace_s=s.worker_grace_s), name="fourrc-worker")
+        )
 
     async def stop(self) -> None:
         self._stop.set()

@@ -30,7 +30,7 @@ from fourrc.server.store.frame_images import decode_png, image_name
 
 
 @dataclass
-class Heads:
+class HeadBatchers:
     """The batchers of the heads a deployment has (motion is None for a geometry-only model)."""
 
     geometry: HeadBatcher
@@ -43,7 +43,7 @@ class QueryService:
         self,
         store: LatentStore,
         jobs: JobStore,
-        heads: Heads,
+        heads: HeadBatchers,
         hot_cache: HotFrameCache,
         metrics=None,
         max_track_points: int = 4096,
