@@ -2,7 +2,7 @@
 plus the 4RC time token.
 
 Exactly DA3's ``DinoVisionTransformer._get_intermediate_layers_not_chunked`` +
-``get_intermediate_layers`` (spec §2) when built without a time token:
+``get_intermediate_layers`` when built without a time token:
 
 - patch embed (14x14 conv), cls token, learned 37x37 pos-embed resized by bicubic interpolation with
   the 0.1 scale-factor offset, antialias off, in fp32 (skipped at exactly 518x518);

@@ -1,6 +1,6 @@
 """Camera geometry for 4RC / DA3 (pure functions, torch).
 
-Conventions (docs/architecture.md, spec §3.3-§3.6, §4):
+Conventions (docs/architecture.md; DA3's own):
 
 - OpenCV camera frame: x right, y down, z forward.  Pixel (u, v) = (column, row); pixel centres at
   integer coordinates u = 0..W-1, v = 0..H-1 (DA3's depth unprojection).
@@ -207,7 +207,7 @@ def extri_intri_to_pose_encoding(extrinsics: torch.Tensor, intrinsics: torch.Ten
     ``image_size_hw = (H, W)`` -> ``(..., 9)`` fp32.  The inverse of
     :func:`pose_encoding_to_extri_intri` (exactly, for centred principal points).  This is what
     DA3's camera encoder feeds its MLP: it inverts the w2c input to c2w and then calls its
-    ``extri_intri_to_pose_encoding`` (spec §3.4); here the inversion is inside.
+    ``extri_intri_to_pose_encoding``; here the inversion is inside.
     """
     H, W = image_size_hw
     c2w = invert_se3(extrinsics.float())
@@ -227,7 +227,7 @@ def extri_intri_to_pose_encoding(extrinsics: torch.Tensor, intrinsics: torch.Ten
 
 
 def unproject_depth(depth: torch.Tensor, intrinsics: torch.Tensor, extrinsics: torch.Tensor) -> torch.Tensor:
-    """Planar z-depth to world points (spec §3.6, DA3's exporters).
+    """Planar z-depth to world points, as DA3's exporters unproject it.
 
     ``depth (..., H, W)``, ``intrinsics (..., 3, 3)`` (upper-triangular pinhole, skew allowed,
     last row [0, 0, 1]), ``extrinsics (..., 3|4, 4)`` world-to-camera -> ``points (..., H, W, 3)``:
@@ -273,7 +273,7 @@ def project_points(
 
 
 # --------------------------------------------------------------------------------------------
-# Camera recovery from the ray map (use_ray_pose=True), spec §3.5
+# Camera recovery from the ray map (use_ray_pose=True), as DA3 recovers it
 # --------------------------------------------------------------------------------------------
 
 RAY_RANSAC_HYPOTHESES = 100
@@ -350,7 +350,7 @@ def recover_camera_from_rays(
     NDC values refer to an image spanning 2 units (pixel intrinsics: f·W/2, pp·W/2, see
     :func:`rays_to_extri_intri`).
 
-    Steps (spec §3.5):
+    Steps (DA3's):
 
     1. Source points: the ray-map pixel centres on the identity camera plane (:func:`camera_plane_ndc`);
        targets: directions divided by their z.  Pixels with |d_z| <= 1e-4 get weight 0.

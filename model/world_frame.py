@@ -1,7 +1,7 @@
 """The world frame of served outputs: the camera of the video's first frame (paper §3.1).
 
 DA3's encoder expresses its cameras, point maps and ray maps in the camera of the *reference
-view* it selects (spec §2.5: view 0 below 3 frames, otherwise the view ``reference_view.py``
+view* it selects (view 0 below 3 frames, otherwise the view ``fourrc.model.reference_view``
 picks), and so does 4RC's motion head, trained on targets in that frame
 (``fourrc.train.targets``).  The paper states its outputs "in a world coordinate system defined by
 the camera of the first frame" (4RC.tex §3.1, appendix C), as DUSt3R, CUT3R and VGGT do.  So the

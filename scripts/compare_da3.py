@@ -2,7 +2,7 @@
 
     .venv/bin/python scripts/compare_da3.py [--presets small] [--workdir .cache/da3-compare]
 
-1. Creates (if missing) the reference venv ``.cache/da3-venv`` as in spec §6: the CPU torch of this
+1. Creates (if missing) the reference venv ``.cache/da3-venv``: the CPU torch of this
    machine, ``numpy<2 einops omegaconf addict safetensors`` (+ ``evo`` for the giant), and the
    ``depth-anything-3==0.1.1`` wheel installed with ``--no-deps`` (no torchvision: the network
    never imports it).

@@ -1,4 +1,4 @@
-"""Camera decoder: DA3's ``CameraDec`` (``model/cam_dec.py``), the default pose path (spec §3.3).
+"""Camera decoder: DA3's ``CameraDec`` (``model/cam_dec.py``), the default pose path.
 
 An MLP on the (un-normalised, 2C) camera token of the last out layer predicts the 9-d
 *camera-to-world* pose encoding ``[t (3), q (x, y, z, w) (4), fov_h, fov_w]``;

@@ -1,4 +1,4 @@
-"""Camera encoder: DA3's ``CameraEnc`` (``model/cam_enc.py``), pose conditioning (spec §3.4).
+"""Camera encoder: DA3's ``CameraEnc`` (``model/cam_enc.py``), pose conditioning.
 
 Given world-to-camera extrinsics and pixel intrinsics, each view's pose is encoded like the camera
 decoder's target, the *camera-to-world* ``[t (3), q (x, y, z, w) (4), fov_h, fov_w]``, lifted to C

@@ -5,13 +5,14 @@ Everything here reproduces Depth Anything 3's numerics and parameter names:
 
 - :class:`ResidualConvUnit`: ReLU, conv3x3, ReLU, conv3x3, plus the skip of the *un-activated*
   input.  DA3 builds its ReLU with ``inplace=False``; VGGT's in-place ReLU would overwrite the input
-  and make the skip add ReLU(x), which is a different function (spec §3.1, §7).
+  and make the skip add ReLU(x), which is a different function.
 - :class:`FeatureFusionBlock`: ``resConfUnit1`` (lateral, absent in ``refinenet4``), ``resConfUnit2``,
   bilinear upsample (``align_corners=True``) to the next level's size or x2, then the 1x1
   ``out_conv``.
 - :func:`make_scratch`: ``layer{1..4}_rn``, 3x3 convs without bias to ``features`` channels.
 - The UV positional embedding (:func:`create_uv_grid`, :func:`position_grid_to_embed`,
-  :func:`make_sincos_pos_embed`, :func:`add_uv_pos_embed`), spec §3.1 step 3.
+  :func:`make_sincos_pos_embed`, :func:`add_uv_pos_embed`), added to each level's features
+  after its projection and to the fused map after its upsampling, as DA3's heads do.
 - :class:`DPT`: a single-branch DPT (DA3's ``DPT`` with ``pos_embed=True`` and the token LayerNorm,
   no sky head), used by the motion head.  DualDPT's main branch is the same computation.
 

@@ -1,6 +1,6 @@
 """DualDPT: DA3's any-view dense head (``model/dualdpt.py``), depth + ray map from 4 token levels.
 
-Parameter names are DA3's ``head.*`` keys exactly (spec §5): ``norm``, ``projects.{0..3}``,
+Parameter names are DA3's ``head.*`` keys exactly, so that its checkpoints load as they are: ``norm``, ``projects.{0..3}``,
 ``resize_layers.{0,1,3}``, ``scratch.layer{1..4}_rn``, ``scratch.refinenet{1..4}``,
 ``scratch.refinenet{1..4}_aux``, ``scratch.output_conv1``, ``scratch.output_conv2.{0,2}``,
 ``scratch.output_conv1_aux.{0..3}.{0..4}``, ``scratch.output_conv2_aux.{0..3}.{0,2,5}``.
@@ -117,7 +117,7 @@ class DualDPT(nn.Module):
 
     @staticmethod
     def _fill_shared_ln_keys(state_dict, prefix, local_metadata, strict, missing_keys, unexpected_keys, error_msgs):
-        # DA3 files carry only output_conv2_aux.0.2.* for the shared LayerNorm (spec §5).
+        # DA3 files carry only output_conv2_aux.0.2.* for the LayerNorm the four levels share.
         for k in range(1, AUX_LEVELS):
             for p in ("weight", "bias"):
                 src = f"{prefix}scratch.output_conv2_aux.0.2.{p}"

@@ -2,7 +2,7 @@
 
 ``GeometryHead`` = ``dpt`` (:class:`DualDPT`, DA3 ``head.*``) + ``camera`` (:class:`CameraDecoder`,
 DA3 ``cam_dec.*``).  The point map is the unprojection of the predicted z-depth with the *same*
-cameras that are returned (spec §3.6): the camera decoder's by default, the ray-map recovery's
+cameras that are returned: the camera decoder's by default, the ray-map recovery's
 with ``use_ray_pose=True``.  The paper writes P = t + D·d with d = R K⁻¹ p, which is the same as
 the K⁻¹ unprojection of z-depth.
 

@@ -160,7 +160,7 @@ def test_unprojection_hand_computed_point():
 
 
 def _synthetic_ray_map(c2w: torch.Tensor, f_img: torch.Tensor, image_hw, ray_hw) -> torch.Tensor:
-    """Ray map at ray resolution from a camera with a centred principal point (spec §3.5 check):
+    """Ray map at ray resolution from a camera with a centred principal point:
     direction = R K_r^-1 (u + 0.5, v + 0.5, 1) at ray resolution, origin = camera centre."""
     (H, W), (h, w) = image_hw, ray_hw
     fx_r = f_img[:, 0] * w / W

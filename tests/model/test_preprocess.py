@@ -12,9 +12,9 @@ from fourrc.model.preprocess import IMAGENET_MEAN, IMAGENET_STD, preprocess_fram
 @pytest.mark.parametrize(
     "h0, w0, res, expected",
     [
-        ((1200, 1600, 504, (378, 504))),  # spec §4 example
+        ((1200, 1600, 504, (378, 504))),  # a 4:3 photo at the released resolution
         ((1600, 1200, 504, (504, 378))),
-        ((150, 200, 112, (84, 112))),  # spec §6 API run
+        ((150, 200, 112, (84, 112))),  # a small video at a low resolution
         ((100, 100, 518, (518, 518))),
         ((378, 504, 504, (378, 504))),  # already legal
         ((1080, 1920, 504, (280, 504))),  # 283.5 -> 284 -> nearest multiple 280

@@ -12,7 +12,7 @@ import pytest
 from fourrc.model.config import ModelConfig
 from fourrc.model.presets import PRESETS, get_preset
 
-# spec §1 "Parameter counts" (millions, state_dict elements, shared aux LayerNorm counted 4x)
+# DA3's parameter counts per preset (millions, state_dict elements, shared aux LayerNorm counted 4x)
 DA3_TABLE = {
     "small": dict(total=34.30, backbone=22.06, head=3.87, cam_dec=1.19, cam_enc=7.18, gs_head=0.0),
     "base": dict(total=135.37, backbone=86.58, head=15.39, cam_dec=4.74, cam_enc=28.66, gs_head=0.0),
