@@ -3,10 +3,10 @@ an API replica whose state Redis is behind a TCP proxy that can lose one chosen 
 `fourrc worker` on the state Redis directly.
 
 The upload's job creation (one Lua script: the record and its stream message) ran, but its
-reply was lost: POST /videos answers 503.  The request used to delete the upload file on its
-way out, so the job it had created was failed by the worker as undecodable (a client retry that
-met it while encoding was answered 200 with that doomed job).  The file is now kept when the
-outcome is unknown, and the job ends ready."""
+reply was lost: POST /videos answers 503.  The upload file must stay when the outcome is unknown:
+deleting it would leave the job it created to be failed by the worker as undecodable (and a
+client retry that met it while encoding would be answered 200 with that doomed job).  The job
+ends ready."""
 
 from __future__ import annotations
 

@@ -181,7 +181,7 @@ class BrokenMetrics:
 
 async def test_a_failure_outside_the_head_call_reaches_the_waiters(session):
     """Anything failing in the batcher after taking a batch (here the metrics; a merge out of
-    memory likewise) used to kill the drainer and leave every waiter of the batch hanging."""
+    memory likewise) must not kill the drainer: every waiter of the batch gets the error."""
     batcher = HeadBatcher("affine", Counting(session), max_batch=8, max_wait_ms=10, metrics=BrokenMetrics())
     x = np.ones((1, 1, 1, 1), np.float32)
     results = await asyncio.wait_for(asyncio.gather(batcher({"x": x}), batcher({"x": x}), return_exceptions=True), 5)

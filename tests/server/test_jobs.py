@@ -116,8 +116,8 @@ async def test_redis_queue_at_least_once_and_claims_abandoned_jobs(redis_url, ke
 
 
 async def test_redis_queue_finds_an_abandoned_job_behind_many_running_ones(redis_url, key_prefix):
-    """XAUTOCLAIM scans ten pending entries per call; the queue started at "0-0" every time,
-    so a job abandoned behind ten or more running ones waited until they had all finished."""
+    """XAUTOCLAIM scans ten pending entries per call: the queue must go on from where the last
+    scan ended, or a job abandoned behind ten or more running ones waits until they all finish."""
     q = RedisJobQueue.from_url(redis_url, prefix=key_prefix, claim_idle_ms=300)
     for i in range(25):
         await q.submit(f"v{i}", "g")

@@ -392,8 +392,8 @@ async def test_an_adopted_video_is_kept_by_the_cleanup_of_the_job_that_published
 async def test_a_run_of_an_earlier_job_never_replaces_a_later_jobs_half_written_video(store):
     """A stale run of a deleted job resumes while the re-upload's job writes the same video id:
     whichever writes first, the later job keeps the video (job generations are ordered by their
-    creation time), and the refusal names the holder.  Generations without the order (jobs from
-    before it) keep the old rule: any first write of another job replaces a half-written video."""
+    creation time), and the refusal names the holder.  A name not of the job form is not ordered:
+    any first write of another job replaces its half-written video."""
     old, new = new_job_generation(10**18), new_job_generation(10**18 + 1)
     vid = uuid.uuid4().hex
     await store.write_frames(vid, {0: b"n" * 64}, generation=f"{new}.1")  # the new job's run writes
@@ -409,10 +409,10 @@ async def test_a_run_of_an_earlier_job_never_replaces_a_later_jobs_half_written_
     await store.write_frames(other, {0: b"n" * 64}, generation=f"{new}.1")
     with pytest.raises(TakenOver):
         await store.write_frames(other, {1: b"o" * 64}, generation=f"{old}.1")
-    legacy = uuid.uuid4().hex
-    await store.write_frames(legacy, {0: b"a" * 64}, generation="b" * 32 + ".1")
-    await store.write_frames(legacy, {0: b"c" * 64}, generation=f"{old}.1")  # unordered: replaced
-    await store.write_frames(legacy, {1: b"c" * 64}, generation=f"{old}.1")
+    unordered = uuid.uuid4().hex
+    await store.write_frames(unordered, {0: b"a" * 64}, generation="b" * 32 + ".1")
+    await store.write_frames(unordered, {0: b"c" * 64}, generation=f"{old}.1")  # replaced
+    await store.write_frames(unordered, {1: b"c" * 64}, generation=f"{old}.1")
 
 
 def test_job_generations_are_unique_and_ordered_by_creation():
@@ -449,8 +449,8 @@ async def test_a_delete_removes_an_earlier_or_its_own_jobs_video_but_not_a_later
 
 async def test_the_discard_and_write_rules_read_job_times_alike_in_lua_and_python(store):
     """The Redis store's Lua scripts and the memory store (Python) must agree on which strings are
-    ordered job generations: only ``t`` + 19 digits + ``x`` + 12 lowercase hex digits.  The Lua
-    pattern took any hex, so an odd generation was a "later job" in Redis and not in memory."""
+    ordered job generations: only ``t`` + 19 digits + ``x`` + 12 lowercase hex digits (a pattern
+    that took any hex would make an odd generation a "later job" in Redis and not in memory)."""
     mine, late = new_job_generation(10**18 + 5), f"{10**18 + 9:019d}"
     odd = [f"t{late}xABCDEF012345", f"t{late}xabc", f"t{late}x{'a' * 40}", f"t{late}xabcdef012345\n"]
     for job in odd:  # none is ordered: earlier than any ordered job, so DELETE removes its video

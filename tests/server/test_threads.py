@@ -46,7 +46,7 @@ async def test_result_exception_and_a_cancelled_wait_that_leaves_the_thread_runn
 
 
 def test_serve_stopped_during_its_first_start_export_exits_at_once(tmp_path):
-    """SIGINT while the heads export (~70 s on two cores): ``fourrc serve`` used to wait for the
+    """SIGINT while the heads export (~70 s on two cores): ``fourrc serve`` must not wait for the
     export thread at interpreter exit."""
     import os
     import signal

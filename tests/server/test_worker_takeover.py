@@ -1,6 +1,6 @@
 """Two attempts of one job on a real Redis: a worker stalls, its delivery is reclaimed by another
 worker, which encodes and finishes the video; then the stalled attempt resumes.  It must leave
-the finished video alone (its first write used to wipe it: a ready record with no latents).
+the finished video alone: a first write that wiped it would leave a ready record with no latents.
 
 The encoder is a stand-in (the model is not what is tested here: the job and store protocol is);
 the queue, the job records and the latent store are the real Redis ones."""
@@ -156,8 +156,8 @@ def _backends(redis_url, key_prefix, claim_idle_ms=200):
 
 async def test_a_run_that_meets_a_published_video_adopts_it(redis_url, key_prefix, monkeypatch):
     """Run 1 publishes the video, then stalls before marking the job ready; run 2 reclaims the
-    delivery.  Its first write used to replace run 1's published video (then a blip made run 2
-    give up and the record said ready with no latents).  Now it adopts the published video."""
+    delivery.  Run 2 must adopt the published video, not replace it: replacing it, then giving up
+    on a blip, would leave the record ready with no latents."""
     jobs_a, jobs_b, queue, store_a, store_b, a, b, resume_a = await _publisher_that_stalls(
         redis_url, key_prefix, monkeypatch
     )
