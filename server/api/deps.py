@@ -9,6 +9,7 @@ from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 
 from fourrc.server.errors import NotFound, Unavailable, Unprocessable, unknown_video
 from fourrc.server.ingest.identity import is_public_id, storage_id
+from fourrc.server.jobs.submit import JobSubmitter
 
 # Documents the scheme in OpenAPI; the check itself is services.auth (no key configured = open).
 bearer = HTTPBearer(
@@ -20,6 +21,11 @@ bearer = HTTPBearer(
 
 def get_services(request: Request):
     return request.app.state.services
+
+
+def get_submitter(request: Request) -> JobSubmitter:
+    services = request.app.state.services
+    return JobSubmitter(services.jobs, services.queue, services.store, services.settings, services.metrics)
 
 
 def get_query_service(request: Request):

@@ -127,22 +127,9 @@ async def _publisher_that_stalls(redis_url, key_prefix, monkeypatch, **worker_op
         queue=queue,
     )
     resume_a = _stall_before_ready(jobs_a, monkeypatch)
-    a = EncodeWorker(
-        GatedEncoder(None, b"a"),
-        jobs_a,
-        queue,
-        store_a,
-        WorkerOptions(heartbeat_ms=100_000, **worker_options),
-        name="A",
-    )
-    b = EncodeWorker(
-        GatedEncoder(None, b"b"),
-        jobs_b,
-        queue,
-        store_b,
-        WorkerOptions(heartbeat_ms=100_000, **worker_options),
-        name="B",
-    )
+    options = WorkerOptions(heartbeat_ms=100_000, **worker_options)
+    a = EncodeWorker(GatedEncoder(None, b"a"), jobs_a, queue, store_a, options, name="A")
+    b = EncodeWorker(GatedEncoder(None, b"b"), jobs_b, queue, store_b, options, name="B")
     return jobs_a, jobs_b, queue, store_a, store_b, a, b, resume_a
 
 

@@ -18,7 +18,7 @@ from fastapi.responses import JSONResponse, StreamingResponse
 
 from fourrc.export.manifest import MIN_FRAME_SIDE
 from fourrc.model.preprocess import processed_size
-from fourrc.server.api.deps import get_services, get_tenant, reject_unknown_query, video_key
+from fourrc.server.api.deps import get_services, get_submitter, get_tenant, reject_unknown_query, video_key
 from fourrc.server.api.docs import errors
 from fourrc.server.api.schemas import ModelInfo, VideoList, VideoStatus
 from fourrc.server.errors import Unavailable, Unprocessable, unknown_video, video_gone
@@ -143,6 +143,7 @@ async def upload_video(
     end: float | None = Query(None, gt=0, le=1e7, description="last second to sample"),
     resolution: int | None = Query(None, ge=28, description="long side of the processed frames, pixels"),
     services=Depends(get_services),
+    submitter: JobSubmitter = Depends(get_submitter),
     tenant: str = Depends(get_tenant),
 ):
     settings = services.settings
@@ -165,7 +166,6 @@ async def upload_video(
     except BaseException:
         upload.discard()
         raise
-    submitter = JobSubmitter(services.jobs, services.queue, services.store, settings, services.metrics)
     submitted = await submitter.submit(upload, vid, sampling, resolution, services.model_info, tenant)
     return _status_response(submitted.record, services, 202 if submitted.accepted else 200)
 
