@@ -3,7 +3,7 @@ state Redis so that every replica draws from the same bucket, or in process memo
 embedded server) and the number of encodes a tenant may have queued or running.
 
 The encode limit is enforced atomically where the job is created
-(:meth:`~fourrc.server.encode.jobs.JobStore.create`), after the upload is received: only then is
+(:meth:`~fourrc.server.jobs.records.JobStore.create`), after the upload is received: only then is
 its id known, and an upload of a video that is already queued, encoding or encoded is answered
 200 with that video at any limit (clients replay uploads whose answer they lost).
 On an open server every caller is the one anonymous tenant ``""``.
@@ -18,9 +18,8 @@ import time
 import redis.asyncio as aioredis
 from redis.exceptions import RedisError
 
-from fourrc.server.errors import RateLimited, Unavailable
+from fourrc.server.errors import RateLimited
 from fourrc.server.ingest.identity import tenant_tag
-from fourrc.server.store.base import StoreUnavailable
 from fourrc.server.store.redis_errors import unavailable
 
 
@@ -108,10 +107,7 @@ class TenantLimits:
     async def before_query(self, tenant: str) -> None:
         if self.bucket is None:
             return
-        try:
-            wait = await self.bucket.take(f"q:{tenant_tag(tenant) or '_'}")
-        except StoreUnavailable as exc:
-            raise Unavailable(str(exc), retry_after_s=2) from exc
+        wait = await self.bucket.take(f"q:{tenant_tag(tenant) or '_'}")
         if wait > 0:
             raise RateLimited(
                 f"query rate limit of {self.bucket.rate:g}/s (burst {self.bucket.burst}) reached; "

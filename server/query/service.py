@@ -14,34 +14,23 @@ from __future__ import annotations
 import asyncio
 from dataclasses import dataclass
 
-import msgpack
 import numpy as np
 
+from fourrc import arrays
 from fourrc.model.latent import FrameLatent, LatentFormatError
 from fourrc.model.world_frame import rebase_extrinsics, rebase_outputs
-from fourrc.server.encode.jobs import ACTIVE, JobStore
 from fourrc.server.errors import NotReady, Unavailable, Unprocessable, model_mismatch, unknown_video, video_gone
 from fourrc.server.heads.batcher import DirectHead, HeadBatcher, Overloaded
 from fourrc.server.ingest.identity import public_id
+from fourrc.server.jobs.records import ACTIVE, JobStore
 from fourrc.server.query.fields import GEOMETRY_FIELDS, MOTION_FIELDS
 from fourrc.server.query.sampling import bilinear
 from fourrc.server.store import HotFrameCache, LatentStore, StoreUnavailable, VideoGone, VideoMeta
 from fourrc.server.store.frame_images import decode_png, image_name
 
 
-def pack_array(a: np.ndarray) -> bytes:
-    """A small self-describing array blob (used for per-video extras such as camera tokens)."""
-    a = np.ascontiguousarray(a)
-    return msgpack.packb({"dtype": a.dtype.str, "shape": list(a.shape), "data": a.tobytes()})
-
-
-def unpack_array(blob: bytes) -> np.ndarray:
-    d = msgpack.unpackb(blob)
-    return np.frombuffer(d["data"], dtype=np.dtype(d["dtype"])).reshape(d["shape"])
-
-
 @dataclass
-class Heads:
+class HeadBatchers:
     """The batchers of the heads a deployment has (motion is None for a geometry-only model)."""
 
     geometry: HeadBatcher
@@ -54,7 +43,7 @@ class QueryService:
         self,
         store: LatentStore,
         jobs: JobStore,
-        heads: Heads,
+        heads: HeadBatchers,
         hot_cache: HotFrameCache,
         metrics=None,
         max_track_points: int = 4096,
@@ -74,15 +63,12 @@ class QueryService:
     async def meta(self, video_id: str) -> VideoMeta:
         """The committed video, or the documented miss: 404 unknown, 409 not ready or encoded by
         another model (``model_mismatch``), 410 gone."""
-        try:
-            meta = await self.store.get_meta(video_id)
-            if meta is not None:
-                if self.model_hash and meta.model_hash != self.model_hash:
-                    raise model_mismatch(video_id, meta.model_hash, self.model_hash)
-                return meta
-            record = await self.jobs.get(video_id)
-        except StoreUnavailable as exc:
-            raise Unavailable(str(exc), retry_after_s=2) from exc
+        meta = await self.store.get_meta(video_id)
+        if meta is not None:
+            if self.model_hash and meta.model_hash != self.model_hash:
+                raise model_mismatch(video_id, meta.model_hash, self.model_hash)
+            return meta
+        record = await self.jobs.get(video_id)
         if self.metrics is not None:
             self.metrics.cache_misses.inc()
         if record is None:
@@ -136,8 +122,6 @@ class QueryService:
                 blobs = await self.store.read_frames(meta, missing)
             except VideoGone as exc:
                 raise video_gone(meta.video_id) from exc
-            except StoreUnavailable as exc:
-                raise Unavailable(str(exc), retry_after_s=2) from exc
             for i, blob in zip(missing, blobs):
                 try:
                     frame = FrameLatent.from_bytes(blob)
@@ -311,7 +295,7 @@ class QueryService:
         if cached is None:
             blob = await self._read_extra(meta, "cams")
             try:
-                tokens = unpack_array(blob).astype(np.float32)
+                tokens = arrays.unpack(blob).astype(np.float32)
                 if tokens.ndim != 2 or tokens.shape[0] != meta.n_frames:
                     raise ValueError(f"camera tokens of shape {tokens.shape}")
             except Exception as exc:
@@ -327,8 +311,6 @@ class QueryService:
             return await self.store.read_extra(meta, name)
         except VideoGone as exc:
             raise video_gone(meta.video_id) from exc
-        except StoreUnavailable as exc:
-            raise Unavailable(str(exc), retry_after_s=2) from exc
 
     async def frame_png(self, meta: VideoMeta, index: int) -> bytes:
         """Frame ``index`` as the encoder saw it, PNG (``store.frame_images``)."""

@@ -8,8 +8,8 @@ import time
 
 import pytest
 
-from fourrc.server.encode.jobs import JobRecord, MemoryJobStore, RedisJobStore, TooManyActive
-from fourrc.server.encode.queue import MemoryJobQueue, RedisJobQueue
+from fourrc.server.jobs.queue import MemoryJobQueue, RedisJobQueue
+from fourrc.server.jobs.records import JobRecord, MemoryJobStore, RedisJobStore, TooManyActive
 
 pytestmark = pytest.mark.anyio
 
@@ -67,7 +67,7 @@ async def test_job_generations_use_the_state_redis_clock_not_the_replicas(redis_
     they share: a re-upload through a replica 60 s behind is later than the deleted job."""
     import redis.asyncio as aioredis
 
-    from fourrc.server.store.base import later_job
+    from fourrc.server.jobs.generation import later_job
 
     jobs = RedisJobStore.from_url(redis_url, prefix=key_prefix)
     direct = aioredis.Redis.from_url(redis_url)
@@ -116,8 +116,8 @@ async def test_redis_queue_at_least_once_and_claims_abandoned_jobs(redis_url, ke
 
 
 async def test_redis_queue_finds_an_abandoned_job_behind_many_running_ones(redis_url, key_prefix):
-    """XAUTOCLAIM scans ten pending entries per call; the queue started at "0-0" every time,
-    so a job abandoned behind ten or more running ones waited until they had all finished."""
+    """XAUTOCLAIM scans ten pending entries per call: the queue must go on from where the last
+    scan ended, or a job abandoned behind ten or more running ones waits until they all finish."""
     q = RedisJobQueue.from_url(redis_url, prefix=key_prefix, claim_idle_ms=300)
     for i in range(25):
         await q.submit(f"v{i}", "g")
