@@ -198,8 +198,13 @@ class Video(VideoStatus):
         - ``ply``: the same points, coloured, with their confidence;
         - ``colmap``: folder ``path`` with a COLMAP text model (``cameras.txt``, ``images.txt``,
           ``points3D.txt``) and ``images/``;
-        - ``nerfstudio``: folder ``path`` with ``transforms.json`` and ``images/``.
+        - ``nerfstudio``: folder ``path`` with ``transforms.json`` and ``images/``;
+        - ``rrd``: a Rerun recording on the timelines ``time`` and ``frame``: each frame's camera,
+          image, depth and points at its own time, tracks of a 12x16 grid of frame 0's pixels,
+          and the camera path (needs rerun-sdk: ``fourrc[rerun]``; no ``target``).
 
+        A bad format, or a ``target`` with ``rrd``, raises ``InvalidExport`` (a ``ValueError``)
+        and a missing library ``ExportUnavailable`` (an ``ImportError``), before any query.
         ``stride`` keeps every stride-th pixel of each point map; ``min_confidence`` drops points
         below it.  World = frame 0's camera (GLB: in glTF's y-up axes).  Returns the path.
 
@@ -207,11 +212,13 @@ class Video(VideoStatus):
 
             video.export("scene.glb", target=0, stride=2)
         """
-        from .exports import EXPORT_FIELDS, FOLDER_FORMATS, export_pairs, write_export
+        from .exports import plan_export, write_export
 
-        results = self.query(export_pairs(self.frame_count, target), fields=EXPORT_FIELDS)
-        images = [self.frame_image(i) for i in range(self.frame_count)] if format in FOLDER_FORMATS else []
-        return write_export(format, path, results, self.cameras(), images, stride, min_confidence)
+        plan = plan_export(format, self.frame_count, self.image_size, target)
+        results = self.query(plan.pairs, fields=plan.fields)
+        images = [self.frame_image(i) for i in range(self.frame_count)] if plan.images else []
+        tracks = self.tracks(0, plan.track_xy) if plan.track_xy is not None else None
+        return write_export(format, path, results, self.cameras(), images, stride, min_confidence, tracks)
 
     def cameras(self) -> Cameras:
         """Every frame's extrinsics (world-to-camera) and intrinsics.
@@ -524,11 +531,13 @@ class AsyncVideo(VideoStatus):
         min_confidence: float | None = None,
     ):
         """See :meth:`Video.export`.  Example: ``await video.export("scene.glb", target=0)``."""
-        from .exports import EXPORT_FIELDS, FOLDER_FORMATS, export_pairs, write_export
+        from .exports import plan_export, write_export
 
-        results = await self.query(export_pairs(self.frame_count, target), fields=EXPORT_FIELDS)
-        images = [await self.frame_image(i) for i in range(self.frame_count)] if format in FOLDER_FORMATS else []
-        return write_export(format, path, results, await self.cameras(), images, stride, min_confidence)
+        plan = plan_export(format, self.frame_count, self.image_size, target)
+        results = await self.query(plan.pairs, fields=plan.fields)
+        images = [await self.frame_image(i) for i in range(self.frame_count)] if plan.images else []
+        tracks = await self.tracks(0, plan.track_xy) if plan.track_xy is not None else None
+        return write_export(format, path, results, await self.cameras(), images, stride, min_confidence, tracks)
 
     async def cameras(self) -> Cameras:
         """See :meth:`Video.cameras`.  Example: ``(await video.cameras()).extrinsics``."""

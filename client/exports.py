@@ -1,5 +1,5 @@
 """A reconstruction in the formats other tools read: GLB, PLY, a COLMAP text model, nerfstudio's
-``transforms.json``.
+``transforms.json``, a Rerun recording (``.rrd``).
 
 Pure functions of arrays (no network): ``Video.export`` feeds them from the API.  Inputs, in
 fourrc's conventions (world = frame 0's camera, OpenCV axes, pixels of the processed frame):
@@ -7,23 +7,30 @@ fourrc's conventions (world = frame 0's camera, OpenCV axes, pixels of the proce
 - ``points`` (N, 3) float world points and ``colors`` (N, 3) uint8;
 - ``extrinsics`` (S, 3, 4) world-to-camera, ``intrinsics`` (S, 3, 3), ``image_size`` (H, W).
 
-GLB goes through trimesh (the optional extra ``fourrc[export]``); the others are text or binary
-formats written here.
+GLB goes through trimesh (the optional extra ``fourrc[export]``), RRD through rerun-sdk (the extra
+``fourrc[rerun]``); the others are text or binary formats written here.  :func:`plan_export` says
+what an export asks of the API, so the SDK's ``Video.export`` and the server's
+``GET /videos/{id}/export`` fetch the same answers and hand them to the same :func:`write_export`.
 """
 
 from __future__ import annotations
 
 import json
 import os
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-FORMATS = ("glb", "ply", "colmap", "nerfstudio")
+FORMATS = ("glb", "ply", "colmap", "nerfstudio", "rrd")
 FOLDER_FORMATS = ("colmap", "nerfstudio")  # a folder with the frames as images/, not one file
 # What an export asks of GET/POST /query per (source, target) pair: the point map (either kind),
 # its confidence and the colours.
 EXPORT_FIELDS = "points,points_target,depth_conf,motion_conf,colors"
+# An .rrd holds each frame at its own time: its points, depth and image (= its colours).
+RRD_FIELDS = "points,depth,depth_conf,colors"
+# The .rrd's tracks: a rows x cols grid of frame 0's pixels (pixel_grid), through every frame.
+RRD_TRACK_GRID = (12, 16)
 # OpenCV camera axes (x right, y down, z forward) -> OpenGL's (x right, y up, z backward).
 OPENCV_TO_OPENGL = np.diag([1.0, -1.0, -1.0, 1.0])
 
@@ -66,10 +73,7 @@ def write_glb(
     """Coloured points (a glTF POINTS primitive) and the cameras' frustums (LINES) in one GLB.
     ``frustum_depth`` defaults to 5 % of the points' extent.  glTF is y-up: the scene is written
     in OpenGL axes (y and z of frame 0's camera flipped), as viewers expect."""
-    try:
-        import trimesh
-    except ImportError as exc:  # pragma: no cover - the export extra
-        raise ImportError('GLB export needs trimesh: pip install "fourrc[export]"') from exc
+    trimesh = _trimesh()
     flip = OPENCV_TO_OPENGL[:3, :3]
     pts = np.asarray(points, float).reshape(-1, 3)
     rgb = np.asarray(colors, np.uint8).reshape(-1, 3)
@@ -178,10 +182,143 @@ def _quaternion(R: np.ndarray) -> np.ndarray:
     return q if q[0] >= 0 else -q
 
 
+class InvalidExport(ValueError):
+    """The export asked for cannot be made (an unknown format, a target with ``rrd``)."""
+
+
+class ExportUnavailable(ImportError):
+    """The format's optional library is not installed here."""
+
+
+@dataclass(frozen=True)
+class ExportPlan:
+    """What an export of format ``fmt`` asks of the API: the (source, target) ``pairs`` with
+    ``fields``, the frames' PNGs (``images``) and the tracks of pixels ``track_xy`` of frame 0."""
+
+    fmt: str
+    pairs: list[tuple[int, int]]
+    fields: str
+    images: bool
+    track_xy: np.ndarray | None
+
+
+def check_export(fmt: str, target: int | None) -> None:
+    """Whether an export can be made here, before any query: :class:`InvalidExport` for an unknown
+    format or a ``target`` with ``rrd`` (its frames are each at their own time), and
+    :class:`ExportUnavailable` when the format's library is missing."""
+    if fmt not in FORMATS:
+        raise InvalidExport(f"format must be one of {', '.join(FORMATS)}, got {fmt!r}")
+    if fmt == "rrd":
+        if target is not None:
+            raise InvalidExport("format rrd logs every frame at its own time on a timeline: it takes no target")
+        _rerun()
+    elif fmt == "glb":
+        _trimesh()
+
+
+def plan_export(fmt: str, frame_count: int, image_size: tuple[int, int], target: int | None) -> ExportPlan:
+    """The plan of an export (:func:`check_export` first)."""
+    check_export(fmt, target)
+    if fmt == "rrd":
+        from .types import pixel_grid
+
+        grid = pixel_grid(image_size, *RRD_TRACK_GRID)
+        return ExportPlan(fmt, export_pairs(frame_count, None), RRD_FIELDS, False, grid)
+    return ExportPlan(fmt, export_pairs(frame_count, target), EXPORT_FIELDS, fmt in FOLDER_FORMATS, None)
+
+
+def _trimesh():
+    try:
+        import trimesh
+    except ImportError as exc:
+        raise ExportUnavailable('GLB export needs trimesh: pip install "fourrc[export]"') from exc
+    return trimesh
+
+
+def _rerun():
+    try:
+        import rerun
+    except ImportError as exc:
+        raise ExportUnavailable('RRD export needs rerun-sdk: pip install "fourrc[rerun]"') from exc
+    return rerun
+
+
 def export_pairs(frame_count: int, target: int | None) -> list[tuple[int, int]]:
     """The (source, target) pairs a whole-video export asks for: every frame at ``target``'s time
     (each at its own time when None)."""
     return [(i, i if target is None else target) for i in range(frame_count)]
+
+
+def frame_points(result, stride: int = 1, min_confidence: float | None = None):
+    """One result's point map as (points (N, 3), colours (N, 3) uint8, confidence (N,)): every
+    ``stride``-th pixel, finite, at ``min_confidence`` or above."""
+    pm = result.point_map()
+    p, c, col = pm.points[::stride, ::stride], pm.confidence, pm.colors[::stride, ::stride]
+    keep = np.isfinite(p).all(axis=-1)
+    if c is not None:
+        c = c[::stride, ::stride]
+        keep &= np.isfinite(c) & (c >= min_confidence if min_confidence is not None else True)
+    conf = c[keep] if c is not None else np.ones(int(keep.sum()), np.float32)
+    return p[keep], col[keep], conf
+
+
+def write_rrd(
+    path: str | os.PathLike,
+    results: list,
+    cameras,
+    tracks=None,
+    stride: int = 1,
+    min_confidence: float | None = None,
+) -> Path:
+    """A Rerun recording (application ``fourrc``, recording id the video id) on two timelines,
+    ``time`` (seconds) and ``frame`` (index).  At each frame's time:
+
+    - ``world/camera``: the camera-to-world pose (``Transform3D``) and its pinhole (K, resolution,
+      OpenCV axes RDF), with the frame as ``world/camera/image`` and its depth as
+      ``world/camera/depth`` (planar z, ``meter=1``, the model's relative scale);
+    - ``world/points``: that frame's points at its own time, coloured;
+    - ``world/tracks``: the tracks so far, one growing line strip per tracked pixel.
+
+    Static: ``world`` in RDF axes (world = frame 0's camera) and ``world/camera_path``, the line
+    through the camera centres.  ``results``: each frame's answer at its own time (points, depth,
+    colours), in frame order; ``tracks``: a :class:`Tracks` of frame 0's pixels, or None."""
+    rr = _rerun()
+    c2w = camera_to_world(np.asarray(cameras.extrinsics, float))
+    H, W = cameras.image_size
+    times = np.asarray(cameras.timestamps, float)
+    rec = rr.RecordingStream("fourrc", recording_id=cameras.video_id or None)
+    path = Path(path)
+    rec.save(path)
+    rec.set_log_time_enabled(False)  # the timelines are the video's, not the export's wall clock
+    rec.log("world", rr.ViewCoordinates.RDF, static=True)
+    rec.log("world/camera_path", rr.LineStrips3D([c2w[:, :3, 3].astype(np.float32)]), static=True)
+    if tracks is not None:
+        order = np.argsort(tracks.target_times, kind="stable")
+        frame_row = {int(t): r for r, t in enumerate(np.asarray(tracks.targets)[order])}
+        paths = np.asarray(tracks.tracks, np.float32)[order]  # (T, K, 3) in time order
+    for k, result in enumerate(results):
+        rec.set_time("frame", sequence=k)
+        rec.set_time("time", duration=float(times[k]))
+        rec.log(
+            "world/camera",
+            rr.Transform3D(translation=c2w[k, :3, 3], mat3x3=c2w[k, :3, :3]),
+            rr.Pinhole(
+                image_from_camera=np.asarray(cameras.intrinsics[k], float),
+                resolution=[W, H],
+                camera_xyz=rr.ViewCoordinates.RDF,
+            ),
+        )
+        rec.log("world/camera/image", rr.Image(np.ascontiguousarray(result.colors, np.uint8)))
+        rec.log("world/camera/depth", rr.DepthImage(np.asarray(result.depth, np.float32), meter=1.0))
+        pts, rgb, _ = frame_points(result, stride, min_confidence)
+        rec.log("world/points", rr.Points3D(pts.astype(np.float32), colors=rgb))
+        if tracks is not None and k in frame_row:
+            sofar = paths[: frame_row[k] + 1].transpose(1, 0, 2)  # (K, t, 3)
+            strips = [s[np.isfinite(s).all(axis=-1)] for s in sofar]
+            rec.log("world/tracks", rr.LineStrips3D(strips, colors=tracks.colors))
+    rec.flush()
+    rec.disconnect()
+    return path
 
 
 def write_export(
@@ -192,24 +329,18 @@ def write_export(
     images: list[bytes],
     stride: int = 1,
     min_confidence: float | None = None,
+    tracks=None,
 ) -> Path:
-    """Write ``results`` (QueryResult per source frame, with colours), ``cameras`` (Cameras) and
-    ``images`` (each frame's PNG) in format ``fmt``; see :meth:`fourrc.client.Video.export`."""
+    """Write ``results`` (QueryResult per source frame, with colours), ``cameras`` (Cameras),
+    ``images`` (each frame's PNG: the folder formats) and ``tracks`` (Tracks: ``rrd``) in format
+    ``fmt``, as :func:`plan_export` asked for them; see :meth:`fourrc.client.Video.export`."""
     from .types import PointMap
 
     if fmt not in FORMATS:
-        raise ValueError(f"format must be one of {', '.join(FORMATS)}, got {fmt!r}")
-    pts, conf, rgb = [], [], []
-    for r in results:
-        pm = r.point_map()
-        p, c, col = pm.points[::stride, ::stride], pm.confidence, pm.colors[::stride, ::stride]
-        keep = np.isfinite(p).all(axis=-1)
-        if c is not None:
-            c = c[::stride, ::stride]
-            keep &= np.isfinite(c) & (c >= min_confidence if min_confidence is not None else True)
-        pts.append(p[keep])
-        rgb.append(col[keep])
-        conf.append(c[keep] if c is not None else np.ones(int(keep.sum()), np.float32))
+        raise InvalidExport(f"format must be one of {', '.join(FORMATS)}, got {fmt!r}")
+    if fmt == "rrd":
+        return write_rrd(path, results, cameras, tracks, stride, min_confidence)
+    pts, rgb, conf = zip(*(frame_points(r, stride, min_confidence) for r in results))
     points, colors = np.concatenate(pts), np.concatenate(rgb)
     size = tuple(cameras.image_size)
     path = Path(path)

@@ -84,6 +84,12 @@ class Unprocessable(APIError):
     status, code = 422, "invalid_request"
 
 
+class NotImplementedHere(APIError):
+    """This server lacks an optional part the request needs (e.g. a library of an extra)."""
+
+    status, code = 501, "not_implemented"
+
+
 class RateLimited(APIError):
     status, code = 429, "rate_limited"
 
@@ -118,4 +124,4 @@ def video_gone(video_id: str) -> Gone:
 
 
 # Statuses the OpenAPI spec documents for each kind of route (see api/openapi_docs.py).
-ERROR_STATUSES = {400, 401, 403, 404, 409, 410, 413, 415, 422, 429, 503}
+ERROR_STATUSES = {400, 401, 403, 404, 409, 410, 413, 415, 422, 429, 501, 503}

@@ -16,6 +16,7 @@ _ERROR_TEXT = {
     415: "unsupported content type",
     422: "invalid parameters (or an unknown query parameter), undecodable video, out-of-range frame, unknown field",
     429: "rate limited (see Retry-After)",
+    501: "this server lacks an optional library the request needs (export_unavailable: rerun-sdk for format=rrd)",
     503: "temporarily unavailable: overloaded, starting or store unreachable (see Retry-After)",
 }
 
