@@ -1,5 +1,5 @@
-"""What the shell subcommands ``fourrc upload`` / ``status`` / ``query`` share: the connection
-options, a progress bar, and how an API error becomes an exit status.
+"""What the shell subcommands ``fourrc upload`` / ``status`` / ``query`` / ``export`` / ``view``
+share: the connection options, a progress bar, and how an API error becomes an exit status.
 
 The server is ``--url``, else ``$FOURRC_URL``, else ``$FOURRC_BASE_URL`` (the SDK's), else
 ``http://127.0.0.1:8000``; the API key is ``$FOURRC_API_KEY`` (``--api-key`` overrides it).  An

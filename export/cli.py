@@ -1,4 +1,4 @@
-"""``fourrc export --checkpoint PATH --out DIR [--fp16]``: write the head models and manifest.json.
+"""``fourrc heads --checkpoint PATH --out DIR [--fp16]``: write the head models and manifest.json.
 
 ``--cache DIR`` instead of ``--out`` exports into the server's cache layout
 (``DIR/<checkpoint-hash>[-fp16]/``, what ``fourrc serve`` looks for in ``FOURRC_ONNX_CACHE_DIR``),

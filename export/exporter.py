@@ -562,7 +562,7 @@ def export_heads(
 
 def cache_key(checkpoint_hash: str, fp16: bool = False, opset: int = OPSET) -> str:
     """The cache folder's name: the checkpoint hash, ``-fp16``, and ``-opsetN`` for a non-default
-    opset (so that ``fourrc export --cache --opset N`` and the server's default export coexist)."""
+    opset (so that ``fourrc heads --cache --opset N`` and the server's default export coexist)."""
     return f"{checkpoint_hash}{'-fp16' if fp16 else ''}{'' if opset == OPSET else f'-opset{opset}'}"
 
 

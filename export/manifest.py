@@ -2,7 +2,7 @@
 
 No torch and no onnxruntime here: the API process reads manifests with the standard library only.
 
-Layout of an export folder (``fourrc export --out DIR`` or ``ensure_export``'s cache entry)::
+Layout of an export folder (``fourrc heads --out DIR`` or ``ensure_export``'s cache entry)::
 
     DIR/manifest.json
     DIR/geometry.onnx     patch_tokens, camera_token -> depth ... points
@@ -53,7 +53,7 @@ class ExportParityError(ExportError):
 
 def reexport_hint(export_dir: str | os.PathLike) -> str:
     return (
-        f"re-export with `fourrc export --checkpoint <the checkpoint the server loads> --out {export_dir}` "
+        f"re-export with `fourrc heads --checkpoint <the checkpoint the server loads> --out {export_dir}` "
         "(or delete the folder and let the server's export cache rebuild it)"
     )
 

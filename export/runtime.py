@@ -225,7 +225,7 @@ def load_heads(
 
     ``checkpoint_hash``: the ``CheckpointInfo.hash`` of the checkpoint the server loaded; an
     export made from another one raises :class:`StaleExportError` (None skips the check, e.g. for
-    ``fourrc export`` itself).  ``threads``: intra-op threads per session (0 = the machine's
+    ``fourrc heads`` itself).  ``threads``: intra-op threads per session (0 = the machine's
     cores; with several worker processes pass cores // workers).  ``providers``: ORT execution
     providers in priority order (default :func:`default_providers`).
     """
@@ -246,7 +246,7 @@ def load_heads(
         sessions[name] = sess
     heads = Heads(export_dir=export_dir, manifest=manifest, providers=tuple(sessions["geometry"].providers), **sessions)
     log.info(
-        "fourrc export %s loaded (checkpoint %s, providers %s, %d intra-op threads)",
+        "ONNX heads %s loaded (checkpoint %s, providers %s, %d intra-op threads)",
         export_dir,
         heads.checkpoint_hash[:12],
         heads.providers,

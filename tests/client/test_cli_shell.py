@@ -1,5 +1,5 @@
-"""The shell workflow against a live server: ``fourrc upload --wait``, ``status``, ``query``, as
-subprocesses (what a user types), the server from ``$FOURRC_URL``."""
+"""The shell workflow against a live server: ``fourrc upload --wait``, ``status``, ``query``,
+``export``, ``view``, as subprocesses (what a user types), the server from ``$FOURRC_URL``."""
 
 from __future__ import annotations
 
@@ -22,8 +22,8 @@ def server(tmp_path_factory):
         yield s
 
 
-def fourrc(*args: str, url: str, timeout: float = 300) -> subprocess.CompletedProcess:
-    env = {k: v for k, v in os.environ.items() if not k.startswith("FOURRC_")}
+def fourrc(*args: str, url: str, timeout: float = 300, env: dict | None = None) -> subprocess.CompletedProcess:
+    env = {**{k: v for k, v in os.environ.items() if not k.startswith("FOURRC_")}, **(env or {})}
     env["FOURRC_URL"] = url
     return subprocess.run(
         [sys.executable, "-m", "fourrc", *args], cwd=ROOT, env=env, capture_output=True, text=True, timeout=timeout
@@ -90,3 +90,50 @@ def test_a_failed_encode_exits_non_zero(fourrc_server, sample_video):
         url=fourrc_server.url,
     )
     assert done.returncode == 1 and "fourrc upload:" in done.stderr, (done.stdout, done.stderr)
+
+
+def test_export_writes_the_format_and_a_missing_extra_is_one_line_exit_2(video, fourrc_server, tmp_path):
+    trimesh = pytest.importorskip("trimesh")
+    out = tmp_path / "scene.ply"
+    done = fourrc("export", video.id, "--format", "ply", "--target", "1", "--out", str(out), url=fourrc_server.url)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == str(out)
+    H, W = video.image_size
+    assert len(trimesh.load(out).vertices) == video.frame_count * H * W
+
+    blocker = tmp_path / "no-rerun" / "rerun"  # rerun-sdk made unimportable for the command
+    blocker.mkdir(parents=True)
+    (blocker / "__init__.py").write_text('raise ImportError("rerun-sdk is not installed here")\n')
+    rrd = tmp_path / "scene.rrd"
+    done = fourrc(
+        "export",
+        video.id,
+        "--format",
+        "rrd",
+        "--out",
+        str(rrd),
+        url=fourrc_server.url,
+        env={"PYTHONPATH": str(blocker.parent)},
+    )
+    assert done.returncode == 2 and not rrd.exists()
+    (line,) = done.stderr.strip().splitlines()
+    assert line.startswith("fourrc export: error: RRD export needs rerun-sdk") and "fourrc[rerun]" in line
+
+    missing = fourrc("export", "no-such-video", "--format", "ply", "--out", str(out), url=fourrc_server.url)
+    assert missing.returncode == 1 and "not_found" in missing.stderr
+
+
+def test_view_prints_the_url_without_the_key_and_opens_it_with_the_key_in_the_fragment(video, fourrc_server, tmp_path):
+    opened = tmp_path / "opened.txt"
+    browser = tmp_path / "browser.sh"
+    browser.write_text(f'#!/bin/sh\necho "$1" > {opened}\n')
+    browser.chmod(0o755)
+    env = {"BROWSER": str(browser), "FOURRC_API_KEY": "k-secret-1"}
+    done = fourrc("view", video.id, url=fourrc_server.url, env=env)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == f"{fourrc_server.url}/viewer/{video.id}" and "k-secret-1" not in done.stdout
+    assert opened.read_text().strip() == f"{fourrc_server.url}/viewer/{video.id}#key=k-secret-1"
+
+    opened.unlink()
+    unknown = fourrc("view", "no-such-video", url=fourrc_server.url, env=env)
+    assert unknown.returncode == 1 and "not_found" in unknown.stderr and not opened.exists()

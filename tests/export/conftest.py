@@ -6,7 +6,7 @@ session-scoped fixture written under pytest's tmp dirs:
 - ``fp32_export``: the full tiny model (geometry, camera, motion) through ``ensure_export``;
 - ``fp16_export``: the same model, ``fp16=True``, through ``ensure_export`` (same cache);
 - ``da3_export``: a geometry-only (DA3-style: no time token, no motion head) checkpoint saved to
-  disk and exported with the ``fourrc export`` command.
+  disk and exported with the ``fourrc heads`` command.
 
 Head weights: the default initialisation plus seeded N(0, 0.05) noise on *every* parameter, so the
 zero-initialised adaLN-Zero modulation / gates and the zeroed ΔP rows of the motion head are
@@ -111,7 +111,7 @@ def da3_export(da3_checkpoint, tmp_path_factory) -> Path:
 
     path, _, _ = da3_checkpoint
     out = tmp_path_factory.mktemp("da3-export") / "heads"
-    assert main(["export", "--checkpoint", str(path), "--out", str(out)]) == 0
+    assert main(["heads", "--checkpoint", str(path), "--out", str(out)]) == 0
     return out
 
 

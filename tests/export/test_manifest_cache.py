@@ -1,5 +1,5 @@
 """The manifest (contents, reproducibility), the export cache (reuse, atomic publish, lost races)
-and the geometry-only (DA3-style) checkpoint exported with ``fourrc export``."""
+and the geometry-only (DA3-style) checkpoint exported with ``fourrc heads``."""
 
 from __future__ import annotations
 
@@ -143,8 +143,8 @@ def test_geometry_only_checkpoint_exports_geometry_and_camera(da3_export, da3_ch
 
 
 def test_manifest_identical_across_two_exports(da3_export, da3_checkpoint, tmp_path):
-    """``fourrc export --out`` and a second, independent export of the same checkpoint
-    (``fourrc export --cache``, i.e. ``ensure_export``) agree byte for byte: manifest, hence every
+    """``fourrc heads --out`` and a second, independent export of the same checkpoint
+    (``fourrc heads --cache``, i.e. ``ensure_export``) agree byte for byte: manifest, hence every
     model file's sha256, and the files themselves.  A second ``--cache`` run reuses the entry."""
     from fourrc.cli import main
 
@@ -155,14 +155,14 @@ def test_manifest_identical_across_two_exports(da3_export, da3_checkpoint, tmp_p
     for leftover in (f".{info.hash}.tmp-dead", f".{info.hash}-fp16.tmp-live"):
         (cache / leftover).mkdir(parents=True)
         (cache / leftover / "geometry.onnx").write_bytes(b"half")
-    assert main(["export", "--checkpoint", str(path), "--cache", str(cache)]) == 0
+    assert main(["heads", "--checkpoint", str(path), "--cache", str(cache)]) == 0
     assert not (cache / f".{info.hash}.tmp-dead").exists() and (cache / f".{info.hash}-fp16.tmp-live").exists()
     again = cache / info.hash
     assert (again / MANIFEST_NAME).read_bytes() == (da3_export / MANIFEST_NAME).read_bytes()
     for name in ("geometry.onnx", "camera.onnx"):
         assert (again / name).read_bytes() == (da3_export / name).read_bytes()
     before = _snapshot(again)
-    assert main(["export", "--checkpoint", str(path), "--cache", str(cache)]) == 0
+    assert main(["heads", "--checkpoint", str(path), "--cache", str(cache)]) == 0
     assert _snapshot(again) == before
 
 
@@ -173,7 +173,7 @@ def test_cli_refuses_to_overwrite_a_foreign_folder(tmp_path, da3_checkpoint, cap
     out = tmp_path / "busy"
     out.mkdir()
     (out / "notes.txt").write_text("not an export")
-    assert main(["export", "--checkpoint", str(path), "--out", str(out)]) == 2
+    assert main(["heads", "--checkpoint", str(path), "--out", str(out)]) == 2
     assert "not an export folder" in capsys.readouterr().err
     assert sorted(p.name for p in out.iterdir()) == ["notes.txt"]
 
@@ -254,6 +254,6 @@ def test_published_exports_are_readable_by_others(fp32_export, tmp_path, tiny_mo
 def test_an_opset_the_exporter_cannot_write_is_refused_at_once(opset, tmp_path, capsys):
     from fourrc.cli import main
 
-    assert main(["export", "--out", str(tmp_path / "x"), "--opset", opset]) == 2
+    assert main(["heads", "--out", str(tmp_path / "x"), "--opset", opset]) == 2
     err = capsys.readouterr().err
     assert "--opset must be in [18," in err and "Traceback" not in err

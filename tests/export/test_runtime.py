@@ -29,7 +29,7 @@ def test_foreign_checkpoint_is_refused(fp32_export, tiny_model):
     with pytest.raises(StaleExportError) as exc:
         load_heads(fp32_export, checkpoint_hash=other, warmup=False)
     msg = str(exc.value)
-    assert info.hash in msg and other in msg and "fourrc export" in msg
+    assert info.hash in msg and other in msg and "fourrc heads" in msg
 
 
 def test_stale_manifest_format_is_refused(export_copy, tiny_model):
