@@ -516,7 +516,9 @@ def export_heads(
     tolerance = TOLERANCE_FP16 if fp16 else TOLERANCE_FP32
     models: dict[str, Any] = {name: None for name in HEAD_NAMES}
     with _eval_mode(geometry, motion):
-        for spec in _graph_specs(geometry, motion, feature_dim, fp16):
+        specs = _graph_specs(geometry, motion, feature_dim, fp16)
+        for k, spec in enumerate(specs, 1):
+            log.info("exporting %s.onnx (%d of %d) ...", spec.name, k, len(specs))
             t0 = time.perf_counter()
             entry = _export_graph(spec, out_dir, opset)
             entry["parity"] = _check_parity(
@@ -656,6 +658,12 @@ def ensure_export(
         if locked:  # every export of this key runs under the lock: these are of processes killed mid-export
             for leftover in cache_dir.glob(f".{key}.tmp-*"):
                 shutil.rmtree(leftover, ignore_errors=True)
+        log.info(
+            "no ONNX heads for checkpoint %s in %s: exporting them once (a minute or more on a CPU; "
+            "later starts reuse them)",
+            checkpoint_info.hash[:12],
+            cache_dir,
+        )
         tmp = Path(tempfile.mkdtemp(prefix=f".{key}.tmp-", dir=cache_dir))
         try:
             export_heads(

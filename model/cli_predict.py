@@ -3,11 +3,16 @@
     fourrc predict clip.mp4 --resolution 504 --out result.npz [--motion-source 0]
     fourrc predict a.png b.png c.png --fps 10 --checkpoint weights/fourrc-tiny --out result.npz
 
-INPUT is one video file (every frame decoded with OpenCV, timestamps from the container,
-``CAP_PROP_POS_MSEC``; ``--stride`` / ``--max-frames`` to subsample) or image files (one frame
-each, timestamps index / ``--fps``, default 1 fps).  Without ``--checkpoint`` the default model is
-used (``$FOURRC_CHECKPOINT``, the shipped ``weights/fourrc-tiny``, or an UNTRAINED random tiny
-model with a warning).
+INPUT is one video file or image files.  A video is sampled and decoded by the server's own code
+(``fourrc.server.ingest.decode``): ``--max-frames``, ``--stride``, ``--fps``, ``--start`` and
+``--end`` mean what they mean in ``POST /videos`` (by default the model's frame count, 30 for the
+released 4RC and 32 otherwise, spread evenly by timestamp; timestamps are the container's).
+Image files are one frame each, in order, with timestamps index / ``--fps`` (default 1 fps).
+Without ``--checkpoint`` the default model is used (``$FOURRC_CHECKPOINT``, the shipped
+``weights/fourrc-tiny``, or an UNTRAINED random tiny model with a warning).
+
+The stages (loading the model, decoding, encoding, writing) are printed on stderr with the seconds
+elapsed, and the encoder's blocks drive a progress bar.
 
 Output keys
 -----------
@@ -37,6 +42,7 @@ w = W/14.  Float arrays are float32.
 from __future__ import annotations
 
 import argparse
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -69,9 +75,21 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--motion-source", type=int, default=None, metavar="I", help="also write motion from frame I to every frame"
     )
-    parser.add_argument("--max-frames", type=int, default=None, help="video: keep at most this many frames")
-    parser.add_argument("--stride", type=int, default=1, help="video: keep every k-th frame")
-    parser.add_argument("--fps", type=float, default=1.0, help="images: frame rate for their timestamps (default 1)")
+    parser.add_argument(
+        "--max-frames",
+        type=int,
+        default=None,
+        help="video: frames to sample (default: the model's, 30 for the released 4RC, else 32)",
+    )
+    parser.add_argument("--stride", type=int, default=None, help="video: every k-th decoded frame instead")
+    parser.add_argument(
+        "--fps",
+        type=float,
+        default=None,
+        help="video: sample at this rate, by real timestamps; images: their frame rate (default 1)",
+    )
+    parser.add_argument("--start", type=float, default=None, help="video: first second to sample")
+    parser.add_argument("--end", type=float, default=None, help="video: last second to sample")
     parser.add_argument(
         "--use-ray-pose", action="store_true", help="cameras from the ray map (RANSAC) instead of the camera decoder"
     )
@@ -84,46 +102,35 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--device", default=None, help="torch device (default: cuda if available, else cpu)")
 
 
-def decode_video(
-    path: str | Path, stride: int = 1, max_frames: int | None = None
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Every ``stride``-th frame of a video (at most ``max_frames``) -> (frames (S, H, W, 3) uint8
-    RGB, timestamps (S,) float64 seconds, frame indices (S,) int64)."""
-    import cv2
+def video_sampling(args, default_count: int):
+    """The server's ``Sampling`` of ``POST /videos`` from the command's options."""
+    from fourrc.server.errors import APIError
+    from fourrc.server.ingest.decode import Sampling
 
-    if stride < 1:
-        raise ValueError("--stride must be >= 1")
-    cap = cv2.VideoCapture(str(path))
-    if not cap.isOpened():
-        raise ValueError(f"{path}: OpenCV cannot open this video")
-    frames, stamps, indices = [], [], []
-    i = 0
     try:
-        while max_frames is None or len(frames) < max_frames:
-            if i % stride:
-                if not cap.grab():
-                    break
-            else:
-                ok, frame = cap.read()
-                if not ok or frame is None:
-                    break
-                # After a read, POS_MSEC is the presentation time of the frame just decoded.
-                stamps.append(cap.get(cv2.CAP_PROP_POS_MSEC) / 1000.0)
-                frames.append(cv2.cvtColor(frame, cv2.COLOR_BGR2RGB))
-                indices.append(i)
-            i += 1
-        fps = cap.get(cv2.CAP_PROP_FPS)
-    finally:
-        cap.release()
-    if not frames:
-        raise ValueError(f"{path}: no decodable video frame")
-    ts = np.asarray(stamps, dtype=np.float64)
-    idx = np.asarray(indices, dtype=np.int64)
-    if ts.size > 1 and not np.all(np.diff(ts) > 0):
-        # Containers without usable timestamps: fall back to the nominal frame rate.
-        fps = fps if fps and np.isfinite(fps) and fps > 0 else 30.0
-        ts = idx / fps
-    return np.stack(frames), ts, idx
+        return Sampling(
+            max_frames=args.max_frames or default_count,
+            stride=args.stride,
+            fps=args.fps,
+            start=args.start or 0.0,
+            end=args.end,
+        )
+    except APIError as exc:  # the server's 422 text, as a one-line CLI error
+        raise ValueError(exc.message) from None
+
+
+def decode_video(path: str | Path, sampling) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The frames of a video that ``sampling`` (the server's ``Sampling``) picks, decoded by the
+    server's ``decode`` -> (frames (S, H, W, 3) uint8 RGB, timestamps (S,) float64 seconds, frame
+    indices (S,) int64 among all decoded frames)."""
+    from fourrc.server.errors import APIError
+    from fourrc.server.ingest.decode import decode
+
+    try:
+        video = decode(Path(path), sampling)
+    except APIError as exc:
+        raise ValueError(f"{path}: {exc.message}") from None
+    return video.frames, video.timestamps, video.source_indices
 
 
 def read_images(paths: list[str]) -> list[np.ndarray]:
@@ -153,21 +160,67 @@ def preprocess_list(frames: list[np.ndarray] | np.ndarray, resolution: int, resi
     return np.stack(out)
 
 
-def load_inputs(args) -> tuple[list[np.ndarray] | np.ndarray, np.ndarray, np.ndarray]:
+def input_video(args) -> Path | None:
+    """The video among the inputs (None: image files); checks the inputs exist and mix not."""
     paths = [Path(p) for p in args.inputs]
     for p in paths:
         if not p.is_file():
             raise ValueError(f"{p}: no such file")
     videos = [p for p in paths if p.suffix.lower() in VIDEO_EXTENSIONS]
-    if videos:
-        if len(paths) != 1:
-            raise ValueError("give one video, or image files (not both, not several videos)")
-        return decode_video(paths[0], args.stride, args.max_frames)
-    if not args.fps > 0:
+    if videos and len(paths) != 1:
+        raise ValueError("give one video, or image files (not both, not several videos)")
+    if not videos:
+        given = [f"--{n.replace('_', '-')}" for n in ("max_frames", "stride", "start", "end") if getattr(args, n)]
+        if given:
+            raise ValueError(f"{', '.join(given)}: for a video only (image files are each one frame)")
+    return videos[0] if videos else None
+
+
+def load_inputs(args, default_count: int) -> tuple[list[np.ndarray] | np.ndarray, np.ndarray, np.ndarray]:
+    video = input_video(args)
+    if video is not None:
+        return decode_video(video, video_sampling(args, default_count))
+    fps = 1.0 if args.fps is None else args.fps
+    if not fps > 0:
         raise ValueError("--fps must be positive")
-    frames = read_images([str(p) for p in paths])
+    frames = read_images(list(args.inputs))
     idx = np.arange(len(frames), dtype=np.int64)
-    return frames, idx / float(args.fps), idx
+    return frames, idx / float(fps), idx
+
+
+class Stages:
+    """The command's stages on stderr, each with the seconds elapsed since the start."""
+
+    def __init__(self, stream=None):
+        import sys
+        import time
+
+        self.stream = stream or sys.stderr
+        self._clock = time.perf_counter
+        self.t0 = self._clock()
+
+    def __call__(self, message: str) -> None:
+        self.stream.write(f"[{self._clock() - self.t0:6.1f} s] {message}\n")
+        self.stream.flush()
+
+
+@contextmanager
+def block_progress(model, bar):
+    """Advance ``bar`` as each of the encoder's blocks finishes (forward hooks, removed after)."""
+    blocks = list(getattr(getattr(model, "encoder", None), "blocks", []))
+    done = [0]
+
+    def advance(*_):
+        done[0] += 1
+        bar.show(min(done[0] / len(blocks), 1.0), f"encoder block {min(done[0], len(blocks))}/{len(blocks)}")
+
+    handles = [b.register_forward_hook(advance) for b in blocks]
+    try:
+        yield
+    finally:
+        for h in handles:
+            h.remove()
+        bar.done()
 
 
 def predict(
@@ -212,9 +265,12 @@ def predict(
 def run(args: argparse.Namespace) -> int:
     import torch
 
+    from fourrc.client.cli_shell import ProgressBar
+
     from .checkpoint import load_checkpoint
     from .default import load_default_model
     from .fourrc import MotionUnavailableError
+    from .preprocess import default_max_frames, spec_for
 
     if args.resolution is not None and args.resolution < 2 * PATCH:
         raise ValueError(f"--resolution {args.resolution} is below {2 * PATCH} (two patches; the server's minimum)")
@@ -231,22 +287,31 @@ def run(args: argparse.Namespace) -> int:
     out = Path(args.out)
     if out.suffix != ".npz":  # np.savez would add it: name the file it writes
         out = out.with_name(out.name + ".npz")
-    frames, ts, idx = load_inputs(args)  # a ValueError (no such file, ...): a one-line CLI error
+    video = input_video(args)  # a ValueError (no such file, ...): a one-line CLI error, before the model loads
+    stage = Stages()
+    stage(f"loading the model ({args.checkpoint or 'default'}) on {device}")
     model, info = (
         load_checkpoint(args.checkpoint, device=device) if args.checkpoint else load_default_model(device=device)
     )
+    spec = spec_for(model.config)
+    stage(f"model {info.preset} ({info.format}); decoding {video or f'{len(args.inputs)} images'}")
+    frames, ts, idx = load_inputs(args, default_max_frames(spec))
     resolution = args.resolution
     S = len(frames)
     if args.motion_source is not None and not 0 <= args.motion_source < S:
         raise ValueError(f"--motion-source {args.motion_source} is not a frame index (0..{S - 1})")
+    stage(f"{S} frames; encoding at resolution {resolution or spec.resolution}, then the heads")
     try:
-        result = predict(
-            model, frames, ts, idx, resolution, args.motion_source, args.use_ray_pose, args.ref_view_strategy
-        )
+        with block_progress(model, ProgressBar()):
+            result = predict(
+                model, frames, ts, idx, resolution, args.motion_source, args.use_ray_pose, args.ref_view_strategy
+            )
     except MotionUnavailableError as exc:
         raise ValueError(str(exc)) from exc
+    stage(f"writing {out}")
     out.parent.mkdir(parents=True, exist_ok=True)
     np.savez(out, **result)
+    stage("done")
     H, W = result["depth"].shape[1:]
     print(
         f"{out}: {S} frames at {H}x{W}, reference view {int(result['reference_view'])}, "

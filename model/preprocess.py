@@ -50,6 +50,15 @@ class PreprocessSpec:
 RELEASED_RESOLUTION = 512  # the official inference.py: load_images(size=512)
 RELEASED_FRAMES = 30  # the official inference.py samples 30 frames of a video uniformly
 DA3_RESOLUTION = 504  # DA3's default processing resolution
+# Frames sampled from a video when neither the caller nor the checkpoint's rules name a count
+# (POST /videos and `fourrc predict` alike).
+DEFAULT_MAX_FRAMES = 32
+
+
+def default_max_frames(spec: PreprocessSpec) -> int:
+    """The frame count a video is sampled to by default under ``spec``: its own (30 for the
+    released 4RC), else :data:`DEFAULT_MAX_FRAMES`."""
+    return spec.max_frames or DEFAULT_MAX_FRAMES
 
 
 def spec_for(config) -> PreprocessSpec:

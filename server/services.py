@@ -14,7 +14,7 @@ import logging
 import time
 from pathlib import Path
 
-from fourrc.model.preprocess import spec_for
+from fourrc.model.preprocess import default_max_frames, spec_for
 from fourrc.server import threads
 from fourrc.server.api.schemas import ModelInfo, Preprocessing
 from fourrc.server.auth import ApiKeyAuth, KeyRing
@@ -214,7 +214,7 @@ class Services:
                 or model.config.default_resolution
                 or (spec.resolution if model.preset.released_design else 252)
             )  # 252: an untrained fourrc model's
-            self.default_max_frames = self.settings.default_max_frames or spec.max_frames or 32
+            self.default_max_frames = self.settings.default_max_frames or default_max_frames(spec)
             self.model_info = ModelInfo(
                 hash=info.hash,
                 preset=info.preset,

@@ -20,6 +20,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from fourrc.model.preprocess import DEFAULT_MAX_FRAMES
 from fourrc.server.errors import Unprocessable
 
 
@@ -38,7 +39,7 @@ class Sampling:
       most ``max_frames``.
     """
 
-    max_frames: int = 32
+    max_frames: int = DEFAULT_MAX_FRAMES
     stride: int | None = None
     fps: float | None = None
     start: float = 0.0

@@ -4,6 +4,7 @@ and the geometry-only (DA3-style) checkpoint exported with ``fourrc heads``."""
 from __future__ import annotations
 
 import json
+import logging
 import os
 import shutil
 import stat
@@ -155,7 +156,23 @@ def test_manifest_identical_across_two_exports(da3_export, da3_checkpoint, tmp_p
     for leftover in (f".{info.hash}.tmp-dead", f".{info.hash}-fp16.tmp-live"):
         (cache / leftover).mkdir(parents=True)
         (cache / leftover / "geometry.onnx").write_bytes(b"half")
-    assert main(["heads", "--checkpoint", str(path), "--cache", str(cache)]) == 0
+    logger, said = logging.getLogger("fourrc.export"), []
+    handler = logging.Handler(logging.INFO)
+    handler.emit = lambda record: said.append(record.getMessage())
+    logger.addHandler(handler)
+    level = logger.level
+    logger.setLevel(logging.INFO)
+    try:
+        assert main(["heads", "--checkpoint", str(path), "--cache", str(cache)]) == 0
+    finally:
+        logger.removeHandler(handler)
+        logger.setLevel(level)
+    # a first start says what it is doing before the minute it takes: once, then before each graph
+    assert said[0].startswith(f"no ONNX heads for checkpoint {info.hash[:12]} in {cache}: exporting them once")
+    assert [m for m in said if m.startswith("exporting ")] == [
+        "exporting geometry.onnx (1 of 2) ...",
+        "exporting camera.onnx (2 of 2) ...",
+    ]
     assert not (cache / f".{info.hash}.tmp-dead").exists() and (cache / f".{info.hash}-fp16.tmp-live").exists()
     again = cache / info.hash
     assert (again / MANIFEST_NAME).read_bytes() == (da3_export / MANIFEST_NAME).read_bytes()

@@ -12,6 +12,7 @@ from fourrc.model import FourRC, ModelConfig, save_checkpoint
 from fourrc.model import default as default_mod
 from fourrc.model.cli_predict import decode_video
 from fourrc.model.preprocess import processed_size
+from fourrc.server.ingest.decode import Sampling
 
 H0, W0, RES = 40, 60, 56
 
@@ -82,7 +83,7 @@ def test_predict_video_with_stride_and_max_frames(tmp_path):
     for _ in range(6):
         writer.write(rng.integers(0, 256, (H0, W0, 3), dtype=np.uint8))
     writer.release()
-    frames, ts, idx = decode_video(path, stride=2, max_frames=2)
+    frames, ts, idx = decode_video(path, Sampling(max_frames=2, stride=2))
     assert frames.shape == (2, H0, W0, 3) and idx.tolist() == [0, 2]
     np.testing.assert_allclose(ts, [0.0, 0.2], atol=1e-6)
     torch.manual_seed(0)
@@ -110,6 +111,33 @@ def test_predict_video_with_stride_and_max_frames(tmp_path):
     assert r["frame_indices"].tolist() == [0, 2, 4] and r["depth"].shape == (3, 14, 28)
     np.testing.assert_allclose(r["timestamps"], [0.0, 0.2, 0.4], atol=1e-6)
     assert "motion" not in r.files
+
+
+def test_predict_samples_a_video_by_the_servers_rules_and_shows_its_stages(tmp_path, capsys):
+    """6 frames at 10 fps: --max-frames 3 spreads them by timestamp as POST /videos does
+    ([0, 3, 5]); --fps 5 --start 0.1 takes the first frame of each 0.2 s slot from 0.1 s."""
+    path = tmp_path / "clip.mp4"
+    writer = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*"mp4v"), 10.0, (W0, H0))
+    rng = np.random.default_rng(2)
+    for _ in range(6):
+        writer.write(rng.integers(0, 256, (H0, W0, 3), dtype=np.uint8))
+    writer.release()
+    torch.manual_seed(0)
+    ck = tmp_path / "ck"
+    save_checkpoint(FourRC(ModelConfig(preset="tiny")), ck)
+    base = ["predict", str(path), "--checkpoint", str(ck), "--resolution", "28"]
+    for options, frames in ((["--max-frames", "3"], [0, 3, 5]), (["--fps", "5", "--start", "0.1"], [1, 3, 5])):
+        out = tmp_path / f"{frames[0]}.npz"
+        assert main([*base, *options, "--out", str(out)]) == 0
+        r = np.load(out)
+        assert r["frame_indices"].tolist() == frames
+        np.testing.assert_allclose(r["timestamps"], np.array(frames) / 10.0, atol=1e-6)
+    err = capsys.readouterr().err
+    assert "s] loading the model" in err and "s] 3 frames; encoding" in err and "s] done" in err
+    blocks = len(FourRC(ModelConfig(preset="tiny")).encoder.blocks)
+    assert f"100% encoder block {blocks}/{blocks}" in err  # the bar over the encoder's blocks, full
+    assert main([*base, "--stride", "2", "--fps", "5", "--out", str(out)]) == 2  # POST /videos' 422, as a CLI error
+    assert "give stride or fps, not both" in capsys.readouterr().err
 
 
 def test_predict_refuses_motion_without_a_motion_head_and_bad_inputs(image_files, tmp_path, capsys):
