@@ -3,8 +3,9 @@ other frame's time (and at a few in-between times), answered with batched head c
 
     python examples/batch_motion.py VIDEO [--url http://127.0.0.1:8000] [--source 0]
 
-Prints, per target, the mean and largest 3D displacement of the source frame's points, and writes
-P_source(t_last) as PLY.
+Prints one row per frame: the mean and largest 3D displacement of the source frame's points at
+that frame's time, and which in-between times were snapped to that frame (the server answers a
+``target_time`` at the nearest encoded frame).  Writes P_source(t_last) as PLY.
 """
 
 from __future__ import annotations
@@ -34,19 +35,25 @@ def main() -> None:
         # times between frames are snapped to the nearest encoded frame by the server
         pairs += [{"source": args.source, "target_time": (a + b) / 2} for a, b in zip(ts[:-1:4], ts[1::4])]
         results = video.query(pairs, fields=["motion", "motion_conf", "points_target"])
+        per_frame, between = results[: video.frame_count], results[video.frame_count :]
+        # an in-between time is answered at the frame it snaps to: the same motion as that frame's
+        # row, so it is named on that row instead of printed as a motion of its own
+        snapped: dict[int, list[float]] = {}
+        for r in between:
+            snapped.setdefault(r.target, []).append(r.requested_time)
 
-        print(f"source frame {args.source} (t = {ts[args.source]:.3f} s), {len(results)} targets")
-        print(" target   time(s)  asked(s)   mean|dP|    max|dP|  mean conf")
-        for r in results:
+        print(f"source frame {args.source} (t = {ts[args.source]:.3f} s), {video.frame_count} frames")
+        print(" target   time(s)   mean|dP|    max|dP|  mean conf  in-between times snapped here (s)")
+        for r in per_frame:
             d = np.linalg.norm(r.motion, axis=-1)
             d = d[np.isfinite(d)]
-            asked = "" if r.requested_time is None else f"{r.requested_time:8.3f}"
+            asked = ", ".join(f"{t:.3f}" for t in snapped.get(r.target, []))
             print(
-                f"{r.target:7d} {r.target_time:9.3f} {asked:>9} {d.mean():10.4f} {d.max():10.4f} "
-                f"{np.nanmean(r.motion_conf):10.3f}"
+                f"{r.target:7d} {r.target_time:9.3f} {d.mean():10.4f} {d.max():10.4f} "
+                f"{np.nanmean(r.motion_conf):10.3f}  {asked}".rstrip()
             )
 
-        last = max(results[: video.frame_count], key=lambda r: r.target_time)
+        last = max(per_frame, key=lambda r: r.target_time)
         args.out.mkdir(parents=True, exist_ok=True)
         path = last.point_map().to_ply(args.out / f"frame{args.source}_at_{last.target}.ply")
         print(f"wrote {path}")

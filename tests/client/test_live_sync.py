@@ -312,6 +312,15 @@ def test_examples_run(fourrc_server, sample_video, video, tmp_path, script):
     if script == "quickstart.py":
         assert {p.name for p in written} == {"frame0_points.ply", "frame0_tracks.ply"}
         assert len(read_ply(tmp_path / "frame0_tracks.ply")[0]["edge"]) > 0
+    else:  # one row per frame; an in-between time is named on the row of the frame it snapped to
+        rows = [line.split() for line in proc.stdout.splitlines() if line[:7].strip().isdigit()]
+        assert [int(r[0]) for r in rows] == list(range(video.frame_count))
+        ts = video.timestamps
+        asked = [(a + b) / 2 for a, b in zip(ts[:-1:4], ts[1::4])]
+        named = sorted((float(t.rstrip(",")), int(r[0])) for r in rows for t in r[5:])
+        np.testing.assert_allclose([t for t, _ in named], sorted(asked), atol=1e-3)
+        for t, frame in named:  # at a nearest frame (a midpoint may tie between two)
+            assert abs(ts[frame] - t) <= np.abs(np.asarray(ts) - t).min() + 1e-3
 
 
 def test_api_key_against_a_server_with_keys(tmp_path, sample_video):
