@@ -273,3 +273,13 @@ def test_rrd_camera_axes_on_a_turned_camera(tmp_path):
         np.testing.assert_allclose(_mat3(data["/world/camera"]["Pinhole:image_from_camera"][k][0]), K)
         assert data["/world/camera"]["Pinhole:resolution"][k][0] == [32, 24]
     assert "/world/tracks" not in data
+
+
+@pytest.mark.anyio
+async def test_the_async_sdk_writes_the_same_rrd(anyio_backend, fourrc_server, video, rrd, tmp_path):
+    from fourrc.client import AsyncClient
+
+    async with AsyncClient(fourrc_server.url, timeout=120) as client:
+        v = await client.get_video(video.id)
+        out = await v.export(tmp_path / "async.rrd", "rrd")
+    assert read_rrd(out)[0] == read_rrd(rrd)[0]
