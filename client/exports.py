@@ -281,43 +281,57 @@ def write_rrd(
 
     Static: ``world`` in RDF axes (world = frame 0's camera) and ``world/camera_path``, the line
     through the camera centres.  ``results``: each frame's answer at its own time (points, depth,
-    colours), in frame order; ``tracks``: a :class:`Tracks` of frame 0's pixels, or None."""
+    colours), in frame order; ``tracks``: a :class:`Tracks` of frame 0's pixels, or None.
+
+    The recording is built as chunks and written by ``ChunkStore.write_rrd``: a
+    ``RecordingStream`` lives as long as the process, with its threads (rerun-io/rerun#2116), which
+    a server writing one per export would pile up."""
     rr = _rerun()
+    from rerun.chunk import Chunk, ChunkStore
+
+    def row(entity: str, archetypes: list, k: int | None = None):
+        """One row of ``entity`` holding ``archetypes``: at frame k's time, or static (None)."""
+        columns = [b.partition([len(b.as_arrow_array())]) for a in archetypes for b in a.as_component_batches()]
+        index = (
+            []
+            if k is None
+            else [rr.TimeColumn("frame", sequence=[k]), rr.TimeColumn("time", duration=[float(times[k])])]
+        )
+        return Chunk.from_columns(entity, index, columns)
+
     c2w = camera_to_world(np.asarray(cameras.extrinsics, float))
     H, W = cameras.image_size
     times = np.asarray(cameras.timestamps, float)
-    rec = rr.RecordingStream("fourrc", recording_id=cameras.video_id or None)
-    path = Path(path)
-    rec.save(path)
-    rec.set_log_time_enabled(False)  # the timelines are the video's, not the export's wall clock
-    rec.log("world", rr.ViewCoordinates.RDF, static=True)
-    rec.log("world/camera_path", rr.LineStrips3D([c2w[:, :3, 3].astype(np.float32)]), static=True)
+    chunks = [
+        row("/world", [rr.ViewCoordinates.RDF]),
+        row("/world/camera_path", [rr.LineStrips3D([c2w[:, :3, 3].astype(np.float32)])]),
+    ]
     if tracks is not None:
         order = np.argsort(tracks.target_times, kind="stable")
         frame_row = {int(t): r for r, t in enumerate(np.asarray(tracks.targets)[order])}
         paths = np.asarray(tracks.tracks, np.float32)[order]  # (T, K, 3) in time order
     for k, result in enumerate(results):
-        rec.set_time("frame", sequence=k)
-        rec.set_time("time", duration=float(times[k]))
-        rec.log(
-            "world/camera",
-            rr.Transform3D(translation=c2w[k, :3, 3], mat3x3=c2w[k, :3, :3]),
-            rr.Pinhole(
-                image_from_camera=np.asarray(cameras.intrinsics[k], float),
-                resolution=[W, H],
-                camera_xyz=rr.ViewCoordinates.RDF,
-            ),
+        pose = rr.Transform3D(
+            translation=c2w[k, :3, 3], mat3x3=c2w[k, :3, :3], relation=rr.TransformRelation.ParentFromChild
         )
-        rec.log("world/camera/image", rr.Image(np.ascontiguousarray(result.colors, np.uint8)))
-        rec.log("world/camera/depth", rr.DepthImage(np.asarray(result.depth, np.float32), meter=1.0))
+        pinhole = rr.Pinhole(
+            image_from_camera=np.asarray(cameras.intrinsics[k], float),
+            resolution=[W, H],
+            camera_xyz=rr.ViewCoordinates.RDF,
+        )
         pts, rgb, _ = frame_points(result, stride, min_confidence)
-        rec.log("world/points", rr.Points3D(pts.astype(np.float32), colors=rgb))
+        chunks += [
+            row("/world/camera", [pose, pinhole], k),
+            row("/world/camera/image", [rr.Image(np.ascontiguousarray(result.colors, np.uint8))], k),
+            row("/world/camera/depth", [rr.DepthImage(np.asarray(result.depth, np.float32), meter=1.0)], k),
+            row("/world/points", [rr.Points3D(pts.astype(np.float32), colors=rgb)], k),
+        ]
         if tracks is not None and k in frame_row:
             sofar = paths[: frame_row[k] + 1].transpose(1, 0, 2)  # (K, t, 3)
             strips = [s[np.isfinite(s).all(axis=-1)] for s in sofar]
-            rec.log("world/tracks", rr.LineStrips3D(strips, colors=tracks.colors))
-    rec.flush()
-    rec.disconnect()
+            chunks.append(row("/world/tracks", [rr.LineStrips3D(strips, colors=tracks.colors)], k))
+    path = Path(path)
+    ChunkStore.from_chunks(chunks).write_rrd(path, application_id="fourrc", recording_id=cameras.video_id or "fourrc")
     return path
 
 

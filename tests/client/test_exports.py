@@ -266,6 +266,12 @@ def test_rrd_camera_axes_on_a_turned_camera(tmp_path):
         for k in range(2)
     ]
     data, _ = read_rrd(write_rrd(tmp_path / "t.rrd", results, cams))
+    tasks = Path("/proc/self/task")
+    if tasks.is_dir():  # a server writes one per export: none may leave a thread behind
+        before = len(list(tasks.iterdir()))
+        for k in range(3):
+            write_rrd(tmp_path / f"again{k}.rrd", results, cams)
+        assert len(list(tasks.iterdir())) == before
     c2w = camera_to_world(ext.astype(float))
     for k in range(2):
         np.testing.assert_allclose(_mat3(data["/world/camera"]["Transform3D:mat3x3"][k][0]), c2w[k, :3, :3], atol=1e-6)
