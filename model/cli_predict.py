@@ -42,6 +42,8 @@ w = W/14.  Float arrays are float32.
 from __future__ import annotations
 
 import argparse
+import sys
+import time
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -192,15 +194,11 @@ class Stages:
     """The command's stages on stderr, each with the seconds elapsed since the start."""
 
     def __init__(self, stream=None):
-        import sys
-        import time
-
         self.stream = stream or sys.stderr
-        self._clock = time.perf_counter
-        self.t0 = self._clock()
+        self.t0 = time.perf_counter()
 
     def __call__(self, message: str) -> None:
-        self.stream.write(f"[{self._clock() - self.t0:6.1f} s] {message}\n")
+        self.stream.write(f"[{time.perf_counter() - self.t0:6.1f} s] {message}\n")
         self.stream.flush()
 
 
