@@ -73,6 +73,11 @@ def test_shell_quickstart(server, tmp_path):
         assert int(z["source"]) == 3 and int(z["target"]) == 10 and {"points_target", "motion"} <= set(z.files)
     with np.load(tmp_path / "frame3.npz") as z:
         assert z["colors"].dtype == np.uint8 and z["colors"].shape == z["points"].shape
+    import trimesh
+
+    scene = trimesh.load(tmp_path / "scene.glb")
+    clouds = [g for g in scene.geometry.values() if isinstance(g, trimesh.PointCloud)]
+    assert clouds and len(clouds[0].vertices) > 0
 
 
 def test_sdk_quickstart(server, tmp_path):
@@ -168,7 +173,7 @@ def test_readme_says_nothing_about_the_projects_own_machines_or_ci():
 
 # Pages the README links that other branches add; each entry goes once its file exists (the test
 # below fails until then, so the list cannot outlive its reason).
-PENDING = {"docs/exports.md", "docs/performance.md"}
+PENDING = {"docs/performance.md"}
 
 
 def markdown_pages() -> list[Path]:
