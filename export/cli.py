@@ -1,4 +1,4 @@
-"""``fourrc export --checkpoint PATH --out DIR [--fp16]``: write the head models and manifest.json.
+"""``fourrc export --checkpoint PATH --out DIR [--fp16 | --int8]``: write the head models and manifest.json.
 
 ``--cache DIR`` instead of ``--out`` exports into the server's cache layout
 (``DIR/<checkpoint-hash>[-fp16]/``, what ``fourrc serve`` looks for in ``FOURRC_ONNX_CACHE_DIR``),
@@ -40,6 +40,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "--fp16", action="store_true", help="half-precision heavy layers, fp32 I/O (for CUDA/TensorRT; slower on CPU)"
     )
     parser.add_argument(
+        "--int8",
+        action="store_true",
+        help="int8 heads for the CPU (FOURRC_HEAD_PRECISION=int8): static int8 convs (geometry, calibrated on "
+        "the model's own latents of a synthetic scene), dynamic int8 MatMuls (motion), fp32 camera",
+    )
+    parser.add_argument(
         "--opset", type=int, default=None, help=f"ONNX opset, {MIN_OPSET} or later (default: the pinned one)"
     )
 
@@ -50,6 +56,8 @@ def run(args: argparse.Namespace) -> int:
     from . import exporter
 
     logging.basicConfig(level=logging.INFO, format="%(message)s")
+    if args.int8 and args.fp16:
+        raise ValueError("--int8 and --fp16 exclude each other (int8 heads are made from the fp32 export)")
     if args.opset is not None:  # before the model loads and a minute of exporting
         import onnx
 
@@ -74,7 +82,7 @@ def run(args: argparse.Namespace) -> int:
 
 def _export(args, exporter, model, info, opset: int) -> int:
     if args.cache is not None:
-        path = exporter.ensure_export(model, info, args.cache, fp16=args.fp16, opset=opset)
+        path = exporter.ensure_export(model, info, args.cache, fp16=args.fp16, opset=opset, int8=args.int8)
         print(json.dumps({"cache": str(path), "checkpoint": info.hash, "preset": info.preset}, indent=2))
         return 0
     out: Path = args.out
@@ -83,9 +91,16 @@ def _export(args, exporter, model, info, opset: int) -> int:
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.tmp-", dir=out.parent))
     try:
-        manifest = exporter.export_heads(
-            model, tmp, checkpoint_hash=info.hash, preset=info.preset, fp16=args.fp16, opset=opset
-        )
+        if args.int8:
+            from .quantize import quantize_model_export
+
+            with tempfile.TemporaryDirectory(prefix=f".{out.name}.fp32-", dir=out.parent) as fp32:
+                exporter.export_heads(model, fp32, checkpoint_hash=info.hash, preset=info.preset, opset=opset)
+                manifest = quantize_model_export(model, Path(fp32), tmp)
+        else:
+            manifest = exporter.export_heads(
+                model, tmp, checkpoint_hash=info.hash, preset=info.preset, fp16=args.fp16, opset=opset
+            )
         exporter.set_published_mode(tmp)
         if out.exists():
             old = Path(tempfile.mkdtemp(prefix=f".{out.name}.old-", dir=out.parent))
@@ -105,5 +120,7 @@ def _export(args, exporter, model, info, opset: int) -> int:
         "absent": manifest["absent"],
         "parity_worst_ratio": {n: e["parity"]["worst_ratio"] for n, e in manifest["models"].items() if e},
     }
+    if args.int8:
+        summary["int8_error_vs_fp32"] = manifest["quantization"]["error_vs_fp32"]
     print(json.dumps(summary, indent=2))
     return 0

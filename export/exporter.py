@@ -560,10 +560,12 @@ def export_heads(
     return manifest
 
 
-def cache_key(checkpoint_hash: str, fp16: bool = False, opset: int = OPSET) -> str:
-    """The cache folder's name: the checkpoint hash, ``-fp16``, and ``-opsetN`` for a non-default
-    opset (so that ``fourrc export --cache --opset N`` and the server's default export coexist)."""
-    return f"{checkpoint_hash}{'-fp16' if fp16 else ''}{'' if opset == OPSET else f'-opset{opset}'}"
+def cache_key(checkpoint_hash: str, fp16: bool = False, opset: int = OPSET, int8: bool = False) -> str:
+    """The cache folder's name: the checkpoint hash, ``-fp16`` or ``-int8``, and ``-opsetN`` for a
+    non-default opset (so that ``fourrc export --cache --opset N`` and the server's default export
+    coexist)."""
+    precision = "-fp16" if fp16 else "-int8" if int8 else ""
+    return f"{checkpoint_hash}{precision}{'' if opset == OPSET else f'-opset{opset}'}"
 
 
 def made_by(opset: int = OPSET) -> dict[str, Any]:
@@ -573,9 +575,9 @@ def made_by(opset: int = OPSET) -> dict[str, Any]:
     return {"fourrc": fourrc.__version__, "opset": opset}
 
 
-def _valid(path: Path, checkpoint_hash: str, fp16: bool, opset: int = OPSET) -> bool:
+def _valid(path: Path, checkpoint_hash: str, fp16: bool, opset: int = OPSET, int8: bool = False) -> bool:
     try:
-        check_export(path, checkpoint_hash=checkpoint_hash, fp16=fp16, made_by=made_by(opset))
+        check_export(path, checkpoint_hash=checkpoint_hash, fp16=fp16, made_by=made_by(opset), int8=int8)
         return True
     except ExportError:
         return False
@@ -589,7 +591,9 @@ def set_published_mode(tmp: Path) -> None:
     os.chmod(tmp, 0o755)
 
 
-def publish_export(tmp_dir: Path, final: Path, checkpoint_hash: str, fp16: bool, opset: int = OPSET) -> Path:
+def publish_export(
+    tmp_dir: Path, final: Path, checkpoint_hash: str, fp16: bool, opset: int = OPSET, int8: bool = False
+) -> Path:
     """Move a finished export ``tmp_dir`` to ``final`` atomically (one ``rename``).
 
     When ``final`` already holds a valid export (another process won the race) ``tmp_dir`` is
@@ -604,7 +608,7 @@ def publish_export(tmp_dir: Path, final: Path, checkpoint_hash: str, fp16: bool,
         except OSError as exc:
             if exc.errno not in (errno.EEXIST, errno.ENOTEMPTY, errno.EISDIR, errno.ENOTDIR):
                 raise
-        if _valid(final, checkpoint_hash, fp16, opset):
+        if _valid(final, checkpoint_hash, fp16, opset, int8):
             shutil.rmtree(tmp_dir, ignore_errors=True)
             return final
         trash = final.with_name(f".{final.name}.old-{os.getpid()}-{os.urandom(4).hex()}")
@@ -635,10 +639,18 @@ def _lock(path: Path):
 
 
 def ensure_export(
-    model: Any, checkpoint_info: Any, cache_dir: str | os.PathLike, fp16: bool = False, opset: int = OPSET
+    model: Any,
+    checkpoint_info: Any,
+    cache_dir: str | os.PathLike,
+    fp16: bool = False,
+    opset: int = OPSET,
+    int8: bool = False,
 ) -> Path:
-    """``cache_dir/<checkpoint hash>[-fp16]/``, exported on first use and reused afterwards, as
-    long as it was made by this fourrc at this ``opset`` and every file has its sha256.
+    """``cache_dir/<checkpoint hash>[-fp16|-int8]/``, exported on first use and reused afterwards,
+    as long as it was made by this fourrc at this ``opset`` and every file has its sha256.
+
+    ``int8``: the CPU int8 heads (:mod:`fourrc.export.quantize`), made from the fp32 export (which
+    is ensured first, in its own folder) with the model's own calibration latents.
 
     ``checkpoint_info``: a ``CheckpointInfo`` (``.hash``, ``.preset``).  The export is written into
     a temporary folder beside the final one and renamed into place, so a concurrent process never
@@ -646,27 +658,35 @@ def ensure_export(
     """
     cache_dir = Path(cache_dir)
     cache_dir.mkdir(parents=True, exist_ok=True)
-    key = cache_key(checkpoint_info.hash, fp16, opset)
+    if int8 and fp16:
+        raise ExportError("int8 and fp16 exclude each other (int8 is made from the fp32 export)")
+    key = cache_key(checkpoint_info.hash, fp16, opset, int8)
     final = cache_dir / key
-    if _valid(final, checkpoint_info.hash, fp16, opset):
+    if _valid(final, checkpoint_info.hash, fp16, opset, int8):
         return final
+    fp32 = ensure_export(model, checkpoint_info, cache_dir, opset=opset) if int8 else None
     with _lock(cache_dir / f".{key}.lock") as locked:
-        if _valid(final, checkpoint_info.hash, fp16, opset):  # another process finished while we waited
+        if _valid(final, checkpoint_info.hash, fp16, opset, int8):  # another process finished while we waited
             return final
         if locked:  # every export of this key runs under the lock: these are of processes killed mid-export
             for leftover in cache_dir.glob(f".{key}.tmp-*"):
                 shutil.rmtree(leftover, ignore_errors=True)
         tmp = Path(tempfile.mkdtemp(prefix=f".{key}.tmp-", dir=cache_dir))
         try:
-            export_heads(
-                model,
-                tmp,
-                checkpoint_hash=checkpoint_info.hash,
-                preset=getattr(checkpoint_info, "preset", None),
-                fp16=fp16,
-                opset=opset,
-            )
-            return publish_export(tmp, final, checkpoint_info.hash, fp16, opset)
+            if fp32 is not None:
+                from .quantize import quantize_model_export
+
+                quantize_model_export(model, fp32, tmp)
+            else:
+                export_heads(
+                    model,
+                    tmp,
+                    checkpoint_hash=checkpoint_info.hash,
+                    preset=getattr(checkpoint_info, "preset", None),
+                    fp16=fp16,
+                    opset=opset,
+                )
+            return publish_export(tmp, final, checkpoint_info.hash, fp16, opset, int8)
         finally:
             if tmp.exists():
                 shutil.rmtree(tmp, ignore_errors=True)

@@ -114,12 +114,13 @@ def check_export(
     fp16: bool | None = None,
     verify_digests: bool = True,
     made_by: dict[str, Any] | None = None,
+    int8: bool | None = None,
 ) -> dict[str, Any]:
     """Read and check an export folder; returns its manifest.
 
     Raises :class:`StaleExportError` when the manifest's format version is not this code's, when
     ``checkpoint_hash`` is given and differs from the manifest's, when ``fp16`` is given and
-    differs, or when ``made_by`` (``{"fourrc": version, "opset": n}``) is given and the export was
+    differs, when ``int8`` is given and differs (an int8 export says ``options.int8``), or when ``made_by`` (``{"fourrc": version, "opset": n}``) is given and the export was
     made by another fourrc version or at another opset (the server's cache: a new release may
     change the graphs); :class:`IncompleteExportError` when the manifest is malformed, or a listed
     file is missing or has the wrong size or sha256.  The sha256 check reads every byte once per
@@ -129,14 +130,14 @@ def check_export(
     export_dir = Path(export_dir)
     m = read_manifest(export_dir)
     try:
-        return _check(export_dir, m, checkpoint_hash, fp16, verify_digests, made_by)
+        return _check(export_dir, m, checkpoint_hash, fp16, verify_digests, made_by, int8)
     except (AttributeError, KeyError, TypeError, ValueError) as exc:
         raise IncompleteExportError(
             f"{export_dir}: malformed manifest ({type(exc).__name__}: {exc}); " + reexport_hint(export_dir)
         ) from exc
 
 
-def _check(export_dir: Path, m: dict[str, Any], checkpoint_hash, fp16, verify_digests, made_by) -> dict[str, Any]:
+def _check(export_dir: Path, m: dict[str, Any], checkpoint_hash, fp16, verify_digests, made_by, int8) -> dict[str, Any]:
     if not isinstance(m, dict):
         raise TypeError("the manifest is not a JSON object")
     version = m.get("format_version")
@@ -154,6 +155,8 @@ def _check(export_dir: Path, m: dict[str, Any], checkpoint_hash, fp16, verify_di
         )
     if fp16 is not None and bool((m.get("options") or {}).get("fp16")) != bool(fp16):
         raise StaleExportError(f"{export_dir}: export has fp16={not fp16}, fp16={fp16} was asked for")
+    if int8 is not None and bool((m.get("options") or {}).get("int8")) != bool(int8):
+        raise StaleExportError(f"{export_dir}: export has int8={not int8}, int8={int8} was asked for")
     if made_by is not None:
         found = {"fourrc": (m.get("versions") or {}).get("fourrc"), "opset": m.get("opset")}
         if found != made_by:

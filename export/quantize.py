@@ -1,0 +1,270 @@
+"""int8 heads for the CPU: ``fourrc export --int8`` and ``ensure_export(..., int8=True)``.
+
+What each head gets (chosen by measurement, ``bench/heads.py``; see docs/performance.md):
+
+- geometry: static QDQ int8 on its Conv layers (the DualDPT is almost all convs): weights int8
+  per output channel (symmetric), activations uint8 with ranges calibrated (MinMax) on the
+  model's own latents.  ONNX Runtime fuses each DequantizeLinear-Conv-QuantizeLinear into an
+  integer conv.
+- motion: dynamic int8 on its MatMul layers (the transformer decoder's linears and attention
+  products): weights int8, activations quantised per call from their own range, so no
+  calibration is needed and no range can be wrong for a scene unlike the calibration one.
+  Static int8 on its DPT convs as well measured slower and less accurate.
+- camera: fp32 (a few small Gemms on one token per frame: nothing to gain).
+
+Calibration latents are the model's own: a synthetic scene (``fourrc.synth``) rendered at the
+model's serving resolution, pre-processed and encoded as the encode worker does, and stored
+through the server's latent dtype (fp16) and read back, so the heads are calibrated on exactly the
+values they will be fed.  The export measures its error against the fp32 heads on a second,
+held-out scene and records it in the manifest (``quantization.error_vs_fp32``).
+"""
+
+from __future__ import annotations
+
+import logging
+import shutil
+import tempfile
+from collections.abc import Iterator, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .manifest import HEAD_NAMES, check_export, file_digest, read_manifest, write_manifest
+
+log = logging.getLogger("fourrc.export")
+
+CALIBRATION_SEED = 0  # synthetic scene of the calibration latents
+CHECK_SEED = 1  # held-out synthetic scene of the error measured at export
+SCENE_FRAMES = 8
+# Error bounds against fp32 (median over pixels): depth relative error, and ΔP error as a
+# fraction of the scene scale (median distance of the fp32 points from the reference camera).
+DEPTH_BOUND = 0.01
+MOTION_BOUND = 0.01
+
+METHODS = {
+    "geometry": "static QDQ int8 on Conv: weights int8 per channel (symmetric), activations uint8 "
+    "calibrated (MinMax) on the model's own latents",
+    "motion": "dynamic int8 on MatMul: weights int8, activations quantised per call",
+    "camera": "fp32",
+}
+
+
+# --------------------------------------------------------------------------------------------
+# The model's own latents, as the server stores them
+# --------------------------------------------------------------------------------------------
+
+
+def serving_resolution(model: Any) -> int:
+    """The long side the server encodes uploads at by default for this model (its training
+    resolution; 252 for an untrained fourrc model)."""
+    from fourrc.model.preprocess import spec_for
+
+    spec = spec_for(model.config)
+    return int(model.config.default_resolution or (spec.resolution if model.preset.released_design else 252))
+
+
+def encode_frames(model: Any, rgb: np.ndarray, timestamps: np.ndarray, dtype: str = "float16") -> list:
+    """``FrameLatent`` records of uint8 RGB frames (S, H, W, 3) already at the processed size,
+    encoded as the encode worker does and passed through ``dtype`` storage (to_bytes/from_bytes)."""
+    import torch
+
+    from fourrc.model.latent import FrameLatent
+    from fourrc.model.preprocess import normalize, spec_for
+
+    spec = spec_for(model.config)
+    with torch.inference_mode():
+        images = torch.from_numpy(normalize(rgb, spec.normalization))
+        latent = model.eval().encode(images, torch.as_tensor(np.asarray(timestamps, np.float32)))
+    return [FrameLatent.from_bytes(r.to_bytes(dtype=dtype)) for r in latent.split()]
+
+
+def scene_latents(model: Any, seed: int, frames: int = SCENE_FRAMES, resolution: int | None = None) -> list:
+    """The model's latents of synthetic scene ``seed`` (4:3, long side ``resolution``)."""
+    from fourrc.model.preprocess import processed_size, spec_for
+    from fourrc.synth import generate_scene
+
+    r = resolution or serving_resolution(model)
+    H, W = processed_size(3 * r, 4 * r, r, spec_for(model.config).resize)
+    scene = generate_scene(seed, frames, H, W)
+    return encode_frames(model, scene.rgb, scene.times)
+
+
+def video_latents(model: Any, path: str | Path, frames: int = SCENE_FRAMES, resolution: int | None = None) -> list:
+    """The model's latents of ``frames`` frames sampled evenly from a video file."""
+    import cv2
+
+    from fourrc.model.preprocess import resize_frame, spec_for
+
+    r = resolution or serving_resolution(model)
+    cap = cv2.VideoCapture(str(path))
+    rgb, stamps = [], []
+    ok, frame = cap.read()
+    while ok:
+        rgb.append(frame[..., ::-1])
+        stamps.append(cap.get(cv2.CAP_PROP_POS_MSEC) / 1000.0)
+        ok, frame = cap.read()
+    cap.release()
+    if not rgb:
+        raise ValueError(f"{path}: no frames decoded")
+    pick = np.linspace(0, len(rgb) - 1, min(frames, len(rgb))).round().astype(int)
+    resize = spec_for(model.config).resize
+    sampled = np.stack([resize_frame(np.ascontiguousarray(rgb[i]), r, resize) for i in pick])
+    return encode_frames(model, sampled, np.asarray(stamps)[pick])
+
+
+def head_feeds(frames: Sequence) -> dict[str, list[dict[str, np.ndarray]]]:
+    """Batch-1 feeds of each head from ``FrameLatent`` records: one geometry call per frame, and
+    motion pairs (source i, target i + 1 and i + S/2, mod S), as queries ask them."""
+    S = len(frames)
+    geometry = [
+        {
+            "patch_tokens": f.patch_tokens[None].astype(np.float32),
+            "camera_token": f.camera_token[None].astype(np.float32),
+        }
+        for f in frames
+    ]
+    motion = []
+    if frames[0].time_token is not None and S > 1:
+        for i in range(S):
+            for j in sorted({(i + 1) % S, (i + S // 2) % S} - {i}):
+                motion.append(
+                    {
+                        "source_tokens": frames[i].patch_tokens[None].astype(np.float32),
+                        "target_tokens": frames[j].patch_tokens[None].astype(np.float32),
+                        "target_time_token": frames[j].time_token[None].astype(np.float32),
+                    }
+                )
+    return {"geometry": geometry, "motion": motion}
+
+
+# --------------------------------------------------------------------------------------------
+# Quantisation
+# --------------------------------------------------------------------------------------------
+
+
+class _Feeds:
+    """``onnxruntime.quantization.CalibrationDataReader`` over a list of feeds."""
+
+    def __init__(self, feeds: list[dict[str, np.ndarray]]):
+        self._it: Iterator = iter(feeds)
+
+    def get_next(self):
+        return next(self._it, None)
+
+
+def quantize_geometry(src: Path, dst: Path, calibration: list[dict[str, np.ndarray]]) -> None:
+    from onnxruntime.quantization import CalibrationMethod, QuantFormat, QuantType, quantize_static
+
+    with tempfile.TemporaryDirectory() as tmp:  # the calibrator writes augmented models beside it
+        quantize_static(
+            str(src),
+            str(dst),
+            _Feeds(calibration),
+            quant_format=QuantFormat.QDQ,
+            op_types_to_quantize=["Conv"],
+            per_channel=True,
+            activation_type=QuantType.QUInt8,
+            weight_type=QuantType.QInt8,
+            calibrate_method=CalibrationMethod.MinMax,
+            extra_options={"CalibTensorRangeSymmetric": False, "WeightSymmetric": True},
+            calibration_cache_path=Path(tmp) / "calibration",
+        )
+
+
+def quantize_motion(src: Path, dst: Path) -> None:
+    from onnxruntime.quantization import QuantType, quantize_dynamic
+
+    quantize_dynamic(str(src), str(dst), op_types_to_quantize=["MatMul"], weight_type=QuantType.QInt8)
+
+
+def _sessions(export_dir: Path, models: dict) -> dict:
+    """Geometry and motion sessions of the files ``models`` (a manifest's) names in ``export_dir``."""
+    import onnxruntime as ort
+
+    from .runtime import session_options
+
+    return {
+        n: ort.InferenceSession(str(export_dir / e["file"]), session_options(1), providers=["CPUExecutionProvider"])
+        for n, e in models.items()
+        if e is not None and n != "camera"
+    }
+
+
+def measure_error(fp32_dir: Path, int8_dir: Path, frames: Sequence) -> dict[str, float]:
+    """Median errors of the int8 heads against the fp32 heads on ``frames``' latents:
+    ``depth_median_rel`` (|d8 - d32| / d32), ``motion_median_of_scene`` (‖ΔP8 - ΔP32‖ / scene
+    scale), ``scene_scale`` (median ‖P‖ of the fp32 points, in the reference camera's frame), and
+    ``motion_fp32_median_of_scene`` (the fp32 ΔP's own size, so a small error can be judged)."""
+    feeds = head_feeds(frames)
+    models = read_manifest(fp32_dir)["models"]  # the int8 export has the same file names
+    a, b = _sessions(fp32_dir, models), _sessions(int8_dir, models)
+    rel, pts = [], []
+    for f in feeds["geometry"]:
+        d32, p32 = a["geometry"].run(["depth", "points"], f)
+        (d8,) = b["geometry"].run(["depth"], f)
+        rel.append((np.abs(d8 - d32) / np.maximum(np.abs(d32), 1e-12)).ravel())
+        pts.append(np.linalg.norm(p32, axis=-1).ravel())
+    scale = float(np.median(np.concatenate(pts)))
+    out = {"depth_median_rel": float(np.median(np.concatenate(rel))), "scene_scale": scale}
+    if "motion" in a and feeds["motion"]:
+        err, size = [], []
+        for f in feeds["motion"]:
+            (m32,) = a["motion"].run(["motion"], f)
+            (m8,) = b["motion"].run(["motion"], f)
+            err.append(np.linalg.norm(m8 - m32, axis=-1).ravel())
+            size.append(np.linalg.norm(m32, axis=-1).ravel())
+        out["motion_median_of_scene"] = float(np.median(np.concatenate(err))) / scale
+        out["motion_fp32_median_of_scene"] = float(np.median(np.concatenate(size))) / scale
+    return {k: float(f"{v:.3g}") for k, v in out.items()}
+
+
+def quantize_export(fp32_dir: Path, out_dir: Path, calibration: Sequence, held_out: Sequence) -> dict[str, Any]:
+    """Write the int8 export of the fp32 export ``fp32_dir`` into ``out_dir``: calibrated on
+    ``calibration`` (FrameLatent records), error measured on ``held_out``; returns its manifest."""
+    fp32_dir, out_dir = Path(fp32_dir), Path(out_dir)
+    manifest = check_export(fp32_dir)
+    if (manifest.get("options") or {}).get("fp16"):
+        raise ValueError("int8 quantisation starts from an fp32 export, not an fp16 one")
+    out_dir.mkdir(parents=True, exist_ok=True)
+    feeds = head_feeds(calibration)
+    models = manifest["models"]
+    for name in HEAD_NAMES:
+        entry = models[name]
+        if entry is None:
+            continue
+        src, dst = fp32_dir / entry["file"], out_dir / entry["file"]
+        if name == "geometry":
+            quantize_geometry(src, dst, feeds["geometry"])
+        elif name == "motion":
+            quantize_motion(src, dst)
+        else:
+            shutil.copyfile(src, dst)
+        entry["files"] = {dst.name: {"bytes": dst.stat().st_size, "sha256": file_digest(dst)}}
+        entry["precision"] = METHODS[name]
+        log.info("int8: %s.onnx %s", name, METHODS[name])
+    error = measure_error(fp32_dir, out_dir, held_out)
+    manifest["options"] = {**manifest.get("options", {}), "int8": True}
+    manifest["quantization"] = {
+        "methods": {n: METHODS[n] for n in HEAD_NAMES if models[n] is not None},
+        "calibration": f"the model's own latents of synthetic scene {CALIBRATION_SEED} "
+        f"({len(calibration)} frames, stored as float16)",
+        "error_vs_fp32": error,
+        "error_on": f"held-out synthetic scene {CHECK_SEED} ({len(held_out)} frames, stored as float16)",
+        "bounds": {"depth_median_rel": DEPTH_BOUND, "motion_median_of_scene": MOTION_BOUND},
+        "library": "onnxruntime.quantization",
+    }
+    write_manifest(out_dir, manifest)
+    log.info("int8 export error vs fp32: %s", error)
+    return manifest
+
+
+def quantize_model_export(model: Any, fp32_dir: Path, out_dir: Path) -> dict[str, Any]:
+    """``quantize_export`` with the model's own calibration and held-out scene latents."""
+    res = serving_resolution(model)
+    return quantize_export(
+        fp32_dir,
+        out_dir,
+        scene_latents(model, CALIBRATION_SEED, resolution=res),
+        scene_latents(model, CHECK_SEED, resolution=res),
+    )
