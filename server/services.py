@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
+import functools
 import hashlib
 import logging
 import time
@@ -221,6 +222,7 @@ class Services:
                 trained=bool(getattr(info, "trained", True)),
                 motion=model.motion_head is not None,
                 format=info.format,
+                head_precision=self.settings.head_precision,
                 preprocessing=Preprocessing(
                     **{**spec.to_dict(), "resolution": self.default_resolution, "max_frames": self.default_max_frames}
                 ),
@@ -230,9 +232,8 @@ class Services:
             self.init_state = "exporting heads"
             from fourrc.export import ensure_export, load_heads
 
-            export_dir = await threads.in_thread(
-                ensure_export, model, info, self.settings.onnx_cache_dir, name="export"
-            )
+            export = functools.partial(ensure_export, int8=self.settings.head_precision == "int8")
+            export_dir = await threads.in_thread(export, model, info, self.settings.onnx_cache_dir, name="export")
             self.init_state = "loading ONNX sessions"
             self.heads = await threads.in_thread(
                 load_heads, Path(export_dir), info.hash, self.settings.ort_threads, name="load-heads"

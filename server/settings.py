@@ -70,6 +70,12 @@ class Settings(BaseSettings):
         Path.home() / ".cache" / "fourrc" / "onnx",
         description="where the ONNX heads are exported on first start, keyed by checkpoint hash",
     )
+    head_precision: Literal["fp32", "int8"] = Field(
+        "fp32",
+        description="numerics of the ONNX heads: int8 = static int8 geometry convs and dynamic int8 motion "
+        "MatMuls (camera fp32) for the CPU, faster within 1 % median error of fp32 (docs/performance.md); made once "
+        "into FOURRC_ONNX_CACHE_DIR at start, or ahead of time with `--cache DIR --int8` of the ONNX export command",
+    )
     ort_threads: int = Field(0, ge=0, description="ONNX Runtime intra-op threads per session (0 = all cores)")
     torch_threads: int = Field(0, ge=0, description="torch threads for the encoder (0 = torch's default)")
 

@@ -43,6 +43,9 @@ class ModelInfo(BaseModel):
     trained: bool = Field(description="false for the untrained stand-in model")
     motion: bool = Field(description="whether the model has a motion head")
     format: str | None = Field(None, description="checkpoint layout: fourrc, 4rc (released), da3 or random")
+    head_precision: Literal["fp32", "int8"] = Field(
+        "fp32", description="numerics of the ONNX heads answering queries (FOURRC_HEAD_PRECISION)"
+    )
     preprocessing: Preprocessing | None = Field(None, description="the pre-processing this model's videos get")
 
 
