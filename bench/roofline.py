@@ -232,8 +232,9 @@ def profile_families(
     runs: int = 5,
     split_stages: bool = False,
 ) -> dict:
-    """Mean ms per run of each operator family, each op type and each stage, from ORT's profiler
-    (kernel time of each node; the session as the server opens it).  Stage split: kernels that run
+    """Mean ms per run of each operator family, each op type and each stage, and of the kernels
+    after the run's last Resize, from ORT's profiler (kernel time of each node; the session as
+    the server opens it).  Stage split: kernels that run
     before the run's first Conv-family kernel are the decoder (sequential execution)."""
     import onnxruntime as ort
 
@@ -256,11 +257,15 @@ def profile_families(
     by_op: dict[str, float] = defaultdict(float)
     by_family: dict[str, float] = defaultdict(float)
     by_stage: dict[str, dict[str, float]] = defaultdict(lambda: defaultdict(float))
+    after_last_resize = 0.0
     for r in range(runs):
         run_events = kept[r * per : (r + 1) * per]
         first = next(
             (i for i, e in enumerate(run_events) if family_of(e["args"].get("op_name", "")) == "Conv"), len(run_events)
         )
+        last = max((i for i, e in enumerate(run_events) if e["args"].get("op_name") == "Resize"), default=None)
+        if last is not None:
+            after_last_resize += sum(e["dur"] for e in run_events[last + 1 :]) / 1e3 / runs
         for i, e in enumerate(run_events):
             op = e["args"].get("op_name", "?")
             ms = e["dur"] / 1e3 / runs
@@ -273,6 +278,8 @@ def profile_families(
         "by_family": dict(by_family),
         "by_op": dict(sorted(by_op.items(), key=lambda kv: -kv[1])),
         "by_stage": {k: dict(v) for k, v in by_stage.items()},
+        # the DPT's last stage: the convs that run at full resolution after its last upsampling
+        "after_last_resize_ms": after_last_resize,
     }
 
 

@@ -244,6 +244,15 @@ def quantize_export(fp32_dir: Path, out_dir: Path, calibration: Sequence, held_o
         entry["precision"] = METHODS[name]
         log.info("int8: %s.onnx %s", name, METHODS[name])
     error = measure_error(fp32_dir, out_dir, held_out)
+    within = error["depth_median_rel"] <= DEPTH_BOUND and error.get("motion_median_of_scene", 0.0) <= MOTION_BOUND
+    if not within:  # served anyway (it was asked for), but never silently
+        log.warning(
+            "int8 heads exceed the error bounds against fp32 on the held-out scene (%s; bounds: depth %s, ΔP %s "
+            "of the scene scale): serve fp32 (FOURRC_HEAD_PRECISION=fp32) for this checkpoint",
+            error,
+            DEPTH_BOUND,
+            MOTION_BOUND,
+        )
     manifest["options"] = {**manifest.get("options", {}), "int8": True}
     manifest["quantization"] = {
         "methods": {n: METHODS[n] for n in HEAD_NAMES if models[n] is not None},
@@ -252,6 +261,7 @@ def quantize_export(fp32_dir: Path, out_dir: Path, calibration: Sequence, held_o
         "error_vs_fp32": error,
         "error_on": f"held-out synthetic scene {CHECK_SEED} ({len(held_out)} frames, stored as float16)",
         "bounds": {"depth_median_rel": DEPTH_BOUND, "motion_median_of_scene": MOTION_BOUND},
+        "within_bounds": within,
         "library": "onnxruntime.quantization",
     }
     write_manifest(out_dir, manifest)

@@ -62,6 +62,7 @@ def test_manifest_records_int8_and_its_error(int8_export):
     assert set(q["methods"]) == {"geometry", "camera", "motion"} and q["methods"]["camera"] == "fp32"
     assert q["error_vs_fp32"]["depth_median_rel"] <= DEPTH_BOUND
     assert q["error_vs_fp32"]["motion_median_of_scene"] <= MOTION_BOUND
+    assert q["within_bounds"] is True
     with pytest.raises(Exception, match="int8"):
         check_export(fp32_dir, int8=True)  # the fp32 export is not taken for an int8 one
     geometry = {n.op_type for n in onnx.load(str(int8_dir / "geometry.onnx")).graph.node}
