@@ -64,7 +64,9 @@ def write_video(path: Path, seed: int, frames: int, height: int = 96, width: int
     return path
 
 
-def start_server(tmp: Path, threads: int) -> tuple[subprocess.Popen, str]:
+def start_server(
+    tmp: Path, threads: int, ort_threads: int | None = None, torch_threads: int | None = None, precision: str = "fp32"
+) -> tuple[subprocess.Popen, str]:
     port = free_port()
     env = {k: v for k, v in os.environ.items() if not k.startswith("FOURRC_")}
     env.update(
@@ -72,8 +74,9 @@ def start_server(tmp: Path, threads: int) -> tuple[subprocess.Popen, str]:
             "FOURRC_UPLOAD_DIR": str(tmp / "uploads"),
             "FOURRC_QUERY_RATE_PER_S": "0",
             "FOURRC_ONNX_CACHE_DIR": os.environ.get("FOURRC_ONNX_CACHE_DIR", str(ROOT / ".cache" / "test-onnx")),
-            "FOURRC_ORT_THREADS": str(threads),
-            "FOURRC_TORCH_THREADS": str(threads),
+            "FOURRC_ORT_THREADS": str(threads if ort_threads is None else ort_threads),
+            "FOURRC_TORCH_THREADS": str(threads if torch_threads is None else torch_threads),
+            "FOURRC_HEAD_PRECISION": precision,
         }
     )
     log = open(tmp / "server.log", "wb")
@@ -166,7 +169,7 @@ async def main(args) -> None:
     proc = None
     url = args.url
     if url is None:
-        proc, url = start_server(tmp, args.threads)
+        proc, url = start_server(tmp, args.threads, args.ort_threads, args.torch_threads, args.head_precision)
     loopback_only(url)
     headers = {"Authorization": f"Bearer {args.api_key}"} if args.api_key else {}
     limits = httpx.Limits(max_connections=args.clients + 4, max_keepalive_connections=args.clients + 4)
@@ -251,7 +254,10 @@ async def main(args) -> None:
     ok = len(every)
     print(
         f"fourrc load: {url}  cores: {os.cpu_count()}  clients: {args.clients}  videos: {args.videos} "
-        f"x {FRAMES} frames at {RESOLUTION}  ORT/torch threads: {args.threads if proc else 'server default'}"
+        f"x {FRAMES} frames at {RESOLUTION}  ORT/torch threads: "
+        f"{f'{args.ort_threads if args.ort_threads is not None else args.threads}/' if proc else 'server default'}"
+        f"{(args.torch_threads if args.torch_threads is not None else args.threads) if proc else ''}  "
+        f"heads: {args.head_precision if proc else 'server default'}"
     )
     print(f"encode during the load: {status_during} at the start, {status_after} at the end")
     print(
@@ -282,4 +288,9 @@ if __name__ == "__main__":
     p.add_argument("--requests", type=int, default=1500, help="stop after this many requests")
     p.add_argument("--seconds", type=float, default=60, help="stop after this many seconds")
     p.add_argument("--threads", type=int, default=0, help="ORT/torch threads of the started server (0 = all cores)")
+    p.add_argument(
+        "--ort-threads", type=int, default=None, help="the started server's ORT threads (default: --threads)"
+    )
+    p.add_argument("--torch-threads", type=int, default=None, help="its encoder's torch threads (default: --threads)")
+    p.add_argument("--head-precision", choices=("fp32", "int8"), default="fp32", help="FOURRC_HEAD_PRECISION")
     asyncio.run(main(p.parse_args()))

@@ -111,3 +111,16 @@ def test_live_int8_server_answers_a_query(int8_export, cache_dir, tmp_path):
             f = msgpack_arrays(r)["fields"]
             assert f["depth"].ndim == 2 and np.isfinite(f["depth"]).all() and (f["depth"] > 0).all()
             assert f["motion"].shape == (*f["depth"].shape, 3) and np.isfinite(f["motion"]).all()
+
+
+def test_int8_and_fp16_exclude_each_other(tmp_path):
+    from fourrc.export import cli
+    from fourrc.export.exporter import ensure_export
+    from fourrc.export.manifest import ExportError
+
+    parser = argparse.ArgumentParser()
+    cli.add_arguments(parser)
+    with pytest.raises(ValueError, match="exclude each other"):  # before any model loads
+        cli.run(parser.parse_args(["--cache", str(tmp_path), "--int8", "--fp16"]))
+    with pytest.raises(ExportError, match="exclude each other"):
+        ensure_export(None, None, tmp_path, fp16=True, int8=True)
