@@ -8,8 +8,8 @@ What each head gets (chosen by measurement, ``bench/heads.py``; see docs/perform
   integer conv.
 - motion: dynamic int8 on its MatMul layers (the transformer decoder's linears and attention
   products): weights int8, activations quantised per call from their own range, so no
-  calibration is needed and no range can be wrong for a scene unlike the calibration one.
-  Static int8 on its DPT convs as well measured slower and less accurate.
+  calibration is needed and no range can be wrong for a scene unlike the calibration one.  Its
+  DPT convs stay fp32.
 - camera: fp32 (a few small Gemms on one token per frame: nothing to gain).
 
 Calibration latents are the model's own: a synthetic scene (``fourrc.synth``) rendered at the
