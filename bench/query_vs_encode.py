@@ -108,11 +108,21 @@ def pct(values: list[float], q: float) -> float:
     return values[min(len(values) - 1, int(round(q * (len(values) - 1))))]
 
 
-def run_preset(preset: str, frame_counts: list[int], resolution: int, repeats: int, threads: int, tmp: Path) -> None:
+def run_preset(
+    preset: str,
+    frame_counts: list[int],
+    resolution: int,
+    repeats: int,
+    threads: int,
+    tmp: Path,
+    precision: str = "fp32",
+    onnx_cache: Path = ROOT / ".cache" / "bench-query" / "onnx",
+) -> None:
     env = {
         "FOURRC_ORT_THREADS": str(threads),
         "FOURRC_TORCH_THREADS": str(threads),
-        "FOURRC_ONNX_CACHE_DIR": str(ROOT / ".cache" / "bench-query" / "onnx"),
+        "FOURRC_ONNX_CACHE_DIR": str(onnx_cache),
+        "FOURRC_HEAD_PRECISION": precision,
     }
     if preset != "tiny":
         env["FOURRC_CHECKPOINT"] = str(small_checkpoint(ROOT / ".cache" / "bench-query"))
@@ -170,11 +180,22 @@ def main() -> None:
     ap.add_argument("--resolution", type=int, default=252)
     ap.add_argument("--repeats", type=int, default=30)
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--head-precision", choices=("fp32", "int8"), default="fp32", help="FOURRC_HEAD_PRECISION")
+    ap.add_argument("--onnx-cache", type=Path, default=ROOT / ".cache" / "bench-query" / "onnx")
     args = ap.parse_args()
     print(f"cores: {os.cpu_count()}, load average: {os.getloadavg()[0]:.1f}")
     with tempfile.TemporaryDirectory(prefix="fourrc-bench-") as tmp:
         for preset in args.presets:
-            run_preset(preset, args.frames, args.resolution, args.repeats, args.threads, Path(tmp))
+            run_preset(
+                preset,
+                args.frames,
+                args.resolution,
+                args.repeats,
+                args.threads,
+                Path(tmp),
+                args.head_precision,
+                args.onnx_cache.resolve(),
+            )
 
 
 if __name__ == "__main__":
