@@ -76,7 +76,13 @@ class Settings(BaseSettings):
         "MatMuls (camera fp32) for the CPU, faster within 1 % median error of fp32 (docs/performance.md); made once "
         "into FOURRC_ONNX_CACHE_DIR at start, or ahead of time with `--cache DIR --int8` of the ONNX export command",
     )
-    ort_threads: int = Field(0, ge=0, description="ONNX Runtime intra-op threads per session (0 = all cores)")
+    ort_threads: int = Field(
+        0,
+        ge=0,
+        description="ONNX Runtime intra-op threads per session (0 = all cores; a 2-core server that also encodes "
+        "measured as well or better with 1 here and 1 for torch, so queries and the encode each keep a core: "
+        "docs/performance.md)",
+    )
     torch_threads: int = Field(0, ge=0, description="torch threads for the encoder (0 = torch's default)")
 
     # --- upload and pre-processing ----------------------------------------------------------
