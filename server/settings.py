@@ -79,8 +79,8 @@ class Settings(BaseSettings):
     ort_threads: int = Field(
         0,
         ge=0,
-        description="ONNX Runtime intra-op threads per session (0 = all cores; a 2-core server that also encodes "
-        "measured as well or better with 1 here and 1 for torch, so queries and the encode each keep a core: "
+        description="ONNX Runtime intra-op threads per session (0 = all cores; on 2 cores with an encode running, "
+        "1 here and 1 for torch measured 1.3x the queries/s with 4 clients and about the same with 32: "
         "docs/performance.md)",
     )
     torch_threads: int = Field(0, ge=0, description="torch threads for the encoder (0 = torch's default)")
