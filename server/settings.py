@@ -70,7 +70,20 @@ class Settings(BaseSettings):
         Path.home() / ".cache" / "fourrc" / "onnx",
         description="where the ONNX heads are exported on first start, keyed by checkpoint hash",
     )
-    ort_threads: int = Field(0, ge=0, description="ONNX Runtime intra-op threads per session (0 = all cores)")
+    head_precision: Literal["fp32", "int8"] = Field(
+        "fp32",
+        description="numerics of the ONNX heads: int8 = static int8 geometry convs and dynamic int8 motion "
+        "MatMuls (camera fp32) for the CPU, 1.2-2.5x faster; the export measures its error against fp32 and warns "
+        "above 1 % median (docs/performance.md); made once into FOURRC_ONNX_CACHE_DIR at start, or ahead of time "
+        "with `--cache DIR --int8` of the ONNX export command",
+    )
+    ort_threads: int = Field(
+        0,
+        ge=0,
+        description="ONNX Runtime intra-op threads per session (0 = all cores; on 2 cores with an encode running, "
+        "1 here and 1 for torch measured 1.3x the queries/s with 4 clients and about the same with 32: "
+        "docs/performance.md)",
+    )
     torch_threads: int = Field(0, ge=0, description="torch threads for the encoder (0 = torch's default)")
 
     # --- upload and pre-processing ----------------------------------------------------------

@@ -171,11 +171,6 @@ def test_readme_says_nothing_about_the_projects_own_machines_or_ci():
     assert not found, found
 
 
-# Pages the README links that other branches add; each entry goes once its file exists (the test
-# below fails until then, so the list cannot outlive its reason).
-PENDING = {"docs/performance.md"}
-
-
 def markdown_pages() -> list[Path]:
     return [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md")), *sorted((ROOT / "weights").glob("*/README.md"))]
 
@@ -204,14 +199,8 @@ def test_every_relative_link_in_the_docs_resolves():
             resolved = (page.parent / path).resolve() if path else page
             rel = resolved.relative_to(ROOT).as_posix() if resolved.is_relative_to(ROOT) else str(resolved)
             if not resolved.exists():
-                if rel not in PENDING:
-                    broken.append(f"{page.relative_to(ROOT)}: {target}")
+                broken.append(f"{page.relative_to(ROOT)}: {rel}")
             elif anchor and resolved.suffix == ".md" and anchor not in heading_anchors(resolved):
                 broken.append(f"{page.relative_to(ROOT)}: {target} (no such heading)")
     assert not broken, broken
     assert markdown_pages()[0] == ROOT / "README.md" and len(markdown_pages()) >= 6
-
-
-def test_pending_links_are_still_pending():
-    arrived = sorted(p for p in PENDING if (ROOT / p).exists())
-    assert not arrived, f"{arrived} now exist: remove them from PENDING in tests/test_readme.py"
