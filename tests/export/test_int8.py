@@ -34,7 +34,7 @@ def default_model():
 @pytest.fixture(scope="module")
 def cache_dir(tmp_path_factory):
     env = os.environ.get("FOURRC_TEST_ONNX_CACHE_DIR")
-    return (ROOT / env) if env and not os.path.isabs(env) else env or tmp_path_factory.mktemp("onnx")
+    return ROOT / env if env else tmp_path_factory.mktemp("onnx")  # ROOT / an absolute path is that path
 
 
 @pytest.fixture(scope="module")
