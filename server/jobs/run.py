@@ -80,12 +80,16 @@ class Run:
 
     async def owner(self) -> Owner:
         """Who owns the job now (see the module's docstring); acknowledges a job that is gone."""
+        return (await self._read_owner())[0]
+
+    async def _read_owner(self) -> tuple[Owner, JobRecord | None]:
+        """:meth:`owner`, with the record it read."""
         current = await self.jobs.get(self.video_id)
         if current is None or current.generation != self.record.generation:
             await self.queue.ack(self.delivery)
-            return "gone"
+            return "gone", current
         number = self.record.runs if self.number is None else self.number
-        return "mine" if current.status in ACTIVE and current.runs == number else "other"
+        return ("mine" if current.status in ACTIVE and current.runs == number else "other"), current
 
     async def owns(self) -> bool:
         return await self.owner() == "mine"
@@ -110,14 +114,11 @@ class Run:
 
     async def hand_back(self) -> None:
         """Give the job back at shutdown, not counted as a failed attempt: our shutdown
-        interrupted it.  Its runs count stays, so the next run writes a generation of its own."""
-        current = await self.jobs.get(self.video_id)
-        if current is None or current.generation != self.record.generation:
-            await self.queue.ack(self.delivery)  # deleted or replaced: nothing to hand back
-            return
-        if current.status not in ACTIVE or current.runs != self.number:
-            return  # finished, or another run took the job over: the delivery is that run's
-        await self.requeue(attempts=max(current.attempts - 1, 0))
+        interrupted it.  Its runs count stays, so the next run writes a generation of its own.
+        Nothing to hand back when the job is gone, finished, or another run's."""
+        owner, current = await self._read_owner()
+        if owner == "mine":
+            await self.requeue(attempts=max(current.attempts - 1, 0))
 
     async def fail(self, message: str, code: str, ttl_s: int) -> bool:
         """End the job ``failed``; False (and nothing written) when this run does not own it."""
