@@ -56,12 +56,10 @@ METHODS = {
 
 
 def serving_resolution(model: Any) -> int:
-    """The long side the server encodes uploads at by default for this model (its training
-    resolution; 252 for an untrained fourrc model)."""
-    from fourrc.model.preprocess import spec_for
+    """The long side the server encodes uploads at by default for this model."""
+    from fourrc.model.preprocess import default_resolution
 
-    spec = spec_for(model.config)
-    return int(model.config.default_resolution or (spec.resolution if model.preset.released_design else 252))
+    return int(default_resolution(model.config))
 
 
 def encode_frames(model: Any, rgb: np.ndarray, timestamps: np.ndarray, dtype: str = "float16") -> list:

@@ -61,6 +61,14 @@ def default_max_frames(spec: PreprocessSpec) -> int:
     return spec.max_frames or DEFAULT_MAX_FRAMES
 
 
+def default_resolution(config) -> int:
+    """The long side a video is encoded at by default for a ``ModelConfig``: its training
+    resolution, else the released 4RC's rules (512), else 252 for an untrained fourrc model."""
+    if config.default_resolution:
+        return config.default_resolution
+    return spec_for(config).resolution if config.arch.released_design else 252
+
+
 def spec_for(config) -> PreprocessSpec:
     """The pre-processing of a ``ModelConfig``: its design's rules, at its ``default_resolution``
     when it has one."""

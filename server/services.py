@@ -16,7 +16,7 @@ import time
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from fourrc.model.preprocess import default_max_frames, spec_for
+from fourrc.model.preprocess import default_max_frames, default_resolution, spec_for
 from fourrc.server import threads
 from fourrc.server.api.schemas import ModelInfo, Preprocessing
 from fourrc.server.auth import ApiKeyAuth, KeyRing
@@ -232,11 +232,7 @@ class Services:
         """What the API tells about the loaded model: its preprocessing, defaults and identity."""
         spec = spec_for(model.config)
         self.preprocessing = spec
-        self.default_resolution = (
-            self.settings.default_resolution
-            or model.config.default_resolution
-            or (spec.resolution if model.preset.released_design else 252)
-        )  # 252: an untrained fourrc model's
+        self.default_resolution = self.settings.default_resolution or default_resolution(model.config)
         self.default_max_frames = self.settings.default_max_frames or default_max_frames(spec)
         self.model_info = ModelInfo(
             hash=info.hash,
