@@ -43,6 +43,8 @@ class Options:
     (a fully static scene); static_camera: the camera stays at its first pose; fps: frame rate of
     ``times``; fov_range: range (deg) of the field of view across the longer image side;
     object_speed / camera_speed: multipliers of the angular rates of object and camera motion;
+    object_scale: multiplier of every object's size (a resting object's height follows; 1 = the
+    evaluation scenes, larger values make more of the image move);
     ambient: ambient light fraction of the Lambertian shading; floor_pattern: the floor's texture
     pattern, one of ``texture.PATTERNS`` (the evaluation and training scenes use ``checker``;
     ``scripts/correspondence_probe.py --floor`` compares others).
@@ -55,6 +57,7 @@ class Options:
     fov_range: tuple[float, float] = (45.0, 75.0)
     object_speed: float = 1.0
     camera_speed: float = 1.0
+    object_scale: float = 1.0
     ambient: float = 0.35
     floor_pattern: str = "checker"
 
@@ -74,6 +77,8 @@ class Options:
             value = getattr(self, name)
             if not (math.isfinite(value) and value >= 0):
                 raise ValueError(f"{name} must be a finite number >= 0, got {value!r}")
+        if not (math.isfinite(self.object_scale) and self.object_scale > 0):
+            raise ValueError(f"object_scale must be a finite number > 0, got {self.object_scale!r}")
         if not 0 <= self.ambient <= 1:
             raise ValueError(f"ambient must be in [0, 1], got {self.ambient!r}")
 
@@ -86,6 +91,7 @@ class Options:
             "fov_range": list(self.fov_range),
             "object_speed": self.object_speed,
             "camera_speed": self.camera_speed,
+            "object_scale": self.object_scale,
             "ambient": self.ambient,
             "floor_pattern": self.floor_pattern,
         }
@@ -277,6 +283,7 @@ def sample_layout(seed: int, options: Options) -> SceneLayout:
             z_lift,
             dynamic,
         ) = objects[k]
+        size = tuple(options.object_scale * s for s in size)  # after all draws: the layout is unchanged
         bound = bounding_radius(kind, np.asarray(size))
         if flying or kind == "sphere":
             axis = rand_axis / np.linalg.norm(rand_axis)
