@@ -1,8 +1,10 @@
-"""``fourrc eval [--checkpoint DIR] [--seeds 0-19] [--frames N] [--resolution R] [--json FILE]``.
+"""``fourrc eval [--checkpoint DIR] [--seeds 0-19] [--scenes SET] [--frames N] [--resolution R] [--json FILE]``.
 
 Evaluates a checkpoint (default: the default model, ``fourrc.model.load_default_model``) and the
-learning-free baselines (``fourrc.eval.baselines``) on held-out synthetic scenes and prints a
-markdown table; ``--json FILE`` also writes every number (summary and per scene; ``-`` = stdout
+learning-free baselines (``fourrc.eval.baselines``) on held-out synthetic scenes of one set
+(``--scenes``: ``standard``, generate_scene's defaults, or ``dynamic``, six objects twice as large
+and fast, ~40 % moving pixels: ``fourrc.eval.evaluate.SCENE_SETS``) and prints a markdown table;
+``--json FILE`` also writes every number (summary and per scene; ``-`` = stdout
 instead of the table).  Protocols and aggregation: ``fourrc.eval.evaluate``.
 """
 
@@ -15,9 +17,21 @@ from pathlib import Path
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
+    from .evaluate import SCENE_SETS
+
     parser.add_argument("--checkpoint", default=None, help="checkpoint directory (default: the default model)")
     parser.add_argument(
         "--seeds", default="0-19", help="held-out scene seeds, e.g. 0-19 or 0,5,7-9 (must be < 1000000)"
+    )
+    sets = "; ".join(
+        f"{name}: {', '.join(f'{k}={v}' for k, v in opts.items()) or 'the generate_scene defaults'}"
+        for name, opts in SCENE_SETS.items()
+    )
+    parser.add_argument(
+        "--scenes",
+        default="standard",
+        choices=list(SCENE_SETS),
+        help=f"held-out scene set, the same seeds with other generate_scene options ({sets}; default standard)",
     )
     parser.add_argument(
         "--frames",
@@ -63,7 +77,7 @@ def run(args: argparse.Namespace) -> int:
     from fourrc.model import load_checkpoint
     from fourrc.model.default import load_default_model
 
-    from .evaluate import METHODS, EvalSettings, evaluate, markdown_table, parse_seeds
+    from .evaluate import METHODS, EvalSettings, evaluate, markdown_table, parse_seeds, scene_set_options
 
     methods = tuple(m.strip() for m in args.methods.split(",") if m.strip())
     unknown = set(methods) - set(METHODS)
@@ -87,6 +101,7 @@ def run(args: argparse.Namespace) -> int:
         tracks=args.tracks,
         ransac_seed=args.ransac_seed,
         methods=methods,
+        scene_options=scene_set_options(getattr(args, "scenes", "standard")),
     )
 
     tty = sys.stderr.isatty()

@@ -1,9 +1,18 @@
 """Evaluation of a checkpoint and the baselines on held-out synthetic scenes (``fourrc eval``).
 
-Scenes: ``fourrc.synth.generate_scene(seed, frames, H, W)`` for seeds below
+Scenes: ``fourrc.synth.generate_scene(seed, frames, H, W, **options)`` for seeds below
 ``fourrc.train.config.EVAL_SEED_LIMIT`` (training draws its scenes from seeds >= 1 000 000), at
 the processed size of a 4:3 video at the requested long side (e.g. 84 x 112 at 112), so the GT is
-exact at the prediction's resolution.  Frames are consecutive at the synth's 12 fps.
+exact at the prediction's resolution.  Frames are consecutive at the synth's 12 fps.  The scene
+options come from a named held-out set, ``SCENE_SETS`` (``fourrc eval --scenes``; the result's
+``settings["scenes"]`` names it, ``"custom"`` for options that are none of them):
+
+- ``standard`` (the default): ``generate_scene``'s defaults ({}), the scenes of the model card's
+  evaluation; 12 % of the dense query frame's pixels see moving points (mean over
+  seeds 0-19, 8 frames at 84 x 112, the dense-dyn subset);
+- ``dynamic``: ``num_objects=6, object_scale=2.0, object_speed=2.0``, six objects twice as large
+  moving twice as fast (40 % moving pixels, same measure, 18-77 % per scene), where the motion
+  head's share of the error is large enough to measure.  Same seeds protocol.
 
 The model runs as it is served: ``encode`` (reference view chosen by DA3's saddle_balanced rule),
 ``decode_geometry`` (camera-decoder cameras), ``decode_motion``.  Their world is the reference
@@ -18,6 +27,11 @@ Every number comes from ``fourrc.eval.metrics`` under a named protocol:
   vs the GT positions of the same surface points (``Scene.positions_multi``);
   ``worldtrack/sim3-ransac(seed=0)`` (paper Table 1a) and ``worldtrack/global-median``
   (appendix), plus the global-median score on the dynamic tracks only (``.../dynamic``);
+- **motion** of the same dense query, the motion head alone (``motion/global-median/dynamic``,
+  ``fourrc.eval.tracking.motion_metrics``): the EPE of ΔP̂(τ) = P_q(τ) - P_q(t_q) against the GT
+  displacement on the moving points (the dense-dyn subset), all τ ≠ t_q, with the dense-dyn
+  global-median scale.  Zero motion scores exactly the mean GT displacement of the moving points,
+  the bar a motion head has to clear;
 - **sparse tracking** from frame 0 (WorldTrack): ``tracks`` random query pixels of frame 0 (seeded
   by the scene seed), read from P_0(τ) with St4RTrack's query sampling, ``worldtrack/global-median``
   (WorldTrack's headline protocol);
@@ -26,8 +40,8 @@ Every number comes from ``fourrc.eval.metrics`` under a named protocol:
 - **camera pose**: ``cut3r-evo/sim3-umeyama`` ATE, RPE_trans, RPE_rot (deg) on the camera
   centres, plain mean over sequences.
 
-Tracking and pose: plain mean over sequences (NaNs, e.g. the dynamic subset of a static scene,
-skipped).
+Tracking, motion and pose: plain mean over sequences (NaNs, e.g. the dynamic subset of a static
+scene, skipped).
 """
 
 from __future__ import annotations
@@ -38,11 +52,17 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from fourrc.eval import metrics as M
-from fourrc.model.world_frame import rebase_points
+from fourrc.model.world_frame import rebase_points, rebase_vectors
 
 from . import baselines
 
 METHODS = ("model", "zero_motion", "static_scene")
+# Held-out scene sets: generate_scene options, same seeds protocol (module docstring: ``dynamic`` has
+# more, larger and faster objects, ~40 % moving pixels against ~12 %).  The training loop imports it.
+SCENE_SETS: dict[str, dict] = {
+    "standard": {},
+    "dynamic": {"num_objects": 6, "object_scale": 2.0, "object_speed": 2.0},
+}
 METHOD_LABELS = {
     "model": "fourrc (checkpoint)",
     "zero_motion": "zero motion (model geometry)",
@@ -56,6 +76,7 @@ COLUMNS = {
     "dense_global_epe": ("tracking", "Dense EPE↓", False),
     "dense_dyn_apd": ("tracking", "Dyn APD↑", True),
     "dense_dyn_epe": ("tracking", "Dyn EPE↓", False),
+    "motion_dyn_epe": ("motion", "Motion EPE↓", False),
     "sparse_global_apd": ("tracking", "Sparse APD↑", True),
     "sparse_global_epe": ("tracking", "Sparse EPE↓", False),
     "sparse_sim3_apd": ("tracking", "Sparse APD↑", True),
@@ -93,7 +114,19 @@ class EvalSettings:
     tracks: int = 256
     ransac_seed: int = 0
     methods: tuple[str, ...] = METHODS
-    scene_options: dict = field(default_factory=dict)
+    scene_options: dict = field(default_factory=dict)  # generate_scene options, e.g. SCENE_SETS["dynamic"]
+
+
+def scene_set_options(name: str) -> dict:
+    """The ``generate_scene`` options of the held-out set ``name`` (``SCENE_SETS``), a copy."""
+    if name not in SCENE_SETS:
+        raise ValueError(f"unknown scene set {name!r}; one of {', '.join(SCENE_SETS)}")
+    return dict(SCENE_SETS[name])
+
+
+def scene_set_name(options: dict) -> str:
+    """The name of the ``SCENE_SETS`` set whose options are ``options``, else ``"custom"``."""
+    return next((name for name, opts in SCENE_SETS.items() if opts == dict(options)), "custom")
 
 
 def eval_size(resolution: int) -> tuple[int, int]:
@@ -191,6 +224,11 @@ def score(pred: Prediction, gt: dict, ransac_seed: int = 0) -> dict:
     dense = to_first_camera(pred.dense, pred.extrinsics).reshape(T, H * W, 3)
     finite = np.isfinite(gt["dense"]).all(axis=(0, 2))  # pixels that see a surface
     dense, gt_dense = dense[:, finite], gt["dense"][:, finite]
+    # ΔP̂(τ) = P_q(τ) - P_q(t_q) moved to camera 0 as a displacement (R_0 ΔP: the positions' rigid
+    # change of frame, taken after the difference so that zero motion is exactly 0)
+    q = pred.query_dense
+    motion = rebase_vectors(np.asarray(pred.dense - pred.dense[q][None], np.float64), pred.extrinsics[0])
+    motion = motion.reshape(T, H * W, 3)[:, finite]
     first = to_first_camera(pred.from_first, pred.extrinsics)
     sparse, keep = M.worldtrack_sample_queries(first, gt["uv"], (H, W))
     gt_sparse = gt["sparse"][:, keep]
@@ -204,6 +242,7 @@ def score(pred: Prediction, gt: dict, ransac_seed: int = 0) -> dict:
         "dense_sim3": M.worldtrack_metrics(dense, gt_dense, alignment="sim3", seed=ransac_seed),
         "dense_global": M.worldtrack_metrics(dense, gt_dense, alignment="global"),
         "dense_dyn": M.worldtrack_metrics(dense, gt_dense, alignment="global", subset="dynamic"),
+        "motion_dyn": M.motion_metrics(dense, gt_dense, q, pred_motion=motion, subset="dynamic"),
         "sparse_global": M.worldtrack_metrics(sparse, gt_sparse, alignment="global"),
         # the paper's Tab. 1b: sparse tracks "aligned ... using a global Sim(3) transformation via RANSAC"
         "sparse_sim3": M.worldtrack_metrics(sparse, gt_sparse, alignment="sim3", seed=ransac_seed),
@@ -213,12 +252,14 @@ def score(pred: Prediction, gt: dict, ransac_seed: int = 0) -> dict:
 
 
 def aggregate(per_scene: list[dict]) -> dict:
-    """Means over scenes of one method: tracking/pose plain means, depth valid-pixel-weighted."""
+    """Means over scenes of one method: tracking/motion/pose plain means, depth valid-pixel-weighted."""
     out: dict = {}
     for key in ("dense_sim3", "dense_global", "dense_dyn", "sparse_global", "sparse_sim3"):
         agg = M.mean_over_sequences([s[key] for s in per_scene])
         out[f"{key}_apd"], out[f"{key}_epe"] = agg["apd"], agg["epe"]
         out[f"{key}_protocol"] = agg["protocol"]
+    mot = M.mean_over_sequences([s["motion_dyn"] for s in per_scene], keys=("epe",))
+    out["motion_dyn_epe"], out["motion_dyn_protocol"] = mot["epe"], mot["protocol"]
     d = M.aggregate_depth([s["depth"] for s in per_scene])
     out["abs_rel"], out["delta_1_25"], out["depth_protocol"] = d["abs_rel"], d["delta_1_25"], d["protocol"]
     p = M.mean_over_sequences([s["pose"] for s in per_scene], keys=("ate", "rpe_trans", "rpe_rot"))
@@ -265,6 +306,7 @@ def evaluate(model, settings: EvalSettings, progress=None) -> dict:
             "tracks": settings.tracks,
             "ransac_seed": settings.ransac_seed,
             "dense_query": settings.frames // 2,
+            "scenes": scene_set_name(settings.scene_options),
             "scene_options": settings.scene_options,
         },
         "summary": summary,
@@ -304,6 +346,7 @@ def markdown_table(result: dict, model_label: str | None = None) -> str:
         "",
         "Dense dyn median",
         "",
+        "Motion (moving pts)",
         "Sparse median",
         "",
         "Sparse sim3",
@@ -323,16 +366,24 @@ def markdown_table(result: dict, model_label: str | None = None) -> str:
         cells = []
         for k in keys:
             same = m == "zero_motion" and COLUMNS[k][0] in ("depth", "pose") and "model" in summary
-            cells.append("= model" if same else _fmt(agg[k], k))
+            cells.append("= model" if same else _fmt(agg.get(k), k))  # an older result may lack a key: –
         lines.append("| " + " | ".join([label, *cells]) + " |")
     any_m = next(iter(summary.values()))
+    options = s.get("scene_options") or {}
+    scenes = s.get("scenes") or scene_set_name(options)  # results written before the sets: by options
+    opts = f" ({', '.join(f'{k}={v}' for k, v in options.items())})" if options else ""
+    motion_protocol = any_m.get("motion_dyn_protocol", "motion/global-median/dynamic")
     notes = [
         "",
-        f"{len(s['seeds'])} held-out synthetic scenes (seeds {s['seeds'][0]}..{s['seeds'][-1]}), {s['frames']} frames at "
+        f"{len(s['seeds'])} held-out synthetic scenes of the `{scenes}` set{opts} (seeds "
+        f"{s['seeds'][0]}..{s['seeds'][-1]}), {s['frames']} frames at "
         f"{s['image_size'][0]}x{s['image_size'][1]} (12 fps), dense query = frame {s['dense_query']}, "
         f"{s['tracks']} sparse tracks from frame 0.",
         f"Protocols: Dense sim3 = `{any_m['dense_sim3_protocol']}` (paper Tab. 1a); Dense median = "
         f"`{any_m['dense_global_protocol']}`; Dense dyn = `{any_m['dense_dyn_protocol']}` (moving points only); "
+        f"Motion = `{motion_protocol}` (the motion head alone: P_q(τ) - P_q(t_q) vs the GT displacement on "
+        "the moving points, τ ≠ t_q, with the Dense dyn scale; both zero-motion baselines score the mean GT "
+        "displacement); "
         f"Sparse median = `{any_m['sparse_global_protocol']}` (WorldTrack headline); Sparse sim3 = "
         f"`{any_m['sparse_sim3_protocol']}` (paper Tab. 1b); depth `{any_m['depth_protocol']}` "
         f"(valid-pixel-weighted); camera `{any_m['pose_protocol']}` (plain mean).  APD and δ in %, EPE/ATE/RPE_t in "

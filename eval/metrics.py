@@ -17,6 +17,9 @@ worldtrack/sim3-closed              closed-form Sim(3) (St4RTrack Umeyama/Kabsch
 worldtrack/sim3-ransac(seed=S)      seeded RANSAC Sim(3) (16384 subsample, 1000 x 3-point fits,
                                     inlier < 0.05, refit on inliers)
 .../dynamic                         the same on tracks with GT path > 0.01, re-fitted on them
+motion/global-median/dynamic        motion head alone: EPE of ΔP̂(τ) = P_q(τ) - P_q(t_q) vs GT on
+                                    the dynamic tracks, τ ≠ t_q, the global-median scale of
+                                    their positions (zero motion = mean ‖ΔP_gt‖)
 tapvid3d/median-depth-adaptive      TAPVid-3D APD (+ 3D-AJ, OA), δ∈{1,2,4,8,16}px @256, strict <
 cut3r-evo/sim3-umeyama              ATE / RPE_trans / RPE_rot(deg), evo Sim(3) on camera centres
 cut3r/scale, cut3r/scale&shift,     video depth AbsRel / δ<1.25, one alignment per sequence
@@ -56,12 +59,15 @@ from fourrc.eval.tracking import (
     TAPVID3D_PIXEL_THRESHOLDS,
     WORLDTRACK_ALIGNMENTS,
     WORLDTRACK_THRESHOLDS,
+    MotionResult,
     TapVid3DResult,
     TrackResult,
     mean_over_sequences,
+    motion_metrics,
     tapvid3d_metrics,
     worldtrack_all,
     worldtrack_dynamic_mask,
+    worldtrack_global_scale,
     worldtrack_gt_in_frame0,
     worldtrack_metrics,
     worldtrack_sample_queries,
@@ -75,6 +81,7 @@ __all__ = [
     "WORLDTRACK_ALIGNMENTS",
     "WORLDTRACK_THRESHOLDS",
     "DepthResult",
+    "MotionResult",
     "PoseResult",
     "RansacSim3",
     "Sim3",
@@ -90,6 +97,7 @@ __all__ = [
     "depth_metrics",
     "mean_over_sequences",
     "median_norm_scale",
+    "motion_metrics",
     "pose_metrics",
     "pose_metrics_w2c",
     "resize_depth_to",
@@ -101,6 +109,7 @@ __all__ = [
     "umeyama",
     "worldtrack_all",
     "worldtrack_dynamic_mask",
+    "worldtrack_global_scale",
     "worldtrack_gt_in_frame0",
     "worldtrack_metrics",
     "worldtrack_sample_queries",

@@ -6,7 +6,8 @@ occlusion handling, so every result carries a ``protocol`` string naming exactly
 WorldTrack (world frame = camera of frame 0, no occlusion handling):
     APD = mean over the fixed thresholds {0.1, 0.3, 0.5, 1.0} of the fraction of all T*N points
     with ‖p̂ - p‖ <= threshold; EPE = mean ‖p̂ - p‖ over all T*N points, after one alignment fitted on
-    all T*N points of the sequence.
+    all T*N points of the sequence.  The motion head alone (:func:`motion_metrics`): EPE of the
+    displacements P_q(τ) - P_q(t_q) on the moving tracks, after the global-median scale.
 
 TAPVid-3D (tracks in each frame's camera coordinates):
     one scale factor per video, depth-adaptive thresholds δ Z_gt / sqrt(fx fy) for δ in
@@ -138,7 +139,7 @@ def worldtrack_metrics(
 
     finite = np.isfinite(pred).all(axis=-1) & np.isfinite(gt).all(axis=-1)  # (T, N)
     if alignment == "global":
-        scale = median_norm_scale(pred[finite], gt[finite])
+        scale = worldtrack_global_scale(pred, gt)
         aligned = pred * scale
         params = Sim3(scale, np.eye(3), np.zeros(3)).to_dict()
     elif alignment == "per_traj":
@@ -170,6 +171,14 @@ def worldtrack_metrics(
     return TrackResult(protocol, apd, epe, fractions, params, count)
 
 
+def worldtrack_global_scale(pred: np.ndarray, gt: np.ndarray) -> float:
+    """The ``worldtrack/global-median`` scale of tracks pred, gt (T, N, 3): median‖gt‖ / median‖pred‖
+    (:func:`fourrc.eval.align.median_norm_scale`) over the points finite in both."""
+    pred, gt = _check_tracks(pred, gt)
+    finite = np.isfinite(pred).all(axis=-1) & np.isfinite(gt).all(axis=-1)
+    return median_norm_scale(pred[finite], gt[finite])
+
+
 def worldtrack_scores(aligned: np.ndarray, gt: np.ndarray) -> tuple[float, float, dict, int]:
     """APD, EPE, per-threshold fractions and point count of already aligned tracks (..., 3)
     against gt (..., 3): fraction with ‖p̂ - p‖ <= thr (inclusive) over the finite distances for
@@ -195,6 +204,80 @@ def worldtrack_all(pred: np.ndarray, gt: np.ndarray, seed: int = 0, ransac: bool
         r = worldtrack_metrics(pred, gt, alignment=alignment, seed=seed, subset=subset)
         out[r.protocol] = r
     return out
+
+
+@dataclass(frozen=True)
+class MotionResult:
+    """The motion head's error on one sequence (:func:`motion_metrics`): ``epe`` in GT units,
+    ``scale`` the alignment's, ``num_points`` the (track, time) pairs averaged, ``num_tracks``
+    the tracks in the subset."""
+
+    protocol: str
+    epe: float
+    scale: float
+    num_points: int
+    num_tracks: int
+
+    def to_dict(self) -> dict:
+        return {
+            "protocol": self.protocol,
+            "epe": self.epe,
+            "scale": self.scale,
+            "num_points": self.num_points,
+            "num_tracks": self.num_tracks,
+        }
+
+
+def motion_metrics(
+    pred: np.ndarray,
+    gt: np.ndarray,
+    query: int,
+    pred_motion: np.ndarray | None = None,
+    subset: str = "dynamic",
+) -> MotionResult:
+    """Motion EPE of the motion head alone (protocol ``motion/global-median/dynamic``).
+
+    pred, gt: (T, N, 3) positions P_q(τ) of the points seen at frame ``query`` = q, at every
+    frame's time, in the frame-0 camera frame.  The predicted displacement ΔP̂(τ) = P̂_q(τ) - P̂_q(t_q)
+    (``pred_motion`` (T, N, 3) when given: the same difference taken before a rigid change of frame,
+    so that a static prediction is exactly 0) is compared with the GT ΔP(τ) = P_q(τ) - P_q(t_q)
+    on the moving tracks (``subset="dynamic"``: :func:`worldtrack_dynamic_mask`, the tracks of
+    ``worldtrack_metrics(..., subset="dynamic")``; or ``"all"``) and all τ ≠ t_q, after the
+    ``worldtrack/global-median`` scale of the positions of those tracks
+    (:func:`worldtrack_global_scale`, the alignment of the dynamic dense score):
+    EPE = mean ‖s ΔP̂ - ΔP‖ over the finite (track, time) pairs.  A zero-motion prediction scores
+    the mean GT displacement.  NaN when the subset is empty.
+    """
+    pred, gt = _check_tracks(pred, gt)
+    T = gt.shape[0]
+    if not 0 <= query < T:
+        raise ValueError(f"query frame {query} outside 0..{T - 1}")
+    if pred_motion is None:
+        pred_motion = pred - pred[query][None]
+    pred_motion = np.asarray(pred_motion, dtype=np.float64)
+    if pred_motion.shape != gt.shape:
+        raise ValueError(f"pred_motion must have the shape {gt.shape} of gt, got {pred_motion.shape}")
+    protocol = "motion/global-median"
+    if subset == "dynamic":
+        keep = worldtrack_dynamic_mask(gt)
+        pred, gt, pred_motion = pred[:, keep], gt[:, keep], pred_motion[:, keep]
+        protocol += "/dynamic"
+    elif subset != "all":
+        raise ValueError("subset must be 'all' or 'dynamic'")
+    nan = float("nan")
+    n_tracks = gt.shape[1]
+    if n_tracks == 0 or T < 2:
+        return MotionResult(protocol, nan, nan, 0, n_tracks)
+    finite = np.isfinite(pred).all(axis=-1) & np.isfinite(gt).all(axis=-1)
+    if not finite.any():
+        return MotionResult(protocol, nan, nan, 0, n_tracks)
+    scale = worldtrack_global_scale(pred, gt)
+    others = np.arange(T) != query
+    gt_motion = gt[others] - gt[query][None]
+    dists = np.linalg.norm(scale * pred_motion[others] - gt_motion, axis=-1)  # (T - 1, N)
+    ok = np.isfinite(dists)
+    epe = float(np.mean(dists[ok])) if ok.any() else nan
+    return MotionResult(protocol, epe, float(scale), int(ok.sum()), n_tracks)
 
 
 def mean_over_sequences(results: list, keys: tuple[str, ...] = ("apd", "epe")) -> dict:
