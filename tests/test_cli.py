@@ -83,10 +83,13 @@ def test_bad_training_configs_are_named(extra, says, tmp_path, capsys):
     assert says in err and "Traceback" not in err, err
 
 
-def test_resume_of_a_run_that_does_not_exist_is_refused(tmp_path, capsys):
-    code = main(["train", "--config", str(SMOKE), "--run-dir", str(tmp_path), "--name", "nosuch", "--resume"])
-    assert code == 2 and "holds no run to continue" in capsys.readouterr().err
-    assert not (tmp_path / "nosuch" / "checkpoint.pt").exists()  # nothing was trained
+def test_resume_of_a_run_that_does_not_exist_starts_it(tmp_path, capsys):
+    """A new machine has no run directory: ``--resume`` starts the run (from ``init_from``)."""
+    code = main(
+        ["train", "--config", str(SMOKE), "--run-dir", str(tmp_path), "--name", "fresh", "--resume", "--steps", "1"]
+    )
+    assert code == 0 and "no run in" in capsys.readouterr().out
+    assert (tmp_path / "fresh" / "checkpoint.pt").exists() and (tmp_path / "fresh" / "final").is_dir()
 
 
 def test_no_subcommand_prints_help_and_fails(capsys):

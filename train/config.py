@@ -36,6 +36,10 @@ class DataConfig:
     geometry's error).  ``camera_speed``: the same for the camera's motion (its own stream too;
     larger values show the camera loss parallax well above a patch, which a model that has not yet
     learnt cross-view matching cannot resolve at the evaluation scenes' ~2 px per frame).
+    ``dynamic_p``: share of clips that are *dynamic-heavy*: ``dynamic_objects`` movable objects
+    scaled by ``dynamic_scale`` [min, max] (synth
+    ``object_scale``), so that about a quarter of the pixels move (the evaluation scenes: ~8 %)
+    and the motion loss sees displacements above the geometry's error.
     """
 
     frames: list[int] = field(default_factory=lambda: [2, 8])
@@ -49,6 +53,9 @@ class DataConfig:
     ref_view_strategy: str = "saddle_balanced"
     object_speed: list[float] = field(default_factory=lambda: [1.0, 1.0])
     camera_speed: list[float] = field(default_factory=lambda: [1.0, 1.0])
+    dynamic_p: float = 0.0
+    dynamic_objects: int = 6
+    dynamic_scale: list[float] = field(default_factory=lambda: [1.6, 2.4])
 
 
 @dataclass
@@ -73,6 +80,13 @@ class LossConfig:
     iterations with sparse motion supervision (paper 0.8); ``sparse_fraction``: [min, max] share of
     the query pixels with the largest displacement kept then (paper 0.2-0.3).  ``cam_parts``:
     weights of the translation, quaternion and FoV parts inside L_cam (``losses.camera_loss``).
+    ``motion_split``: average the motion terms over the supervised moving pixels and the static
+    ones separately and add the two means, so the few moving pixels of a clip weigh as much as
+    all its static ones (the paper: one mean over all).  ``motion_epe``: weight of a plain mean
+    EPE of ΔP over the moving pixels, without confidence (0 = none), which raising confidence on
+    static pixels cannot lower.  Moving = GT ‖ΔP‖ above ``losses.MOVING_EPS`` at some target.
+    ``correspondence``: weight of the auxiliary patch-matching loss on the encoder's tokens
+    (``losses.correspondence_loss``, training only; 0 = none), ``correspondence_temperature`` its τ.
     """
 
     alpha: float = 0.2
@@ -85,6 +99,10 @@ class LossConfig:
     sparse_motion_p: float = 0.8
     sparse_fraction: list[float] = field(default_factory=lambda: [0.2, 0.3])
     cam_parts: list[float] = field(default_factory=lambda: [1.0, 1.0, 1.0])
+    motion_split: bool = False
+    motion_epe: float = 0.0
+    correspondence: float = 0.0
+    correspondence_temperature: float = 0.1
 
 
 @dataclass
@@ -130,7 +148,7 @@ class TrainConfig:
     seed: int = 0
     steps: int = 2000
     threads: int = 1
-    run_dir: str = "runs"
+    run_dir: str = "~/.cache/fourrc/runs"
     log_every: int = 10
     checkpoint_every: int = 100
     init_from: str | None = None
@@ -142,6 +160,9 @@ class TrainConfig:
     device: str = "auto"
     amp: bool = False
     workers: int = 0
+    init_keys: str = "all"
+    eval_every: float = 0.0
+    eval_seeds: str = "0-3"
     data: DataConfig = field(default_factory=DataConfig)
     augment: AugmentConfig = field(default_factory=AugmentConfig)
     loss: LossConfig = field(default_factory=LossConfig)
@@ -149,7 +170,7 @@ class TrainConfig:
 
     @property
     def directory(self) -> Path:
-        return Path(self.run_dir) / self.name
+        return Path(self.run_dir).expanduser() / self.name
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -195,6 +216,14 @@ class TrainConfig:
             raise ValueError("steps must be >= 1")
         if self.batch_size < 1:
             raise ValueError("batch_size must be >= 1")
+        if self.init_keys not in ("all", "shared"):
+            raise ValueError(f"init_keys must be all or shared; got {self.init_keys!r}")
+        if not self.eval_every >= 0:
+            raise ValueError("eval_every must be >= 0 (seconds; 0 = no held-out evaluation)")
+        if not 1 <= d.dynamic_objects <= 6 or not 0 < d.dynamic_scale[0] <= d.dynamic_scale[1]:
+            raise ValueError(
+                "data.dynamic_objects must be in 1..6 and data.dynamic_scale [min, max] with 0 < min <= max"
+            )
         if self.workers < 0:
             raise ValueError("workers must be >= 0")
         if self.device != "auto" and not re.fullmatch(r"cpu|cuda(:\d+)?", self.device):
@@ -203,6 +232,7 @@ class TrainConfig:
         for name, value in (
             ("data.static_objects_p", d.static_objects_p),
             ("data.static_camera_p", d.static_camera_p),
+            ("data.dynamic_p", d.dynamic_p),
             ("augment.blur_p", a.blur_p),
             ("augment.jitter_p", a.jitter_p),
             ("augment.grayscale_p", a.grayscale_p),
@@ -218,7 +248,17 @@ class TrainConfig:
         for name, (lo, hi) in (("data.object_speed", d.object_speed), ("data.camera_speed", d.camera_speed)):
             if not 0 <= lo <= hi:
                 raise ValueError(f"{name} must be [min, max] with 0 <= min <= max")
-        for name in ("alpha", "depth", "depth_grad", "ray", "cam", "motion", "motion_grad"):
+        for name in (
+            "alpha",
+            "depth",
+            "depth_grad",
+            "ray",
+            "cam",
+            "motion",
+            "motion_grad",
+            "motion_epe",
+            "correspondence",
+        ):
             if not getattr(loss, name) >= 0:
                 raise ValueError(f"loss.{name} must be >= 0")
         if not all(w >= 0 for w in loss.cam_parts):
@@ -228,6 +268,8 @@ class TrainConfig:
                 raise ValueError(f"augment.{name} must be >= 0")
         if not 0 <= a.hue <= 0.5:
             raise ValueError("augment.hue must be in [0, 0.5] (a fraction of the hue circle)")
+        if not loss.correspondence_temperature > 0:
+            raise ValueError("loss.correspondence_temperature must be > 0")
         if not o.lr > 0 or not o.grad_clip > 0:  # clip_grad_norm_ to 0 zeroes every gradient
             raise ValueError("optim.lr and optim.grad_clip must be > 0")
         if not o.weight_decay >= 0 or not all(0 <= b < 1 for b in o.betas) or o.warmup_steps < 0:

@@ -13,7 +13,8 @@ Each step draws, from ``numpy.random.default_rng([seed, step])`` and in a fixed 
 - the image size: long side uniform in ``data.long_side`` and aspect W/H uniform in
   ``data.aspect`` (paper: "uniformly sampled from [0.5, 2.0]"), each side rounded to a multiple of 14, short side at least
   ``min_short_side``; the scene is rendered at that size (no resampling: GT is exact per pixel);
-- static variants (no moving objects / fixed camera) with ``static_*_p``;
+- static variants (no moving objects / fixed camera) with ``static_*_p``; dynamic-heavy scenes
+  (more and larger objects) with ``dynamic_p``, from a stream of their own;
 - the query view q, uniform over the N frames (one query per iteration, decoded at all N target
   times; the paper's scheme);
 - the photometric augmentation (``augment.py``).
@@ -102,6 +103,8 @@ def sample_clip(data: DataConfig, augment: AugmentConfig | None, seed: int, step
     # Its own stream (not ``rng``): a config that keeps the default range draws the same clips as before.
     object_speed = float(np.random.default_rng([int(seed), int(step), 2]).uniform(*data.object_speed))
     camera_speed = float(np.random.default_rng([int(seed), int(step), 3]).uniform(*data.camera_speed))
+    dyn_rng = np.random.default_rng([int(seed), int(step), 4])
+    dynamic, object_scale = bool(dyn_rng.uniform() < data.dynamic_p), float(dyn_rng.uniform(*data.dynamic_scale))
     if member:
         # A batch's further clips share clip 0's shape (N, stride, H x W: one tensor for the
         # encoder) and draw everything else from a stream of their own, so clip 0 of every step
@@ -114,6 +117,9 @@ def sample_clip(data: DataConfig, augment: AugmentConfig | None, seed: int, step
         aug_rng = np.random.default_rng(int(r.integers(0, 2**63 - 1)))
         object_speed = float(r.uniform(*data.object_speed))
         camera_speed = float(r.uniform(*data.camera_speed))
+        dynamic, object_scale = bool(r.uniform() < data.dynamic_p), float(r.uniform(*data.dynamic_scale))
+    if not dynamic:
+        object_scale = 1.0
     scene = generate_scene(
         scene_seed,
         n,
@@ -124,6 +130,8 @@ def sample_clip(data: DataConfig, augment: AugmentConfig | None, seed: int, step
         static_camera=static_camera,
         object_speed=object_speed,
         camera_speed=camera_speed,
+        num_objects=data.dynamic_objects if dynamic else None,
+        object_scale=object_scale,
     )
     rgb = torch.from_numpy(scene.rgb).permute(0, 3, 1, 2).float() / 255.0
     applied: list[str] = []
@@ -145,6 +153,8 @@ def sample_clip(data: DataConfig, augment: AugmentConfig | None, seed: int, step
         "augment": applied,
         "object_speed": object_speed,
         "camera_speed": camera_speed,
+        "dynamic": dynamic,
+        "object_scale": object_scale,
     }
     return Clip(
         images=normalize_images(rgb),

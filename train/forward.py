@@ -64,6 +64,7 @@ def forward_train_batch(
         {
             "pose_enc": pose_enc[b],
             "camera_tokens": enc.camera_token[b],
+            "patch_tokens": pt[b, :, -1],  # the last level (S, h, w, 2C), for the correspondence loss
             "targets": [k for k in range(S) if k != queries[b]],
             "reference_view": int(enc.reference_view[b]),
             "ray_hw": (8 * pt.shape[3], 8 * pt.shape[4]),  # the DPT's ray-map size (8h, 8w)

@@ -45,9 +45,10 @@ from .targets import build_targets
 
 CHECKPOINT = "checkpoint.pt"
 LOG = "log.jsonl"
+EVAL_LOG = "eval.jsonl"
 # Keys that change where and how fast a run computes, not what: a run may resume elsewhere.
 HARDWARE_KEYS = frozenset({"device", "workers", "threads"})
-TERMS = ("depth", "depth_grad", "ray", "cam", "motion", "motion_grad")
+TERMS = ("depth", "depth_grad", "ray", "cam", "motion", "motion_grad", "motion_epe", "correspondence")
 
 
 def lr_factor(step: int, cfg: TrainConfig) -> float:
@@ -76,16 +77,26 @@ def build_model(cfg: TrainConfig, initialise: bool = True) -> FourRC:
     if cfg.init_from:
         from fourrc.model import load_checkpoint
 
-        loaded, _ = load_checkpoint(cfg.init_from)
-        model = FourRC(config)
+        loaded, _ = load_checkpoint(str(Path(cfg.init_from).expanduser()))
+        with torch.random.fork_rng(devices=[]):
+            torch.manual_seed(cfg.seed)  # what init_keys "shared" leaves is the seeded init
+            model = FourRC(config)
+            if cfg.init_keys == "shared":
+                init_for_training(model)
         sd = loaded.state_dict()
-        keys = set(model.state_dict())
-        dropped = sorted(k for k in sd if k not in keys)
+        own = model.state_dict()
+        if cfg.init_keys == "shared":
+            sd = {k: v for k, v in sd.items() if k in own and own[k].shape == v.shape}
+        dropped = sorted(k for k in sd if k not in own)
         if any(not k.startswith("camera_encoder.") for k in dropped):
-            raise ValueError(f"init_from {cfg.init_from}: keys the model does not have: {dropped[:5]}")
-        res = model.load_state_dict({k: v for k, v in sd.items() if k in keys}, strict=False)
-        if res.missing_keys:
-            raise ValueError(f"init_from {cfg.init_from}: missing keys {res.missing_keys[:5]}")
+            raise ValueError(
+                f"init_from {cfg.init_from}: keys the model does not have: {dropped[:5]} (init_keys: shared allows it)"
+            )
+        res = model.load_state_dict({k: v for k, v in sd.items() if k in own}, strict=False)
+        if res.missing_keys and cfg.init_keys == "all":
+            raise ValueError(
+                f"init_from {cfg.init_from}: missing keys {res.missing_keys[:5]} (init_keys: shared allows it)"
+            )
     else:
         with torch.random.fork_rng(devices=[]):
             torch.manual_seed(cfg.seed)
@@ -262,6 +273,47 @@ def step_batches(cfg: TrainConfig, start: int):
     )
 
 
+class HeldOut:
+    """Held-out evaluations during a run, every ``cfg.eval_every`` seconds of training: the
+    model and the learning-free baselines on ``cfg.eval_seeds`` of every ``SCENE_SETS`` set, one
+    ``eval.jsonl`` record per set ({step, clips, train_hours, scenes, summary}), for learning
+    curves against wall-clock time.  Off when ``eval_every`` is 0."""
+
+    def __init__(self, cfg: TrainConfig, path: Path, elapsed: float) -> None:
+        self.cfg, self.path = cfg, path
+        every = cfg.eval_every
+        self.next = (math.floor(elapsed / every) + 1) * every if every else math.inf
+
+    def due(self, elapsed: float) -> bool:
+        return elapsed >= self.next
+
+    def run(self, model, step: int, elapsed: float) -> None:
+        if not self.cfg.eval_every:
+            return
+        from fourrc.eval.evaluate import SCENE_SETS, EvalSettings, evaluate, parse_seeds
+
+        self.next = (math.floor(elapsed / self.cfg.eval_every) + 1) * self.cfg.eval_every
+        was_training = model.training
+        model.eval()
+        with open(self.path, "a") as f:
+            for name, options in SCENE_SETS.items():
+                settings = EvalSettings(
+                    parse_seeds(self.cfg.eval_seeds),
+                    resolution=self.cfg.default_resolution,
+                    scene_options=dict(options),
+                )
+                result = evaluate(model, settings)
+                rec = {
+                    "step": step,
+                    "clips": step * self.cfg.batch_size,
+                    "train_hours": elapsed / 3600.0,
+                    "scenes": name,
+                    "summary": result["summary"],
+                }
+                f.write(json.dumps(rec) + "\n")
+        model.train(was_training)
+
+
 def resolve_device(name: str) -> torch.device:
     """``auto`` -> CUDA when available, else CPU; anything else as given (CUDA must exist)."""
     if name == "auto":
@@ -353,7 +405,7 @@ def _mean_terms(recs: list[dict]) -> dict[str, float]:
     skips, ``forward_train``) and NaN when a term has no finite value."""
     out = {}
     for k in ("loss", *TERMS):
-        v = np.array([r[k] for r in recs], dtype=float)
+        v = np.array([r.get(k, np.nan) for r in recs], dtype=float)  # logs before a term existed lack it
         v = v[np.isfinite(v)]
         out[k] = float(v.mean()) if v.size else float("nan")
     return out
@@ -417,8 +469,11 @@ def train(cfg: TrainConfig, resume: bool = False, stream=None, time_limit: float
     ckpt = run / CHECKPOINT
     if ckpt.exists() and not resume:
         raise FileExistsError(f"{ckpt} exists: pass --resume to continue the run, or choose another name")
-    if resume and not (run / "config.yaml").exists():  # a mistyped name must not start a fresh run
-        raise FileNotFoundError(f"--resume: {run} holds no run to continue (no config.yaml); check the run's name")
+    stream = stream or sys.stdout
+    if resume and not (run / "config.yaml").exists():
+        # A new machine has no run directory: the run starts (from init_from), and loses time, not the result.
+        stream.write(f"fourrc train {cfg.name}: no run in {run} to resume; starting it\n")
+        resume = False
     if resume:
         saved = TrainConfig.load(run / "config.yaml")
         given = cfg.to_dict()
@@ -436,7 +491,6 @@ def train(cfg: TrainConfig, resume: bool = False, stream=None, time_limit: float
     start, elapsed = 0, 0.0
     if resuming:
         start, elapsed = load_state(ckpt, model, opt, sched)
-    stream = stream or sys.stdout
     stream.write(
         f"fourrc train {cfg.name}: steps {start}..{cfg.steps}, {sum(p.numel() for p in model.parameters()) / 1e6:.2f}M parameters, "
         f"{cfg.batch_size} clip(s) per step, device {device}{' (bf16 autocast)' if cfg.amp else ''}, "
@@ -444,6 +498,9 @@ def train(cfg: TrainConfig, resume: bool = False, stream=None, time_limit: float
     )
     progress = Progress(cfg.steps, cfg.log_every, stream)
     started = time.perf_counter()
+    evals = HeldOut(cfg, run / EVAL_LOG, elapsed)
+    if start == 0:
+        evals.run(model, 0, elapsed)
     with open(run / LOG, "a") as log:
         batches = step_batches(cfg, start)
         for step in range(start, cfg.steps):
@@ -457,6 +514,8 @@ def train(cfg: TrainConfig, resume: bool = False, stream=None, time_limit: float
             log.flush()
             progress.update(rec)
             done = step + 1
+            if evals.due(elapsed) or done == cfg.steps:
+                evals.run(model, done, elapsed)
             out_of_time = time_limit is not None and time.perf_counter() - started > time_limit
             if done % cfg.checkpoint_every == 0 or done == cfg.steps or out_of_time:
                 save_state(ckpt, model, opt, sched, done, elapsed, cfg)

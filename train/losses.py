@@ -22,6 +22,17 @@ gradients), the L1 norm over the 6 channels for rays, the Euclidean norm for 3-D
   otherwise.  The same pixel set is used for every target time and for the velocity term.
   Motion is supervised wherever the GT point exists, occluded or not (the synth knows every
   point's position at every time, and WorldTrack scores all points, visible or not).
+- **Moving-pixel balance** (ours, off by default; ``LossConfig.motion_split`` / ``motion_epe``):
+  the mean over all supervised pixels lets a clip whose objects cover 5 % of the image be met by
+  predicting zero motion with high confidence on the static 95 %.  ``motion_split`` averages the
+  moving and the static pixels separately and adds the two means; ``motion_epe`` adds a plain
+  mean ‖ΔP̂ − ΔP‖ over every valid moving pixel, which no confidence can discount.
+- **Correspondence** (ours, training only, off by default; ``LossConfig.correspondence``): an
+  InfoNCE loss on the encoder's last-level patch tokens, from the synth's exact matches
+  (``targets.patch_matches``): each query-frame patch's token must be closest, among frame k's
+  patch tokens, to the patch its surface point lies in at t_k.  It teaches the encoder the
+  cross-view matching that cameras and motion both need, without any module the served model
+  lacks.
 """
 
 from __future__ import annotations
@@ -29,6 +40,10 @@ from __future__ import annotations
 import torch
 
 from .config import LossConfig
+
+# A query pixel moves when its GT ‖ΔP‖ exceeds this at some target time (GT is normalised to a
+# mean point distance of 1; the synth's static points have exactly zero ΔP).
+MOVING_EPS = 1e-4
 
 
 def confidence_loss(err: torch.Tensor, conf: torch.Tensor, valid: torch.Tensor, alpha: float) -> torch.Tensor:
@@ -90,6 +105,36 @@ def sparse_motion_mask(gt_motion: torch.Tensor, valid: torch.Tensor, fraction: f
     return mask & valid
 
 
+def moving_mask(gt_motion: torch.Tensor, valid: torch.Tensor) -> torch.Tensor:
+    """(H, W) bool: valid query pixels whose GT ΔP (S, H, W, 3) exceeds ``MOVING_EPS`` at some time."""
+    return valid & (gt_motion.nan_to_num().norm(dim=-1).amax(dim=0) > MOVING_EPS)
+
+
+def moving_epe(pred: torch.Tensor, gt: torch.Tensor, moving: torch.Tensor, targets: list[int]) -> torch.Tensor:
+    """Plain mean ‖ΔP̂ − ΔP‖ over the ``moving`` (H, W) pixels and the K target frames; 0 with a
+    graph when nothing moves.  ``pred`` (K, H, W, 3), ``gt`` (S, H, W, 3)."""
+    if not bool(moving.any()):
+        return (pred * 0).sum()
+    return (pred[:, moving] - gt[targets][:, moving]).norm(dim=-1).mean()
+
+
+def correspondence_loss(tokens: torch.Tensor, matches: torch.Tensor, query: int, temperature: float) -> torch.Tensor:
+    """InfoNCE of the query frame's patch tokens against every other frame's.
+
+    ``tokens`` (S, h, w, D) one level of patch tokens; ``matches`` (S, h·w) long, the matching
+    patch of frame k per query patch, -1 for none; cross-entropy of the cosine similarities / τ
+    over frame k's patches, mean over the matched (k ≠ q, patch) pairs; 0 with a graph if none."""
+    S, h, w, D = tokens.shape
+    f = torch.nn.functional.normalize(tokens.reshape(S, h * w, D), dim=-1)
+    others = [k for k in range(S) if k != query]
+    logits = torch.einsum("nd,kmd->knm", f[query], f[others]) / temperature  # (K, hw, hw)
+    tgt = matches[others].to(logits.device)
+    valid = tgt >= 0
+    if not bool(valid.any()):
+        return (tokens * 0).sum()
+    return torch.nn.functional.cross_entropy(logits[valid], tgt[valid])
+
+
 def motion_loss(
     pred: torch.Tensor,
     conf: torch.Tensor,
@@ -139,7 +184,11 @@ def total_loss(
     nan = float("nan")
     l_cam = camera_loss(out["pose_enc"], tgt.pose_enc, cfg.cam_parts)
     total = cfg.cam * l_cam
-    terms = {"cam": l_cam.item()}
+    terms = {"cam": l_cam.item(), "correspondence": nan}
+    if cfg.correspondence:
+        l_corr = correspondence_loss(out["patch_tokens"], tgt.matches, query, cfg.correspondence_temperature)
+        total = total + cfg.correspondence * l_corr
+        terms["correspondence"] = l_corr.item()
     if "depth" in out:
         l_depth, l_dgrad = depth_loss(out["depth"], out["depth_conf"], tgt.depth, tgt.depth_valid, a)
         l_ray = ray_loss(out["rays"], out["ray_conf"], tgt.rays, a)
@@ -151,9 +200,23 @@ def total_loss(
         mask = tgt.motion_valid
         if sparse_fraction is not None:
             mask = sparse_motion_mask(tgt.motion[out["targets"]], tgt.motion_valid, sparse_fraction)
-        l_mot, l_mgrad = motion_loss(out["motion"], out["motion_conf"], tgt.motion, mask, out["targets"], query, a)
+        moving = moving_mask(tgt.motion, tgt.motion_valid)
+        parts = [mask & moving, mask & ~moving] if cfg.motion_split else [mask]
+        l_mot, l_mgrad = (
+            sum(ls)
+            for ls in zip(
+                *(
+                    motion_loss(out["motion"], out["motion_conf"], tgt.motion, m, out["targets"], query, a)
+                    for m in parts
+                )
+            )
+        )
         total = total + cfg.motion * l_mot + cfg.motion_grad * l_mgrad
-        terms.update(motion=l_mot.item(), motion_grad=l_mgrad.item())
+        terms.update(motion=l_mot.item(), motion_grad=l_mgrad.item(), motion_epe=nan)
+        if cfg.motion_epe:
+            l_epe = moving_epe(out["motion"], tgt.motion, moving, out["targets"])
+            total = total + cfg.motion_epe * l_epe
+            terms["motion_epe"] = l_epe.item()
     else:
-        terms.update(motion=nan, motion_grad=nan)
+        terms.update(motion=nan, motion_grad=nan, motion_epe=nan)
     return total, terms

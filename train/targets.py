@@ -34,7 +34,7 @@ class Targets:
     ``pose_enc`` (S, 9), ``extrinsics`` (S, 3, 4), ``points`` (S, H, W, 3) (each frame's point map),
     ``motion`` (S, H, W, 3) ΔP from the query frame to every frame's time (zero at the query),
     ``motion_valid`` (H, W) bool (query pixels with a GT surface point), ``scale`` s,
-    ``reference_view`` r.  All float32."""
+    ``reference_view`` r, ``matches`` (S, h·w) long (:func:`patch_matches`).  Floats float32."""
 
     depth: torch.Tensor
     depth_valid: torch.Tensor
@@ -46,6 +46,7 @@ class Targets:
     motion_valid: torch.Tensor
     scale: float
     reference_view: int
+    matches: torch.Tensor
 
     def to(self, device) -> Targets:
         """The same targets with every tensor on ``device``."""
@@ -123,4 +124,29 @@ def build_targets(clip: Clip, reference_view: int, ray_hw: tuple[int, int]) -> T
         motion_valid=motion_valid,
         scale=s,
         reference_view=r,
+        matches=patch_matches(clip),
     )
+
+
+def patch_matches(clip: Clip, patch: int = 14, depth_rtol: float = 0.03) -> torch.Tensor:
+    """(S, h·w) long: for each frame k, the index (row-major) of frame k's patch in which the
+    surface point seen at the centre of each query-frame patch lies at time t_k; -1 where the
+    centre sees nothing, or the point leaves the image or is hidden at t_k (its depth differs from
+    frame k's rendered depth by more than ``depth_rtol``).  Exact synth GT (the clip's world
+    frame, no rebasing needed): the targets of ``losses.correspondence_loss``."""
+    S, H, W, _ = clip.positions.shape
+    h, w = H // patch, W // patch
+    v = torch.arange(h) * patch + patch // 2
+    u = torch.arange(w) * patch + patch // 2
+    X = clip.positions[:, v][:, :, u].reshape(S, h * w, 3)  # (S, hw, 3) world, at each frame's time
+    E = clip.extrinsics
+    cam = torch.einsum("sij,snj->sni", E[:, :, :3], X) + E[:, None, :, 3]
+    z = cam[..., 2]
+    uv = torch.einsum("sij,snj->sni", clip.intrinsics, cam)[..., :2] / z[..., None]
+    pu, pv = uv[..., 0].round().long(), uv[..., 1].round().long()
+    ok = torch.isfinite(z) & (z > 0) & (pu >= 0) & (pu < W) & (pv >= 0) & (pv < H)
+    pu, pv = pu.clamp(0, W - 1), pv.clamp(0, H - 1)
+    seen = clip.depth[torch.arange(S)[:, None], pv, pu].double()
+    ok &= (seen > 0) & ((seen - z).abs() <= depth_rtol * z)
+    idx = (pv // patch).clamp(max=h - 1) * w + (pu // patch).clamp(max=w - 1)
+    return torch.where(ok, idx, torch.full_like(idx, -1))

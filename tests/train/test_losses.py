@@ -173,7 +173,17 @@ def test_total_loss_is_finite_and_differentiable(clip):
     tgt = build_targets(clip, out["reference_view"], out["ray_hw"])
     for frac in (None, 0.25):
         loss, terms = total_loss(out, tgt, LossConfig(), clip.query, frac)
-        assert torch.isfinite(loss) and set(terms) == {"depth", "depth_grad", "ray", "cam", "motion", "motion_grad"}
+        assert torch.isfinite(loss) and set(terms) == {
+            "depth",
+            "depth_grad",
+            "ray",
+            "cam",
+            "motion",
+            "motion_grad",
+            "motion_epe",
+            "correspondence",
+        }
+        assert all(math.isnan(terms[k]) for k in ("motion_epe", "correspondence"))  # weight 0: not computed
     loss.backward()
     assert model.motion_head.dpt.scratch.output_conv2[-1].weight.grad.abs().sum() > 0
     assert model.geometry_head.camera.fc_t.weight.grad.abs().sum() > 0
