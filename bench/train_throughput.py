@@ -1,7 +1,11 @@
 """Training throughput (``fourrc.train``): clips per second of full and camera-only steps, at
-batch 1 and batch B, measured side by side in one run.
+batch 1 and batch B, measured side by side in one run; or of whole recipes' phases.
 
     python bench/train_throughput.py [--config configs/tiny.yaml] [--steps 12] [--batch 4] [--device auto]
+    python bench/train_throughput.py --phases configs/tiny.yaml configs/4rc-tiny-p1.yaml ... [--steps 6]
+
+``--phases``: each config as it is (its preset, batch size, clip sizes and objective), the ratio
+to the first one's clips/s (samples per hour of a recipe against another's).
 
 Every variant trains a copy of the same model on the same steps' clips (the config's data
 settings), after one warm-up step; the figures are wall-clock clips/s and their ratios to the
@@ -50,7 +54,10 @@ def main() -> None:
     ap.add_argument("--batch", type=int, default=4, help="the larger batch size")
     ap.add_argument("--device", default="auto")
     ap.add_argument("--threads", type=int, default=None, help="torch threads (default: the config's)")
+    ap.add_argument("--phases", nargs="+", default=None, metavar="CONFIG", help="compare these configs as they are")
     args = ap.parse_args()
+    if args.phases:
+        return compare_phases(args)
 
     base = TrainConfig.load(args.config)
     base.init_from, base.camera_reinit, base.position_signal = None, False, 0.0  # a random model: same cost
@@ -72,6 +79,23 @@ def main() -> None:
     print(f"{'objective':<12} {'batch':>5} {'clips/s':>8} {'x full b1':>9}")
     for objective, batch, cps in rows:
         print(f"{objective:<12} {batch:>5} {cps:8.2f} {cps / ref:9.2f}")
+
+
+def compare_phases(args) -> None:
+    device = resolve_device(args.device)
+    rows = []
+    for path in args.phases:
+        cfg = TrainConfig.load(path)
+        cfg.init_from, cfg.camera_reinit, cfg.position_signal = None, False, 0.0  # a random model: same cost
+        torch.set_num_threads(args.threads or cfg.threads)
+        model = build_model(cfg).to(device)
+        rows.append((path, cfg, clips_per_second(cfg, model, args.steps, first_step=1000)))
+    ref = rows[0][2]
+    print(f"device {device}, {args.steps} timed steps per config (clips rendered beforehand, not timed)")
+    print(f"{'config':<32} {'preset':<9} {'batch':>5} {'frames':>7} {'long side':>9} {'clips/s':>8} {'x first':>8}")
+    for path, cfg, cps in rows:
+        frames, side = "-".join(map(str, cfg.data.frames)), "-".join(map(str, cfg.data.long_side))
+        print(f"{path:<32} {cfg.preset:<9} {cfg.batch_size:>5} {frames:>7} {side:>9} {cps:8.2f} {cps / ref:8.2f}")
 
 
 if __name__ == "__main__":
