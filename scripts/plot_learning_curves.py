@@ -5,7 +5,8 @@
 Each RUN_DIR is a ``fourrc train`` run directory (``fourrc.train.loop``):
 
 - ``log.jsonl``: one record per training step (``step``, ``loss``, the loss terms ``depth``,
-  ``depth_grad``, ``ray``, ``cam``, ``motion``, ``motion_grad``, ``sec`` = the step's seconds,
+  ``depth_grad``, ``ray``, ``cam``, ``motion``, ``motion_grad``, ``motion_epe``,
+  ``correspondence`` (``fourrc.train.loop.TERMS``; NaN when off), ``sec`` = the step's seconds,
   ``clips``);
 - ``eval.jsonl`` (optional): one record per held-out evaluation and scene set, ``{"step",
   "clips", "train_hours", "scenes": "standard" | "dynamic", "summary": {method: {metric:
@@ -38,12 +39,18 @@ from pathlib import Path
 
 import numpy as np
 
+from fourrc.train.loop import TERMS
+
 SYMLOG_LINTHRESH = 0.01
-LOSS_KEYS = ("loss", "depth", "depth_grad", "ray", "cam", "motion", "motion_grad")
+LOSS_KEYS = ("loss", *TERMS)  # the training log's terms, as the loop names them
 SET_COLOURS = {"standard": "tab:blue", "dynamic": "tab:orange"}
 OTHER_COLOURS = ("tab:green", "tab:purple", "tab:brown", "tab:pink")
 LOSS_COLOURS = dict(
-    zip(LOSS_KEYS, ("black", "tab:blue", "tab:cyan", "tab:green", "tab:red", "tab:orange", "tab:olive"), strict=True)
+    zip(
+        LOSS_KEYS,
+        ("black", "tab:blue", "tab:cyan", "tab:green", "tab:red", "tab:orange", "tab:olive", "tab:purple", "tab:brown"),
+        strict=True,
+    )
 )
 
 
