@@ -109,7 +109,10 @@ class LossConfig:
 class OptimConfig:
     """AdamW with linear warm-up then cosine decay to ``min_lr_ratio * lr``.  ``camera_lr_scale``:
     learning-rate multiplier of the camera decoder (``geometry_head.camera``), whose un-normalised
-    input makes its ReLU trunk die at the encoder's rate (``forward.init_camera_decoder_from_data``)."""
+    input makes its ReLU trunk die at the encoder's rate (``forward.init_camera_decoder_from_data``).
+    ``clip``: ``global`` (one gradient norm over all parameters, clipped to ``grad_clip``) or
+    ``per_module`` (each module's own: the motion head's DPT was measured at norms ~10^4-10^5
+    beside ~5 for the encoder, so a global clip shrinks every other module's step by as much)."""
 
     lr: float = 3e-4
     weight_decay: float = 0.05
@@ -118,6 +121,7 @@ class OptimConfig:
     min_lr_ratio: float = 0.05
     grad_clip: float = 1.0
     camera_lr_scale: float = 1.0
+    clip: str = "global"
 
 
 @dataclass
@@ -268,6 +272,8 @@ class TrainConfig:
                 raise ValueError(f"augment.{name} must be >= 0")
         if not 0 <= a.hue <= 0.5:
             raise ValueError("augment.hue must be in [0, 0.5] (a fraction of the hue circle)")
+        if o.clip not in ("global", "per_module"):
+            raise ValueError(f"optim.clip must be global or per_module; got {o.clip!r}")
         if not loss.correspondence_temperature > 0:
             raise ValueError("loss.correspondence_temperature must be > 0")
         if not o.lr > 0 or not o.grad_clip > 0:  # clip_grad_norm_ to 0 zeroes every gradient

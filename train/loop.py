@@ -157,6 +157,28 @@ def build_optimizer(model: torch.nn.Module, cfg: TrainConfig):
     return opt, sched
 
 
+def clip_modules(model) -> dict[str, list]:
+    """Parameters by module for ``optim.clip: per_module``: the encoder, the geometry head's DPT
+    and camera decoder, the motion head's decoder and DPT (two levels of names), in model order."""
+    groups: dict[str, list] = {}
+    for name, p in model.named_parameters():
+        if p.requires_grad:
+            groups.setdefault(
+                ".".join(name.split(".")[:2]) if not name.startswith("encoder.") else "encoder", []
+            ).append(p)
+    return groups
+
+
+def clip_gradients(model, o) -> float:
+    """Clip to ``o.grad_clip`` (``o.clip``: ``global`` = one norm over all parameters, the usual;
+    ``per_module`` = each of :func:`clip_modules` on its own, so one head's spike does not scale
+    the others' steps).  Returns the global norm before clipping (NaN/inf when not finite)."""
+    if o.clip == "global":
+        return float(torch.nn.utils.clip_grad_norm_(model.parameters(), o.grad_clip))
+    norms = [torch.nn.utils.clip_grad_norm_(ps, o.grad_clip) for ps in clip_modules(model).values()]
+    return float(torch.linalg.vector_norm(torch.stack(norms)))
+
+
 def sparse_draw(cfg: TrainConfig, step: int) -> float | None:
     """Sparse motion supervision of step k: None (all motion GT) or the kept top fraction."""
     rng = np.random.default_rng([int(cfg.seed), int(step), 1])
@@ -203,7 +225,7 @@ def train_step(model, opt, sched, cfg: TrainConfig, step: int, clips: list | Non
     gnorm = float("nan")
     if not skipped:
         loss.backward()
-        gnorm = float(torch.nn.utils.clip_grad_norm_(model.parameters(), cfg.optim.grad_clip))
+        gnorm = clip_gradients(model, cfg.optim)
         skipped = not math.isfinite(gnorm)
         if not skipped:
             opt.step()

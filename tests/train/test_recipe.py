@@ -148,3 +148,30 @@ def test_patch_matches_follow_the_camera_and_the_correspondence_loss_rewards_mat
     good = correspondence_loss(src.reshape(3, h, w, hw), m, q, temperature=0.05)
     rand = correspondence_loss(torch.randn(3, h, w, 64, generator=torch.Generator().manual_seed(0)), m, q, 0.1)
     assert float(good) < 0.3 < np.log(hw) - 1.0 < float(rand), (float(good), float(rand))
+
+
+def test_per_module_clipping_bounds_each_module_and_leaves_small_ones_alone():
+    from fourrc.train.config import OptimConfig
+    from fourrc.train.loop import clip_gradients, clip_modules
+
+    torch.manual_seed(0)
+    model = FourRC(ModelConfig(preset="4rc-tiny"))
+    groups = clip_modules(model)
+    assert {"encoder", "geometry_head.dpt", "geometry_head.camera", "motion_head.decoder", "motion_head.dpt"} <= set(
+        groups
+    )
+    assert sum(len(ps) for ps in groups.values()) == len(list(model.parameters()))
+
+    def spiky():  # a huge gradient on the motion DPT, a small one everywhere else
+        for name, p in model.named_parameters():
+            p.grad = torch.full_like(p, 1e3 if name.startswith("motion_head.dpt.") else 1e-6)
+
+    spiky()
+    enc_before = model.encoder.blocks[0].attn.qkv.weight.grad.clone()
+    total = clip_gradients(model, OptimConfig(grad_clip=1.0, clip="per_module"))
+    norm = lambda ps: float(torch.linalg.vector_norm(torch.stack([p.grad.norm() for p in ps])))  # noqa: E731
+    assert total > 1e3 and norm(groups["motion_head.dpt"]) <= 1.0 + 1e-4
+    assert torch.equal(model.encoder.blocks[0].attn.qkv.weight.grad, enc_before)  # under the bound: untouched
+    spiky()
+    clip_gradients(model, OptimConfig(grad_clip=1.0, clip="global"))  # the global clip shrinks the encoder too
+    assert float(model.encoder.blocks[0].attn.qkv.weight.grad.abs().max()) < 1e-6 * 1e-3
