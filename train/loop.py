@@ -445,7 +445,9 @@ def summarize_log(log_path: Path, last: int = 100) -> dict:
     first = recs[: min(last, len(recs))]
     return {
         "steps": recs[-1]["step"] + 1,
+        "clips": int(sum(r.get("clips", 1) for r in recs)),
         "train_seconds": float(sum(r["sec"] for r in recs)),
+        "train_hours": float(sum(r["sec"] for r in recs) / 3600),
         "clips_per_second": float(sum(r.get("clips", 1) for r in recs) / max(1e-9, sum(r["sec"] for r in recs))),
         "skipped_steps": int(sum(bool(r.get("skipped")) for r in recs)),
         f"final_losses_mean_last_{len(tail)}": _mean_terms(tail),
