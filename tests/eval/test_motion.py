@@ -133,7 +133,9 @@ def test_aggregate_has_the_motion_key_and_the_other_keys_unchanged(scene_gt):
 
 def test_markdown_table_motion_column():
     result = json.loads((ROOT / "weights" / "fourrc-tiny" / "eval.json").read_text())
-    old = markdown_table(result)  # written before the metric: its column shows –
+    for agg in result["summary"].values():  # a result written before the metric existed
+        agg.pop("motion_dyn_epe", None), agg.pop("motion_dyn_protocol", None)
+    old = markdown_table(result)  # its column shows –
     rows = [line for line in old.splitlines() if line.startswith("| fourrc") or line.startswith("| zero")]
     assert "Motion (moving pts)" in old and "Motion EPE↓" in old
     assert all(line.split(" | ")[7] == "–" for line in rows)
