@@ -11,6 +11,11 @@ geometry queries (GET /query, fields=depth,points) and motion queries (GET /quer
 frame, fields=motion,points_target) as p50/p95 over --repeats sequential calls after warm-up,
 msgpack responses.  Queries of the two videos are interleaved so load changes hit both alike.
 The design promises that a query's cost does not grow with N: compare the motion rows.
+
+Each response's ``Server-Timing`` header (``fourrc.server.timing``) gives, for the same calls, the
+bare ONNX Runtime time of the head that answered (timed in the server's worker thread) and the
+other stages (latent fetch, wait for the head, response rendering); the second table sets the
+end-to-end p50 against the bare head's p50, the overhead a query pays on top of its head.
 """
 
 from __future__ import annotations
@@ -25,6 +30,8 @@ import time
 from pathlib import Path
 
 import httpx
+
+from fourrc.server.timing import parse as parse_server_timing
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
@@ -137,19 +144,21 @@ def run_preset(
             doc = upload_and_wait(http, path, n, resolution)
             videos[n] = doc
         lat = {(n, kind): [] for n in frame_counts for kind in ("geometry", "motion")}
+        stages = {key: [] for key in lat}  # Server-Timing of each timed call, ms per stage
         for i in range(repeats + 3):
             for n in frame_counts:
                 vid = videos[n]["id"]
                 src = i % n
                 for kind, params in (
                     ("geometry", {"fields": "depth,points"}),
-                    ("motion", {"target": (src + n // 2) % n, "fields": "motion,points_target"}),
+                    ("motion", {"target": (src + n // 2) % n, "fields": "motion"}),  # the motion head alone
                 ):
                     t0 = time.perf_counter()
                     r = http.get("/query", params={"video_id": vid, "source": src, **params})
                     r.raise_for_status()
                     if i >= 3:  # warm-up
                         lat[(n, kind)].append(time.perf_counter() - t0)
+                        stages[(n, kind)].append(parse_server_timing(r.headers["server-timing"]))
     H, W = videos[frame_counts[0]]["image_size"]
     weights = "seeded random weights" if preset != "tiny" else ("trained" if model["trained"] else "untrained")
     print(
@@ -165,6 +174,21 @@ def run_preset(
             f"| {n} | {enc:.2f} | {pct(g, 0.5) * 1e3:.1f} / {pct(g, 0.95) * 1e3:.1f} | "
             f"{pct(m, 0.5) * 1e3:.1f} / {pct(m, 0.95) * 1e3:.1f} | {enc / pct(m, 0.5):.0f}x |"
         )
+    print("\nEnd to end (client) against the bare head (Server-Timing of the same calls), p50 ms:")
+    print("| N frames | query | end to end | head | end to end / head | fetch | queue | render | server total |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for n in frame_counts:
+        for kind in ("geometry", "motion"):
+            e2e = statistics.median(lat[(n, kind)]) * 1e3
+            st = {
+                k: statistics.median(d.get(k, 0.0) for d in stages[(n, kind)])
+                for k in ("fetch", "queue", "render", "total")
+            }
+            head = statistics.median(d[kind] for d in stages[(n, kind)])
+            print(
+                f"| {n} | {kind} | {e2e:.1f} | {head:.1f} | {e2e / head:.2f}x | {st['fetch']:.2f} | "
+                f"{st['queue']:.2f} | {st['render']:.2f} | {st['total']:.1f} |"
+            )
     if len(frame_counts) >= 2:
         a, b = frame_counts[0], frame_counts[-1]
         ratio = statistics.median(lat[(b, "motion")]) / statistics.median(lat[(a, "motion")])

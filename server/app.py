@@ -15,6 +15,7 @@ from fourrc.server.api import error_handlers
 from fourrc.server.api.body_limit import RequestBodyLimit
 from fourrc.server.api.request_id import RequestID
 from fourrc.server.api.routers import exports, ops, query, tracks, videos, viewer
+from fourrc.server.api.server_timing import ServerTimingHeader
 from fourrc.server.log import configure as configure_logging
 from fourrc.server.services import Services
 from fourrc.server.settings import Settings
@@ -57,6 +58,7 @@ def create_app(settings: Settings | None = None, *, start_services: bool = True)
     viewer.install(app)  # the browser pages, open like /docs (they hold no data)
     # JSON bodies are bounded (the upload has its own streaming limit)
     app.add_middleware(RequestBodyLimit, max_bytes=settings.max_request_bytes, exempt={("POST", "/videos")})
+    app.add_middleware(ServerTimingHeader)
     app.add_middleware(RequestID)  # outermost but CORS: every response, errors of the body limit included
     if settings.cors_origins:  # off unless configured: browsers on other origins get no access
         from fastapi.middleware.cors import CORSMiddleware

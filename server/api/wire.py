@@ -18,6 +18,7 @@ from starlette.requests import Request
 from starlette.responses import Response
 
 from fourrc import arrays
+from fourrc.server import timing
 
 MSGPACK_TYPES = ("application/msgpack", "application/x-msgpack", "application/vnd.msgpack")
 
@@ -63,4 +64,5 @@ class ArrayJSONResponse(Response):
 
 def array_response(request: Request, content: Any, status_code: int = 200, headers=None) -> Response:
     cls = MsgpackResponse if wants_msgpack(request) else ArrayJSONResponse
-    return cls(content, status_code=status_code, headers=headers)
+    with timing.measure("render"):  # Starlette renders the body in the constructor
+        return cls(content, status_code=status_code, headers=headers)

@@ -24,6 +24,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from fourrc.server import timing
+
 # Chunks of one request in the queue at a time: the next is queued as one returns, so the head
 # never waits for it.
 CHUNKS_IN_FLIGHT = 2
@@ -40,6 +42,8 @@ class _Pending:
     key: tuple
     future: asyncio.Future
     enqueued: float = field(default_factory=time.monotonic)
+    started: float | None = None  # when its batch's call began
+    run_s: float = 0.0  # its batch's bare ONNX Runtime seconds
 
 
 class HeadBatcher:
@@ -85,7 +89,7 @@ class HeadBatcher:
             for i in [*starts[CHUNKS_IN_FLIGHT:], None]:
                 while waiting and (i is None or len(waiting) == CHUNKS_IN_FLIGHT):
                     parts.append(await waiting[0].future)  # left in ``waiting`` until done: withdrawn if cancelled
-                    waiting.popleft()
+                    _record(self.name, waiting.popleft())
                 if i is not None:
                     waiting.append(self._enqueue(feeds, i, n, key))
         except BaseException:  # cancelled (or a chunk failed): the rest must not run for nobody
@@ -165,11 +169,13 @@ class HeadBatcher:
             if len(batch) == 1
             else {k: np.concatenate([p.feeds[k] for p in batch]) for k in batch[0].feeds}
         )
-        outputs = await _timed_run(self, feeds, n)
+        started = time.monotonic()
+        outputs, run_s = await _timed_run(self, feeds, n)
         offset = 0
         for p in batch:
             part = {k: v[offset : offset + p.n] for k, v in outputs.items()}
             offset += p.n
+            p.started, p.run_s = started, run_s
             if not p.future.done():  # the client may have gone away
                 p.future.set_result(part)
 
@@ -186,17 +192,33 @@ class DirectHead:
         self.depth = 0
 
     async def __call__(self, feeds: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
-        return await _timed_run(self, feeds, next(iter(feeds.values())).shape[0])
+        outputs, run_s = await _timed_run(self, feeds, next(iter(feeds.values())).shape[0])
+        timing.record(self.name, run_s)
+        return outputs
 
 
-async def _timed_run(head, feeds: dict[str, np.ndarray], n: int) -> dict[str, np.ndarray]:
+def _record(name: str, chunk: _Pending) -> None:
+    """The chunk's head seconds and its wait for the head, in the request's Server-Timing."""
+    timing.record(name, chunk.run_s)
+    if chunk.started is not None:
+        timing.record("queue", chunk.started - chunk.enqueued)
+
+
+async def _timed_run(head, feeds: dict[str, np.ndarray], n: int) -> tuple[dict[str, np.ndarray], float]:
     """One ONNX Runtime call of ``head`` (a HeadBatcher or DirectHead) off the event loop, counted
-    in ``head.calls`` and the head metrics (calls, seconds, batch size ``n``)."""
+    in ``head.calls`` and the head metrics (calls, seconds, batch size ``n``).  Returns the outputs
+    and the bare call's seconds, timed inside the thread (the hop to it excluded)."""
     started = time.perf_counter()
-    outputs = await asyncio.to_thread(head._run, feeds)
+
+    def run() -> tuple[dict[str, np.ndarray], float]:
+        t0 = time.perf_counter()
+        out = head._run(feeds)
+        return out, time.perf_counter() - t0
+
+    outputs, run_s = await asyncio.to_thread(run)
     head.calls += 1
     if head.metrics is not None:
         head.metrics.head_calls.labels(head=head.name).inc()
         head.metrics.head_seconds.labels(head=head.name).observe(time.perf_counter() - started)
         head.metrics.head_batch_size.labels(head=head.name).observe(n)
-    return outputs
+    return outputs, run_s

@@ -19,6 +19,7 @@ import numpy as np
 from fourrc import arrays
 from fourrc.model.latent import FrameLatent, LatentFormatError
 from fourrc.model.world_frame import rebase_extrinsics, rebase_outputs
+from fourrc.server import timing
 from fourrc.server.errors import NotReady, Unavailable, Unprocessable, model_mismatch, unknown_video, video_gone
 from fourrc.server.heads.batcher import DirectHead, HeadBatcher, Overloaded
 from fourrc.server.ingest.identity import public_id
@@ -107,6 +108,10 @@ class QueryService:
         return int(np.argmin(np.abs(ts - seconds)))
 
     async def frames(self, meta: VideoMeta, indices: list[int]) -> dict[int, FrameLatent]:
+        with timing.measure("fetch"):
+            return await self._frames(meta, indices)
+
+    async def _frames(self, meta: VideoMeta, indices: list[int]) -> dict[int, FrameLatent]:
         out: dict[int, FrameLatent] = {}
         missing = []
         for i in dict.fromkeys(indices):

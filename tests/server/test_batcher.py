@@ -4,6 +4,7 @@ call, different patch grids never mix, and a full queue refuses with Overloaded.
 from __future__ import annotations
 
 import asyncio
+import time
 
 import numpy as np
 import onnx
@@ -65,6 +66,37 @@ async def test_batches_respect_max_batch_and_never_mix_grids(session):
     assert sorted(run.batches) == [2, 2, 4]  # 4 + 2 of grid (2,3), 2 of grid (5,1)
     assert outs[-1]["y"].shape == (2, 5, 1, 4) and np.all(outs[-1]["y"] == 19)
     assert all(np.all(o["y"] == 2 * i + 1) for i, o in enumerate(outs[:6]))
+
+
+async def test_each_request_records_its_calls_and_wait_in_its_own_server_timing(session):
+    """A merged call counts whole for every request in it; a request of 3 chunks adds up its 3
+    calls; the wait for the head is the queue entry; outside a request nothing is recorded."""
+    from fourrc.server import timing
+
+    def slow(feeds):
+        time.sleep(0.03)
+        return Counting(session)(feeds)
+
+    batcher = HeadBatcher("affine", slow, max_batch=4, max_wait_ms=20)
+
+    async def request(n: int) -> timing.Timings:
+        timing.CURRENT.set(timing.Timings())  # each task has its own context, as each HTTP request
+        await batcher({"x": np.zeros((n, 1, 1, 1), np.float32)})
+        return timing.CURRENT.get()
+
+    a, b = await asyncio.gather(request(1), request(1))
+    assert batcher.calls == 1  # one merged call, timed once, recorded for both
+    assert a.seconds["affine"] == b.seconds["affine"] >= 0.03
+    assert 0.02 <= a.seconds["queue"] < 0.03 + 0.02  # the batcher's 20 ms wait for companions
+    (big,) = await asyncio.gather(request(10))  # chunks of 4, 4, 2
+    assert batcher.calls == 4 and big.seconds["affine"] >= 3 * 0.03
+    assert timing.CURRENT.get() is None
+    await batcher({"x": np.zeros((1, 1, 1, 1), np.float32)})  # no request: nothing to record into
+    assert timing.parse("fetch;dur=1.50, affine;dur=30.25, total;dur=40") == {
+        "fetch": 1.5,
+        "affine": 30.25,
+        "total": 40.0,
+    }
 
 
 def _held(session, max_queue: int):

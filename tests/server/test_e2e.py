@@ -358,6 +358,13 @@ def test_root_redirects_to_the_docs_and_the_query_has_a_video_path(embedded_serv
         assert b["video_id"] == vid and set(a["fields"]) == set(b["fields"])
         assert all(np.array_equal(a["fields"][k], b["fields"][k]) for k in a["fields"])
         assert_error(http.get(f"/videos/{vid}/query", params={"source": 1, "trget": 4}), 422, "unknown_parameter")
+        # Server-Timing says where a query's time went: each stage within the request's total
+        from fourrc.server.timing import parse
+
+        stages = parse(http.get("/query", params={"video_id": vid, "source": 2, "target": 5}).headers["server-timing"])
+        assert {"fetch", "queue", "geometry", "motion", "render", "total"} <= set(stages), stages
+        assert stages["motion"] > 0 and all(0 <= v <= stages["total"] for v in stages.values()), stages
+        assert set(parse(http.get("/healthz").headers["server-timing"])) == {"total"}
         # every response carries an X-Request-ID; an error body and the server's log name it too
         ok = http.get("/healthz")
         assert len(ok.headers["x-request-id"]) == 32
