@@ -65,7 +65,12 @@ def write_video(path: Path, seed: int, frames: int, height: int = 96, width: int
 
 
 def start_server(
-    tmp: Path, threads: int, ort_threads: int | None = None, torch_threads: int | None = None, precision: str = "fp32"
+    tmp: Path,
+    threads: int,
+    ort_threads: int | None = None,
+    torch_threads: int | None = None,
+    precision: str = "fp32",
+    batch_wait_ms: float | None = None,
 ) -> tuple[subprocess.Popen, str]:
     port = free_port()
     env = {k: v for k, v in os.environ.items() if not k.startswith("FOURRC_")}
@@ -79,6 +84,8 @@ def start_server(
             "FOURRC_HEAD_PRECISION": precision,
         }
     )
+    if batch_wait_ms is not None:
+        env["FOURRC_BATCH_MAX_WAIT_MS"] = str(batch_wait_ms)
     log = open(tmp / "server.log", "wb")
     proc = subprocess.Popen(
         [
@@ -169,7 +176,9 @@ async def main(args) -> None:
     proc = None
     url = args.url
     if url is None:
-        proc, url = start_server(tmp, args.threads, args.ort_threads, args.torch_threads, args.head_precision)
+        proc, url = start_server(
+            tmp, args.threads, args.ort_threads, args.torch_threads, args.head_precision, args.batch_wait_ms
+        )
     loopback_only(url)
     headers = {"Authorization": f"Bearer {args.api_key}"} if args.api_key else {}
     limits = httpx.Limits(max_connections=args.clients + 4, max_keepalive_connections=args.clients + 4)
@@ -257,7 +266,8 @@ async def main(args) -> None:
         f"x {FRAMES} frames at {RESOLUTION}  ORT/torch threads: "
         f"{f'{args.ort_threads if args.ort_threads is not None else args.threads}/' if proc else 'server default'}"
         f"{(args.torch_threads if args.torch_threads is not None else args.threads) if proc else ''}  "
-        f"heads: {args.head_precision if proc else 'server default'}"
+        f"heads: {args.head_precision if proc else 'server default'}  "
+        f"batch wait: {f'{args.batch_wait_ms} ms' if proc and args.batch_wait_ms is not None else 'server default'}"
     )
     print(f"encode during the load: {status_during} at the start, {status_after} at the end")
     print(
@@ -287,10 +297,16 @@ if __name__ == "__main__":
     p.add_argument("--videos", type=int, default=3)
     p.add_argument("--requests", type=int, default=1500, help="stop after this many requests")
     p.add_argument("--seconds", type=float, default=60, help="stop after this many seconds")
-    p.add_argument("--threads", type=int, default=0, help="ORT/torch threads of the started server (0 = all cores)")
+    p.add_argument(
+        "--threads",
+        type=int,
+        default=0,
+        help="ORT/torch threads of the started server (0 = its automatic split, FOURRC_ORT_THREADS)",
+    )
     p.add_argument(
         "--ort-threads", type=int, default=None, help="the started server's ORT threads (default: --threads)"
     )
     p.add_argument("--torch-threads", type=int, default=None, help="its encoder's torch threads (default: --threads)")
     p.add_argument("--head-precision", choices=("fp32", "int8"), default="fp32", help="FOURRC_HEAD_PRECISION")
+    p.add_argument("--batch-wait-ms", type=float, default=None, help="FOURRC_BATCH_MAX_WAIT_MS (default: the server's)")
     asyncio.run(main(p.parse_args()))

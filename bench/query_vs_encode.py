@@ -53,7 +53,8 @@ def small_checkpoint(cache: Path) -> Path:
 
 
 class Server:
-    def __init__(self, env: dict[str, str], tmp: Path):
+    def __init__(self, env: dict[str, str], tmp: Path, uvicorn_args: tuple[str, ...] = ()):
+        self.uvicorn_args = tuple(uvicorn_args)
         self.port = free_port()
         self.url = f"http://127.0.0.1:{self.port}"
         self.env = {k: v for k, v in os.environ.items() if not k.startswith("FOURRC_")}
@@ -73,6 +74,7 @@ class Server:
             str(self.port),
             "--log-level",
             "warning",
+            *self.uvicorn_args,
         ]
         self.proc = subprocess.Popen(cmd, cwd=ROOT, env=self.env, stdout=self.log, stderr=subprocess.STDOUT)
         deadline = time.monotonic() + 1200
@@ -124,6 +126,7 @@ def run_preset(
     tmp: Path,
     precision: str = "fp32",
     onnx_cache: Path = ROOT / ".cache" / "bench-query" / "onnx",
+    uvicorn_args: tuple[str, ...] = (),
 ) -> None:
     env = {
         "FOURRC_ORT_THREADS": str(threads),
@@ -135,7 +138,7 @@ def run_preset(
         env["FOURRC_CHECKPOINT"] = str(small_checkpoint(ROOT / ".cache" / "bench-query"))
     videos = {}
     with (
-        Server(env, tmp) as server,
+        Server(env, tmp, uvicorn_args) as server,
         httpx.Client(base_url=server.url, timeout=300, headers={"Accept": "application/msgpack"}) as http,
     ):
         model = httpx.get(server.url + "/model").json()
@@ -203,9 +206,19 @@ def main() -> None:
     ap.add_argument("--frames", nargs="+", type=int, default=[8, 32])
     ap.add_argument("--resolution", type=int, default=252)
     ap.add_argument("--repeats", type=int, default=30)
-    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument(
+        "--threads",
+        type=int,
+        default=0,
+        help="FOURRC_ORT_THREADS and FOURRC_TORCH_THREADS (0: the server's automatic split)",
+    )
     ap.add_argument("--head-precision", choices=("fp32", "int8"), default="fp32", help="FOURRC_HEAD_PRECISION")
     ap.add_argument("--onnx-cache", type=Path, default=ROOT / ".cache" / "bench-query" / "onnx")
+    ap.add_argument(
+        "--uvicorn",
+        default="",
+        help="extra uvicorn arguments, e.g. '--loop asyncio --http h11' (default: its auto choice)",
+    )
     args = ap.parse_args()
     print(f"cores: {os.cpu_count()}, load average: {os.getloadavg()[0]:.1f}")
     with tempfile.TemporaryDirectory(prefix="fourrc-bench-") as tmp:
@@ -219,6 +232,7 @@ def main() -> None:
                 Path(tmp),
                 args.head_precision,
                 args.onnx_cache.resolve(),
+                tuple(args.uvicorn.split()),
             )
 
 

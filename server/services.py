@@ -115,12 +115,24 @@ def load_model(settings: Settings):
 
 
 def build_worker(
-    settings: Settings, model, info, jobs, queue, store, metrics=None, name=None, exit_when_wedged: bool = False
+    settings: Settings,
+    model,
+    info,
+    jobs,
+    queue,
+    store,
+    metrics=None,
+    name=None,
+    exit_when_wedged: bool = False,
+    threads: int | None = None,
 ) -> EncodeWorker:
+    """The encode worker; ``threads``: its torch threads (default FOURRC_TORCH_THREADS, 0 = torch's)."""
     from fourrc.server.encode.encoder import ModelEncoder
 
     return EncodeWorker(
-        ModelEncoder(model, info, device=settings.device, threads=settings.torch_threads),
+        ModelEncoder(
+            model, info, device=settings.device, threads=settings.torch_threads if threads is None else threads
+        ),
         jobs,
         queue,
         store,
@@ -142,6 +154,9 @@ class Services:
         keys = KeyRing.from_settings(settings.api_keys, settings.api_keys_file)  # KeyConfigError: refuse to start
         self.auth = ApiKeyAuth(keys) if keys is not None else None
         self.limits = build_limits(settings)
+        from fourrc.export.runtime import machine_cores
+
+        self.threads = settings.thread_split(machine_cores())  # (ONNX Runtime, torch) threads
         self.model_info: ModelInfo | None = None
         self.default_resolution = settings.default_resolution or 0
         self.default_max_frames = settings.default_max_frames or 0
@@ -211,7 +226,7 @@ class Services:
             export_dir = await threads.in_thread(export, model, info, self.settings.onnx_cache_dir, name="export")
             self.init_state = "loading ONNX sessions"
             self.sessions = await threads.in_thread(
-                load_heads, Path(export_dir), info.hash, self.settings.ort_threads, name="load-heads"
+                load_heads, Path(export_dir), info.hash, self.threads[0], name="load-heads"
             )
             self.query = self._query_service(self.sessions, info.hash)
             if self.settings.runs_embedded_worker:
@@ -223,7 +238,14 @@ class Services:
                     "`fourrc worker` (or start the replica with --embedded-worker)"
                 )
             self.init_state = "ready"
-            log.info("ready: model %s (%s), heads from %s", info.preset, info.hash[:12], export_dir)
+            log.info(
+                "ready: model %s (%s), heads from %s; threads: %d ONNX Runtime%s",
+                info.preset,
+                info.hash[:12],
+                export_dir,
+                self.threads[0],
+                f", {self.threads[1]} torch (encoder)" if self.worker is not None else "",
+            )
         except Exception as exc:
             self.init_state = f"failed: {type(exc).__name__}: {exc}"
             log.exception("start-up failed")
@@ -279,7 +301,9 @@ class Services:
 
     def _start_worker(self, model, info) -> None:
         s = self.settings
-        self.worker = build_worker(s, model, info, self.jobs, self.queue, self.store, self.metrics, name="embedded")
+        self.worker = build_worker(
+            s, model, info, self.jobs, self.queue, self.store, self.metrics, name="embedded", threads=self.threads[1]
+        )
         self._tasks.append(
             asyncio.create_task(self.worker.run(self._stop, grace_s=s.worker_grace_s), name="fourrc-worker")
         )

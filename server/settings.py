@@ -80,11 +80,17 @@ class Settings(BaseSettings):
     ort_threads: int = Field(
         0,
         ge=0,
-        description="ONNX Runtime intra-op threads per session (0 = all cores; on 2 cores with an encode running, "
-        "1 here and 1 for torch measured 1.3x the queries/s with 4 clients and about the same with 32: "
-        "docs/performance.md)",
+        description="ONNX Runtime intra-op threads per head session (inter-op 1).  0 = automatic: half the cores "
+        "(at least 1) in a process that also encodes (embedded mode), so that a query never waits for the "
+        "encoder's threads, else all cores; on 2 cores with an encode running, 1 + 1 gave 1.8-1.9x the queries/s "
+        "of 2 + 2 with 4 clients and held with 32 (docs/performance.md)",
     )
-    torch_threads: int = Field(0, ge=0, description="torch threads for the encoder (0 = torch's default)")
+    torch_threads: int = Field(
+        0,
+        ge=0,
+        description="torch threads of the encoder.  0 = automatic: the cores the heads do not take in embedded "
+        "mode (see FOURRC_ORT_THREADS), all cores in a `fourrc worker`",
+    )
 
     # --- upload and pre-processing ----------------------------------------------------------
     upload_dir: Path = Field(
@@ -165,7 +171,13 @@ class Settings(BaseSettings):
 
     # --- queries ----------------------------------------------------------------------------
     batch_max_size: int = Field(8, gt=0, description="most requests merged into one head call")
-    batch_max_wait_ms: float = Field(2.0, ge=0, description="how long a head call waits for companions")
+    batch_max_wait_ms: float = Field(
+        0.0,
+        ge=0,
+        description="how long an idle head waits for companions before it runs a request (requests that arrive "
+        "while a call runs are merged into the next one either way); 0: at once, which saves a lone query the "
+        "wait and kept the batches and queries/s under load (docs/performance.md)",
+    )
     query_queue_max: int = Field(64, gt=0, description="queued head requests before 503 + Retry-After")
     max_track_points: int = Field(4096, gt=0, description="pixels per /tracks request (422 above)")
     max_batch_pairs: int = Field(256, gt=0, description="pairs per POST /query (422 above)")
@@ -193,3 +205,18 @@ class Settings(BaseSettings):
     @property
     def runs_embedded_worker(self) -> bool:
         return (not self.uses_redis) if self.embedded_worker is None else self.embedded_worker
+
+    def thread_split(self, cores: int) -> tuple[int, int]:
+        """(ONNX Runtime threads, torch threads) of an API process on ``cores`` cores.
+
+        The event loop needs little (a query's Python work is ~3 ms against its head's 10-150 ms),
+        so the cores go to the two pools: an encoding process splits them, half (rounded down, at
+        least 1) to the heads and the rest to the encoder, because two pools that each take every
+        core make a query wait behind the encode's threads; a process that does not encode gives
+        the heads every core.  A setting other than 0 is taken as given.
+        """
+        cores = max(1, cores)
+        if self.runs_embedded_worker:
+            ort = self.ort_threads or max(1, cores // 2)
+            return ort, self.torch_threads or max(1, cores - ort)
+        return self.ort_threads or cores, self.torch_threads or cores

@@ -19,11 +19,13 @@ bearer = HTTPBearer(
 )
 
 
-def get_services(request: Request):
+# Dependencies are coroutines even where they do not await: FastAPI runs a plain function in its
+# thread pool, a hop per request.
+async def get_services(request: Request):
     return request.app.state.services
 
 
-def get_submitter(request: Request) -> JobSubmitter:
+async def get_submitter(request: Request) -> JobSubmitter:
     services = request.app.state.services
     return JobSubmitter(services.jobs, services.queue, services.store, services.settings, services.metrics)
 

@@ -158,13 +158,17 @@ class QueryService:
             raise Unavailable(f"{exc}; retry shortly", retry_after_s=1) from exc
 
     # -- head calls --------------------------------------------------------------------------
-    async def geometry(self, meta: VideoMeta, frames: list[FrameLatent]) -> dict[str, np.ndarray]:
-        """The geometry head's outputs for ``frames``, in frame 0's camera."""
+    async def geometry(
+        self, meta: VideoMeta, frames: list[FrameLatent], keep: set[str] | None = None
+    ) -> dict[str, np.ndarray]:
+        """The geometry head's outputs for ``frames`` (only those in ``keep``, if given), in frame 0's camera."""
         feeds = {
             "patch_tokens": np.stack([f.patch_tokens for f in frames]).astype(np.float32),
             "camera_token": np.stack([f.camera_token for f in frames]).astype(np.float32),
         }
         out, first = await gather_or_cancel(self._call(self.heads.geometry, feeds), self.first_camera(meta))
+        if keep is not None:  # what is not answered is not re-expressed either
+            out = {k: v for k, v in out.items() if k in keep}
         return rebase_outputs(out, first)
 
     async def motion(
@@ -199,7 +203,10 @@ class QueryService:
         heads_run = needed_geo or (want_motion and bool(moving))  # else only colours: no latent is read
         needed = set(sources) | ({t for k, (_, t) in enumerate(pairs) if k in moving} if want_motion else set())
         frames = await self.frames(meta, sorted(needed)) if heads_run else {}
-        geo_task = self.geometry(meta, [frames[s] for s in sources]) if needed_geo else None
+        keep = {f for f in fields if f in GEOMETRY_FIELDS}
+        keep |= {"points"} if "points_target" in fields else set()
+        keep |= {"depth_conf"} if want_motion and len(moving) < len(pairs) else set()
+        geo_task = self.geometry(meta, [frames[s] for s in sources], keep) if needed_geo else None
         mot_task = (
             self.motion(meta, [frames[pairs[k][0]] for k in moving], [frames[pairs[k][1]] for k in moving])
             if want_motion and moving
@@ -247,7 +254,9 @@ class QueryService:
                 code="point_out_of_range",
             )
         frames = await self.frames(meta, sorted({source, *targets}))
-        geo, rgb = await gather_or_cancel(self.geometry(meta, [frames[source]]), self.frame_rgb(meta, source))
+        geo, rgb = await gather_or_cancel(
+            self.geometry(meta, [frames[source]], {"points", "depth_conf"}), self.frame_rgb(meta, source)
+        )
         base = bilinear(geo["points"], xy)[0]  # (K, 3)
         base_conf = bilinear(geo["depth_conf"], xy)[0]
         tracks = np.empty((len(targets), xy.shape[0], 3), np.float32)

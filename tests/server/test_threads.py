@@ -91,3 +91,18 @@ def test_serve_stopped_during_its_first_start_export_exits_at_once(tmp_path):
             proc.kill()
             proc.wait()
         log.close()
+
+
+def test_thread_split_gives_an_encoding_process_two_pools_and_a_pure_api_every_core():
+    from fourrc.server.settings import Settings
+
+    embedded = Settings(_env_file=None)
+    assert embedded.runs_embedded_worker
+    assert embedded.thread_split(2) == (1, 1)  # the query never waits for the encoder's threads
+    assert embedded.thread_split(16) == (8, 8)
+    assert embedded.thread_split(3) == (1, 2)
+    assert embedded.thread_split(1) == (1, 1)
+    api_only = Settings(_env_file=None, redis_url="redis://127.0.0.1:1/0")
+    assert not api_only.runs_embedded_worker and api_only.thread_split(16) == (16, 16)
+    given = Settings(_env_file=None, ort_threads=3, torch_threads=0)
+    assert given.thread_split(16) == (3, 13)

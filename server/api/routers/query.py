@@ -28,12 +28,23 @@ def resolve_target(query, meta, source: int, target: int | None, target_time: fl
 class PairParams:
     """The query parameters of one (source, target) pair, shared by both GET routes."""
 
-    source: int = Query(ge=0, description="source frame index i")
-    target: int | None = Query(None, ge=0, description="target frame index (default: the source)")
+    source: int
+    target: int | None
+    target_time: float | None
+    fields: str | None
+
+
+async def pair_params(
+    source: int = Query(ge=0, description="source frame index i"),
+    target: int | None = Query(None, ge=0, description="target frame index (default: the source)"),
     target_time: float | None = Query(
         None, ge=0, le=1e7, description="target time in seconds, snapped to the nearest frame"
-    )
-    fields: str | None = Query(None, description=FIELDS_DOC)
+    ),
+    fields: str | None = Query(None, description=FIELDS_DOC),
+) -> PairParams:
+    # A coroutine, not the dataclass itself as the dependency: FastAPI runs a sync dependency in its
+    # thread pool, a hop every query would pay.
+    return PairParams(source, target, target_time, fields)
 
 
 async def _answer_pair(request: Request, video_id: str, p: PairParams, caller: QueryCaller):
@@ -56,7 +67,7 @@ async def _answer_pair(request: Request, video_id: str, p: PairParams, caller: Q
 async def get_query(
     request: Request,
     video_id: str = Query(description="id from POST /videos"),
-    p: PairParams = Depends(),
+    p: PairParams = Depends(pair_params),
     caller: QueryCaller = Depends(query_caller),
 ):
     return await _answer_pair(request, video_id, p, caller)
@@ -68,7 +79,7 @@ async def get_query(
     responses={200: with_msgpack(QueryResult), **errors(401, 404, 409, 410, 422, 429, 503)},
 )
 async def get_video_query(
-    request: Request, video_id: str, p: PairParams = Depends(), caller: QueryCaller = Depends(query_caller)
+    request: Request, video_id: str, p: PairParams = Depends(pair_params), caller: QueryCaller = Depends(query_caller)
 ):
     return await _answer_pair(request, video_id, p, caller)
 
