@@ -29,6 +29,7 @@ __all__ = [
     "invert_se3",
     "compose_se3",
     "make_intrinsics",
+    "intrinsics_of_grid",
     "pose_encoding_to_extri_intri",
     "extri_intri_to_pose_encoding",
     "unproject_depth",
@@ -175,6 +176,26 @@ def make_intrinsics(fx: torch.Tensor, fy: torch.Tensor, cx: torch.Tensor, cy: to
         ],
         dim=-2,
     )
+
+
+def intrinsics_of_grid(intrinsics: torch.Tensor, image_size_hw, grid_size_hw) -> torch.Tensor:
+    """K of an align-corners resampled grid of the image: the intrinsics in which a (Ho, Wo)
+    output map's integer pixels are pixels.
+
+    ``intrinsics (..., 3, 3)`` in pixels of the (H, W) image; ``image_size_hw = (H, W)``,
+    ``grid_size_hw = (Ho, Wo)`` (ints, symbolic sizes or 0-d tensors; Ho, Wo >= 2) ->
+    ``(..., 3, 3)``.  Align-corners bilinear resampling (every resampling of the DPT) puts grid
+    pixel (j, i) at image pixel (j·αx, i·αy) with ``αx = (W−1)/(Wo−1)``, ``αy = (H−1)/(Ho−1)``,
+    so ``K_s = diag(1/αx, 1/αy, 1)·K``: fx, skew and cx divided by αx, fy and cy by αy.
+    :func:`unproject_depth` of a (Ho, Wo) depth map with K_s gives the points of those image
+    pixels.  The identity for (Ho, Wo) = (H, W).
+    """
+    H, W = image_size_hw
+    Ho, Wo = grid_size_hw
+    K = intrinsics
+    ax = (_scalar(W, K) - 1.0) / (_scalar(Wo, K) - 1.0)
+    ay = (_scalar(H, K) - 1.0) / (_scalar(Ho, K) - 1.0)
+    return torch.stack([K[..., 0, :] / ax, K[..., 1, :] / ay, K[..., 2, :]], dim=-2)
 
 
 def pose_encoding_to_extri_intri(pose_encoding: torch.Tensor, image_size_hw) -> tuple[torch.Tensor, torch.Tensor]:

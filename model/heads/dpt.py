@@ -204,11 +204,15 @@ def make_fusion_chain(scratch: nn.Module, features: int, suffix: str = "", skip_
         setattr(scratch, f"refinenet{k}{suffix}", FeatureFusionBlock(features, k != 4, skip_activated))
 
 
-def run_fusion_chain(scratch: nn.Module, rn: Sequence[torch.Tensor], suffix: str = "") -> list[torch.Tensor]:
-    """Top-down fusion over ``rn`` = [l1_rn (8h..), l2_rn (4h..), l3_rn (2h..), l4_rn (h..)].
+def run_fusion_chain(
+    scratch: nn.Module, rn: Sequence[torch.Tensor], suffix: str = "", out_size=None
+) -> list[torch.Tensor]:
+    """Top-down fusion over ``rn`` = [l1_rn (4h..), l2_rn (2h..), l3_rn (h..), l4_rn (h/2..)].
 
     Returns the 4 fused maps coarse to fine: after refinenet4 (at l3's size), refinenet3 (l2's),
-    refinenet2 (l1's) and refinenet1 (x2 of l1's = (8h, 8w) for a DPT pyramid).
+    refinenet2 (l1's) and refinenet1: x2 of l1's = (8h, 8w) for a DPT pyramid, or ``out_size``
+    (Ho, Wo) when given (the scaled output: refinenet1's bilinear resampling goes straight to the
+    asked size instead of x2; None is exactly DA3's computation).
     """
     l1, l2, l3, l4 = rn
     r4 = getattr(scratch, f"refinenet4{suffix}")
@@ -218,7 +222,7 @@ def run_fusion_chain(scratch: nn.Module, rn: Sequence[torch.Tensor], suffix: str
     out4 = r4(l4, None, size=l3.shape[2:])
     out3 = r3(out4, l3, size=l2.shape[2:])
     out2 = r2(out3, l2, size=l1.shape[2:])
-    out1 = r1(out2, l1)
+    out1 = r1(out2, l1, size=out_size)
     return [out4, out3, out2, out1]
 
 

@@ -75,6 +75,14 @@ class DualDPT(nn.Module):
     - ``depth`` (B, 14h, 14w) = exp(ch 0), ``depth_conf`` (B, 14h, 14w) = exp(ch 1) + 1;
     - ``ray`` (B, 8h, 8w, 6): linear, channels 0-2 world direction, 3-5 origin (camera centre);
     - ``ray_conf`` (B, 8h, 8w) = exp(ch 6) + 1.
+
+    ``forward(feats, out_size=(Ho, Wo))``: the scaled output, for Ho < 8h and Wo < 8w (a scale
+    of 1/2 or less of the (H, W) image).  Both branches' ``refinenet1`` resample to (Ho, Wo)
+    instead of x2, and everything after it (``output_conv1``, the UV embedding,
+    ``output_conv2``; the ray branch's ``output_conv1_aux[3]`` and ``output_conv2_aux[3]``) runs
+    at (Ho, Wo): depth, depth_conf, ray and ray_conf are all (B, Ho, Wo[, 6]).  Every resampling
+    is align-corners bilinear, so output pixel j sits at image pixel j·(W−1)/(Wo−1) (rows alike;
+    :func:`fourrc.model.geometry.intrinsics_of_grid`).  ``out_size=None`` is DA3's computation.
     """
 
     def __init__(self, dim_in: int, features: int, out_channels: Sequence[int], patch_size: int = PATCH_SIZE) -> None:
@@ -125,7 +133,7 @@ class DualDPT(nn.Module):
                 if dst not in state_dict and src in state_dict:
                     state_dict[dst] = state_dict[src]
 
-    def forward(self, feats) -> dict[str, torch.Tensor]:
+    def forward(self, feats, out_size=None) -> dict[str, torch.Tensor]:
         levels = split_levels(feats)
         h, w = levels[0].shape[1], levels[0].shape[2]
         aspect = image_aspect_ratio(h, w, levels[0].device)
@@ -134,15 +142,19 @@ class DualDPT(nn.Module):
         rn = [sc.layer1_rn(pyr[0]), sc.layer2_rn(pyr[1]), sc.layer3_rn(pyr[2]), sc.layer4_rn(pyr[3])]
 
         # Depth branch: finest fused map (8h, 8w) -> output_conv1 -> full res -> +UV -> output_conv2.
-        main = sc.output_conv1(run_fusion_chain(sc, rn)[-1])
-        main = F.interpolate(main, size=(h * self.patch_size, w * self.patch_size), mode="bilinear", align_corners=True)
-        main = sc.output_conv2(add_uv_pos_embed(main, aspect))  # (B, 2, H, W)
+        # Scaled: the fused map is already at out_size, and an align-corners resize to its own
+        # size is the identity, so the full-resolution step is left out.
+        main = sc.output_conv1(run_fusion_chain(sc, rn, out_size=out_size)[-1])
+        if out_size is None:
+            full = (h * self.patch_size, w * self.patch_size)
+            main = F.interpolate(main, size=full, mode="bilinear", align_corners=True)
+        main = sc.output_conv2(add_uv_pos_embed(main, aspect))  # (B, 2, H, W) or (B, 2, Ho, Wo)
         depth = torch.exp(main[:, 0])
         depth_conf = torch.exp(main[:, 1]) + 1.0
 
         # Ray branch: only the finest aux level reaches the output (see module docstring).
-        aux = sc.output_conv1_aux[AUX_LEVELS - 1](run_fusion_chain(sc, rn, suffix="_aux")[-1])
-        aux = sc.output_conv2_aux[AUX_LEVELS - 1](add_uv_pos_embed(aux, aspect))  # (B, 7, 8h, 8w)
+        aux = sc.output_conv1_aux[AUX_LEVELS - 1](run_fusion_chain(sc, rn, suffix="_aux", out_size=out_size)[-1])
+        aux = sc.output_conv2_aux[AUX_LEVELS - 1](add_uv_pos_embed(aux, aspect))  # (B, 7, 8h, 8w) or (B, 7, Ho, Wo)
         aux = aux.permute(0, 2, 3, 1)
         ray = aux[..., :6].contiguous()
         ray_conf = torch.exp(aux[..., 6]) + 1.0

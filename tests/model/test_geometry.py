@@ -156,6 +156,40 @@ def test_unprojection_hand_computed_point():
     torch.testing.assert_close(G.unproject_depth(depth, K, w2c)[0, 1, 3], torch.tensor([0.2, -0.2, 3.0]))
 
 
+def test_intrinsics_of_grid_hand_computed():
+    # W = 57, Wo = 15: αx = 56/14 = 4; H = 43, Ho = 22: αy = 42/21 = 2
+    K = torch.tensor([[[100.0, 0.8, 28.5], [0.0, 90.0, 21.5], [0.0, 0.0, 1.0]]])
+    got = G.intrinsics_of_grid(K, (43, 57), (22, 15))
+    want = torch.tensor([[[25.0, 0.2, 7.125], [0.0, 45.0, 10.75], [0.0, 0.0, 1.0]]])
+    torch.testing.assert_close(got, want)
+    torch.testing.assert_close(G.intrinsics_of_grid(K, (43, 57), (43, 57)), K)  # same size: identity
+
+
+def test_a_grids_intrinsics_unproject_its_pixels_to_the_images_rays():
+    """Grid pixel (j, i) of an align-corners (Ho, Wo) resampling sits at image pixel
+    (j·αx, i·αy): unprojecting a grid depth with K_s gives the points of those image pixels, and
+    projecting a point with K_s gives its image pixel divided by (αx, αy)."""
+    gen = torch.Generator().manual_seed(11)
+    B, H, W = 2, 84, 112
+    Ho, Wo = H // 4, W // 4
+    fx = 80 + 40 * torch.rand(B, generator=gen, dtype=torch.float64)
+    K = G.make_intrinsics(
+        fx, fx * 1.1, torch.tensor(W / 2, dtype=torch.float64), torch.tensor(H / 2, dtype=torch.float64)
+    )
+    K[:, 0, 1] = 0.4
+    w2c = _random_w2c(B, gen)
+    K_s = G.intrinsics_of_grid(K, (H, W), (Ho, Wo))
+    depth_s = 0.5 + torch.rand(B, Ho, Wo, generator=gen, dtype=torch.float64) * 4
+    pts = G.unproject_depth(depth_s, K_s, w2c)
+    ax, ay = (W - 1) / (Wo - 1), (H - 1) / (Ho - 1)
+    uv, z = G.project_points(pts, K, w2c)  # in the image's pixels
+    i, j = torch.meshgrid(torch.arange(Ho, dtype=torch.float64), torch.arange(Wo, dtype=torch.float64), indexing="ij")
+    torch.testing.assert_close(uv, torch.stack([j * ax, i * ay], -1).expand(B, Ho, Wo, 2), atol=1e-9, rtol=0)
+    torch.testing.assert_close(z, depth_s, atol=1e-9, rtol=0)
+    uv_s, _ = G.project_points(pts, K_s, w2c)
+    torch.testing.assert_close(uv_s, torch.stack([j, i], -1).expand(B, Ho, Wo, 2), atol=1e-9, rtol=0)
+
+
 # ---------------------------------------------------------------------------------- ray pose
 
 

@@ -89,6 +89,79 @@ def test_dualdpt_output_shapes_at_non_square_grids(head, h, w):
         torch.testing.assert_close(out[k], out_list[k], atol=0, rtol=0)
 
 
+def _dualdpt_as_da3(dpt: DualDPT, feats: torch.Tensor) -> dict[str, torch.Tensor]:
+    """DualDPT's computation written out from its modules, as it was before ``out_size``
+    existed (DA3's): the fusion chain ends at (8h, 8w); depth goes through full resolution."""
+    import torch.nn.functional as F
+
+    from fourrc.model.heads.dpt import add_uv_pos_embed, image_aspect_ratio, tokens_to_pyramid
+
+    levels = list(feats.unbind(1))
+    h, w = levels[0].shape[1], levels[0].shape[2]
+    aspect = image_aspect_ratio(h, w)
+    pyr = tokens_to_pyramid(levels, dpt.norm, dpt.projects, dpt.resize_layers, aspect)
+    sc = dpt.scratch
+    l1, l2, l3, l4 = sc.layer1_rn(pyr[0]), sc.layer2_rn(pyr[1]), sc.layer3_rn(pyr[2]), sc.layer4_rn(pyr[3])
+
+    def chain(sfx):
+        r = [getattr(sc, f"refinenet{k}{sfx}") for k in (1, 2, 3, 4)]
+        x = r[3](l4, None, size=l3.shape[2:])
+        x = r[2](x, l3, size=l2.shape[2:])
+        x = r[1](x, l2, size=l1.shape[2:])
+        return r[0](x, l1)  # x2: (8h, 8w)
+
+    main = F.interpolate(sc.output_conv1(chain("")), size=(14 * h, 14 * w), mode="bilinear", align_corners=True)
+    main = sc.output_conv2(add_uv_pos_embed(main, aspect))
+    aux = sc.output_conv2_aux[3](add_uv_pos_embed(sc.output_conv1_aux[3](chain("_aux")), aspect)).permute(0, 2, 3, 1)
+    return {
+        "depth": torch.exp(main[:, 0]),
+        "depth_conf": torch.exp(main[:, 1]) + 1.0,
+        "ray": aux[..., :6],
+        "ray_conf": torch.exp(aux[..., 6]) + 1.0,
+    }
+
+
+def test_dualdpt_without_out_size_is_das_computation_exactly(head):
+    feats, _ = _inputs(2, 3, 5, seed=4)
+    with torch.no_grad():
+        out = head.dpt(feats)
+        ref = _dualdpt_as_da3(head.dpt, feats)
+    for k in ref:
+        torch.testing.assert_close(out[k], ref[k], atol=0, rtol=0)
+
+
+@pytest.mark.parametrize("divisor", [2, 4])
+def test_dualdpt_out_size_runs_its_last_stages_at_that_size(head, divisor):
+    h, w = 4, 6
+    size = (14 * h // divisor, 14 * w // divisor)
+    feats, _ = _inputs(2, h, w, seed=5)
+    with torch.no_grad():
+        out = head.dpt(feats, out_size=size)
+        full = head.dpt(feats)
+    assert out["depth"].shape == out["depth_conf"].shape == out["ray_conf"].shape == (2, *size)
+    assert out["ray"].shape == (2, *size, 6)
+    assert (out["depth"] > 0).all() and (out["depth_conf"] > 1).all() and (out["ray_conf"] > 1).all()
+    assert all(v.is_contiguous() for v in out.values())
+    # the same scene, coarser: at the grid's corners (where align-corners grids coincide) depth is
+    # close to the full-resolution depth, and nowhere identical (it is not a resampled copy)
+    corners = (slice(None), [0, 0, -1, -1], [0, -1, 0, -1])
+    rel = (out["depth"][corners] - full["depth"][corners]).abs() / full["depth"][corners]
+    assert rel.median() < 0.5 and not torch.equal(out["depth"][corners], full["depth"][corners])
+
+
+def test_dualdpt_out_size_changes_only_refinenet1s_resampling(head):
+    """With out_size = (8h, 8w), refinenet1's x2: the ray branch (which stays at that size) is
+    today's exactly, so out_size reaches the chain and nothing else moved."""
+    h, w = 3, 5
+    feats, _ = _inputs(1, h, w, seed=6)
+    with torch.no_grad():
+        at_ray_size = head.dpt(feats, out_size=(8 * h, 8 * w))
+        full = head.dpt(feats)
+    torch.testing.assert_close(at_ray_size["ray"], full["ray"], atol=0, rtol=0)
+    torch.testing.assert_close(at_ray_size["ray_conf"], full["ray_conf"], atol=0, rtol=0)
+    assert at_ray_size["depth"].shape == (1, 8 * h, 8 * w)
+
+
 def _expected_dualdpt_keys() -> set[str]:
     keys = {"norm.weight", "norm.bias"}
     wb = ("weight", "bias")
@@ -178,6 +251,29 @@ def test_geometry_head_outputs_and_point_map_consistency(head):
     # Random weights give extreme cameras (fov near 0 -> f ~ 1e6), so check the wiring exactly here;
     # the unprojection itself is tested in test_geometry.py.
     torch.testing.assert_close(out["points"], G.unproject_depth(out["depth"], K, w2c))
+
+
+def test_geometry_head_at_a_scale_gives_the_grids_intrinsics_and_their_points(head):
+    h, w = 3, 4
+    H, W = 14 * h, 14 * w
+    size = (H // 2, W // 2)
+    feats, cam = _inputs(2, h, w, seed=7)
+    with torch.no_grad():
+        out = head(feats, cam, out_size=size)
+        full = head(feats, cam)
+    assert {k: tuple(v.shape[1:]) for k, v in out.items()} == {
+        "depth": size,
+        "depth_conf": size,
+        "rays": (*size, 6),
+        "ray_conf": size,
+        "extrinsics": (3, 4),
+        "intrinsics": (3, 3),
+        "points": (*size, 3),
+    }
+    torch.testing.assert_close(out["extrinsics"], full["extrinsics"])
+    K_s = G.intrinsics_of_grid(full["intrinsics"], (H, W), size)
+    torch.testing.assert_close(out["intrinsics"], K_s)
+    torch.testing.assert_close(out["points"], G.unproject_depth(out["depth"], K_s, out["extrinsics"]))
 
 
 def test_geometry_head_ray_pose_path_uses_the_ray_cameras_for_points(head):
