@@ -18,6 +18,7 @@ _EXPORTS: dict[str, str] = {
     "MANIFEST_NAME": "manifest",
     "MIN_GRID": "manifest",
     "MIN_FRAME_SIDE": "manifest",
+    "SCALED_DIVISORS": "manifest",
     "ExportError": "manifest",
     "IncompleteExportError": "manifest",
     "StaleExportError": "manifest",
@@ -29,6 +30,7 @@ _EXPORTS: dict[str, str] = {
     "HeadSessions": "runtime",
     "HeadSession": "runtime",
     "TensorSpec": "runtime",
+    "output_grid": "runtime",
     "session_options": "runtime",
     "default_providers": "runtime",
     # exporter (torch)

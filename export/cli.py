@@ -42,8 +42,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--int8",
         action="store_true",
-        help="int8 heads for the CPU (FOURRC_HEAD_PRECISION=int8): static int8 convs (geometry, calibrated on "
-        "the model's own latents of a synthetic scene), dynamic int8 MatMuls (motion), fp32 camera",
+        help="int8 heads for the CPU (FOURRC_HEAD_PRECISION=int8): static int8 convs (geometry and scaled geometry, "
+        "calibrated on the model's own latents of a synthetic scene), dynamic int8 MatMuls (motion), fp32 camera",
     )
     parser.add_argument(
         "--opset", type=int, default=None, help=f"ONNX opset, {MIN_OPSET} or later (default: the pinned one)"

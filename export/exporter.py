@@ -1,8 +1,9 @@
 """Export the heads of a ``FourRC`` model to ONNX (``torch.onnx.export(dynamo=True)``, torch >= 2.9).
 
-``export_heads(model, out_dir, checkpoint_hash=...)`` writes ``geometry.onnx``, ``camera.onnx``,
-``motion.onnx`` (when the model has a motion head) and ``manifest.json``; ``ensure_export``
-does it once per checkpoint into a cache folder, atomically.
+``export_heads(model, out_dir, checkpoint_hash=...)`` writes ``geometry.onnx``,
+``geometry_scaled.onnx`` (the same head answering at 1/2 or 1/4 of the image size),
+``camera.onnx``, ``motion.onnx`` (when the model has a motion head) and ``manifest.json``;
+``ensure_export`` does it once per checkpoint into a cache folder, atomically.
 
 How:
 
@@ -10,6 +11,11 @@ How:
   the manifest's order, traced with ``torch.export.export(strict=False)`` with ``Dim``-typed
   batch and patch-grid dims (example sizes batch 2, grid 3x5: >= 2 and pairwise different, so
   nothing specialises), then translated with ``torch.onnx.export`` at a pinned opset.
+- ``geometry_scaled.onnx`` takes the output size as the *shape* of an input, ``output_grid``
+  (B, Ho, Wo) uint8 (its values are never read): a traced graph can size its resamplings only
+  from shapes, one graph then serves every scale, and the server's batcher, which merges calls
+  whose inputs have equal trailing shapes, never merges two scales.  Its batch dim is the
+  tokens' because the batcher splits and concatenates every input along axis 0.
 - The grid dims have a minimum of 3: DualDPT's stride-2 conv gives a ceil(h/2) level, and for
   h < 3 that level has size 1, where broadcasting is traced differently (torch.export refuses
   ``min < 3`` with the guard ``1 + (h - 1) // 2 != 1``).  A 3-patch side is 42 pixels.
@@ -50,6 +56,8 @@ from .manifest import (
     FORMAT_VERSION,
     HEAD_NAMES,
     MIN_GRID,
+    MIN_OUTPUT_SIDE,
+    SCALED_DIVISORS,
     ExportError,
     ExportParityError,
     check_export,
@@ -120,6 +128,20 @@ class GeometryGraph(nn.Module):
         return tuple(out[k] for k in GEOMETRY_OUTPUTS)
 
 
+class GeometryScaledGraph(nn.Module):
+    """``(patch_tokens (B,4,h,w,2C), camera_token (B,2C), output_grid (B,Ho,Wo) uint8) ->
+    GEOMETRY_OUTPUTS`` with every map at (Ho, Wo), the shape of ``output_grid`` (its values are
+    not read), and the intrinsics in pixels of that grid."""
+
+    def __init__(self, head: nn.Module) -> None:
+        super().__init__()
+        self.head = head
+
+    def forward(self, patch_tokens: torch.Tensor, camera_token: torch.Tensor, output_grid: torch.Tensor):
+        out = self.head(patch_tokens, camera_token, out_size=(output_grid.shape[1], output_grid.shape[2]))
+        return tuple(out[k] for k in GEOMETRY_OUTPUTS)
+
+
 class CameraGraph(nn.Module):
     """``(camera_token (B,2C), image_size (2,) int64 [H, W]) -> (extrinsics (B,3,4), intrinsics (B,3,3))``:
     the camera decoder and the pose decoding of the geometry head, without the DualDPT."""
@@ -183,14 +205,18 @@ class _GraphSpec:
         reference: nn.Module,
         input_names: Sequence[str],
         output_names: Sequence[str],
-        make_inputs: Callable[[int, int, int, torch.Generator | None], tuple],
+        make_inputs: Callable[..., tuple],
         dynamic: dict,
         precision: str,
         notes: dict[str, str],
+        variants: Sequence[dict[str, Any]] = ({},),
     ):
+        """``make_inputs(batch, h, w, generator, **variant)``: the export traces ``variants[0]``, the
+        parity check runs every variant at every shape (the scaled graph: each divisor)."""
         self.name, self.module, self.reference = name, module, reference
         self.input_names, self.output_names = tuple(input_names), tuple(output_names)
         self.make_inputs, self.dynamic, self.precision, self.notes = make_inputs, dynamic, precision, notes
+        self.variants = tuple(variants)
 
 
 def _tokens(gen, *shape) -> torch.Tensor:
@@ -208,6 +234,16 @@ def _graph_specs(
 
     def geo_inputs(b, hh, ww, gen):
         return (_tokens(gen, b, 4, hh, ww, C2), _tokens(gen, b, C2))
+
+    # The export traces SCALED_DIVISORS[0] (at EXPORT_SHAPE: 21 x 35, no size equal to another
+    # dim); the parity check runs every divisor at every CHECK_SHAPES entry.
+    def scaled_inputs(b, hh, ww, gen, divisor):
+        from .runtime import output_grid
+
+        return (*geo_inputs(b, hh, ww, gen), torch.from_numpy(output_grid(b, hh, ww, divisor)))
+
+    Ho = D("Ho", min=MIN_OUTPUT_SIDE)
+    Wo = D("Wo", min=MIN_OUTPUT_SIDE)
 
     def cam_inputs(b, hh, ww, gen):
         return (_tokens(gen, b, C2), torch.tensor([PATCH_SIZE * hh, PATCH_SIZE * ww], dtype=torch.int64))
@@ -231,6 +267,31 @@ def _graph_specs(
                 "intrinsics": "pixels of the (H, W) = (14h, 14w) processed image",
                 "points": "world = unproject(depth, intrinsics, extrinsics)",
             },
+        ),
+        _GraphSpec(
+            "geometry_scaled",
+            GeometryScaledGraph(_half_geometry(geometry_head) if fp16 else geometry_head),
+            GeometryScaledGraph(geometry_head),
+            ("patch_tokens", "camera_token", "output_grid"),
+            GEOMETRY_OUTPUTS,
+            scaled_inputs,
+            {
+                "patch_tokens": {0: batch, 2: h, 3: w},
+                "camera_token": {0: batch},
+                "output_grid": {0: batch, 1: Ho, 2: Wo},
+            },
+            "fp16 DualDPT; fp32 I/O, camera decoder, pose decoding, unprojection" if fp16 else "fp32",
+            {
+                "output_grid": "uint8 (B, Ho, Wo), values unused: its shape is the output size, (14h // k, 14w // k) "
+                "at scale 1/k, k >= 2 (Ho < 8h, Wo < 8w)",
+                "depth": "(B, Ho, Wo): the DualDPT's refinenet1 resamples to (Ho, Wo) and its last stages run there",
+                "rays": "(B, Ho, Wo, 6): channels 0-2 world direction, 3-5 origin",
+                "extrinsics": "world-to-camera [R|t], equal to geometry.onnx's",
+                "intrinsics": "pixels of the (Ho, Wo) grid: align-corners, grid pixel j at image pixel "
+                "j·(W−1)/(Wo−1) (rows alike)",
+                "points": "world = unproject(depth, intrinsics, extrinsics) on the (Ho, Wo) grid",
+            },
+            variants=[{"divisor": k} for k in SCALED_DIVISORS],
         ),
         _GraphSpec(
             "camera",
@@ -322,6 +383,7 @@ def _io_specs(path: Path) -> tuple[list[dict], list[dict]]:
         onnx.TensorProto.FLOAT16: "float16",
         onnx.TensorProto.INT64: "int64",
         onnx.TensorProto.INT32: "int32",
+        onnx.TensorProto.UINT8: "uint8",
     }
 
     def spec(v):
@@ -334,7 +396,11 @@ def _io_specs(path: Path) -> tuple[list[dict], list[dict]]:
 
 def _export_graph(spec: _GraphSpec, out_dir: Path, opset: int) -> dict[str, Any]:
     args = spec.make_inputs(
-        EXPORT_SHAPE["batch"], EXPORT_SHAPE["h"], EXPORT_SHAPE["w"], torch.Generator().manual_seed(CHECK_SEED)
+        EXPORT_SHAPE["batch"],
+        EXPORT_SHAPE["h"],
+        EXPORT_SHAPE["w"],
+        torch.Generator().manual_seed(CHECK_SEED),
+        **spec.variants[0],
     )
     dynamic = dict(spec.dynamic)
     # "torchvision is not installed. Skipping torchvision::nms" etc.: noise for these heads.
@@ -397,20 +463,20 @@ def _check_parity(spec: _GraphSpec, path: Path, tolerance: tuple[float, float]) 
     gen = torch.Generator().manual_seed(CHECK_SEED)
     max_abs: dict[str, float] = {n: 0.0 for n in spec.output_names}
     worst = 0.0
-    for b, hh, ww in CHECK_SHAPES:
-        args = spec.make_inputs(b, hh, ww, gen)
+    for (b, hh, ww), variant in ((shape, v) for shape in CHECK_SHAPES for v in spec.variants):
+        args = spec.make_inputs(b, hh, ww, gen, **variant)
         with torch.inference_mode():
             ref = spec.reference.eval()(*args)
         got = sess.run(list(spec.output_names), {n: a.numpy() for n, a in zip(spec.input_names, args)})
+        where = f"(batch, h, w) = {(b, hh, ww)}" + "".join(f", {k} {v}" for k, v in variant.items())
         for name, r, g in zip(spec.output_names, ref, got):
             r = r.numpy()
             if r.shape != g.shape:
                 raise ExportParityError(
-                    f"{spec.name}.onnx: {name} has shape {g.shape} at (batch, h, w) = "
-                    f"{(b, hh, ww)}, PyTorch gives {r.shape}"
+                    f"{spec.name}.onnx: {name} has shape {g.shape} at {where}, PyTorch gives {r.shape}"
                 )
             if not np.isfinite(g).all():
-                raise ExportParityError(f"{spec.name}.onnx: non-finite {name} at (batch, h, w) = {(b, hh, ww)}")
+                raise ExportParityError(f"{spec.name}.onnx: non-finite {name} at {where}")
             diff = np.abs(g.astype(np.float64) - r.astype(np.float64))
             max_abs[name] = max(max_abs[name], float(diff.max()))
             worst = max(worst, float((diff / (atol + rtol * np.abs(r.astype(np.float64)))).max()))
@@ -419,7 +485,7 @@ def _check_parity(spec: _GraphSpec, path: Path, tolerance: tuple[float, float]) 
         "rtol": rtol,
         "reference": "PyTorch eager fp32",
         "inputs": f"seeded standard-normal latents (seed {CHECK_SEED})",
-        "shapes": [{"batch": b, "h": hh, "w": ww} for b, hh, ww in CHECK_SHAPES],
+        "shapes": [{"batch": b, "h": hh, "w": ww, **v} for b, hh, ww in CHECK_SHAPES for v in spec.variants],
         "max_abs_err": {k: _sig(v) for k, v in max_abs.items()},
         # max over elements of |ort - eager| / (atol + rtol·|eager|); <= 1 passes.
         "worst_ratio": _sig(worst),
@@ -549,6 +615,18 @@ def export_heads(
             "batch": {"min": 1, "max": None, "meaning": "frames (geometry, camera) or (source, target) pairs (motion)"},
             "h": {"min": MIN_GRID, "max": None, "meaning": "patch rows, H = 14h", "patch_size": PATCH_SIZE},
             "w": {"min": MIN_GRID, "max": None, "meaning": "patch columns, W = 14w", "patch_size": PATCH_SIZE},
+            "Ho": {
+                "min": MIN_OUTPUT_SIDE,
+                "max": None,
+                "meaning": "rows of geometry_scaled's maps: 14h // k at scale 1/k",
+                "divisors": list(SCALED_DIVISORS),
+            },
+            "Wo": {
+                "min": MIN_OUTPUT_SIDE,
+                "max": None,
+                "meaning": "columns of geometry_scaled's maps: 14w // k at scale 1/k",
+                "divisors": list(SCALED_DIVISORS),
+            },
             "feature_dim": feature_dim,
             "static": "all other dims; no dim had to be fixed, so one export serves every resolution and aspect ratio",
         },

@@ -6,6 +6,7 @@ Layout of an export folder (``fourrc heads --out DIR`` or ``ensure_export``'s ca
 
     DIR/manifest.json
     DIR/geometry.onnx     patch_tokens, camera_token -> depth ... points
+    DIR/geometry_scaled.onnx  patch_tokens, camera_token, output_grid (B,Ho,Wo) -> the same at (Ho, Wo)
     DIR/camera.onnx       camera_token, image_size   -> extrinsics, intrinsics
     DIR/motion.onnx       source_tokens, target_tokens, target_time_token (B,4,2C) -> motion, motion_conf
                           (absent for a checkpoint without a motion head: "motion": null)
@@ -26,13 +27,19 @@ import os
 from pathlib import Path
 from typing import Any
 
-FORMAT_VERSION = 1
+# 2: geometry_scaled.onnx joined the heads.  A cached export of another version is stale and is
+# made again (``ensure_export``), so a server never starts without a head it expects.
+FORMAT_VERSION = 2
 MANIFEST_NAME = "manifest.json"
-HEAD_NAMES = ("geometry", "camera", "motion")
+HEAD_NAMES = ("geometry", "geometry_scaled", "camera", "motion")
 # Smallest patch grid side the exported heads accept (DualDPT's stride-2 level needs >= 3; see
 # fourrc.export.exporter).  The server refuses uploads whose frames would be smaller.
 MIN_GRID = 3
 MIN_FRAME_SIDE = MIN_GRID * 14  # px (14 px patches)
+# Divisors k of geometry_scaled.onnx's output, (Ho, Wo) = (14h // k, 14w // k): the scales 1/2 and
+# 1/4 (scale 1 is geometry.onnx).  The graph takes any Ho < 8h, Wo < 8w; these are what is served.
+SCALED_DIVISORS = (2, 4)
+MIN_OUTPUT_SIDE = 2  # align-corners resampling puts pixel j at j·(W−1)/(Wo−1): Wo >= 2
 
 
 class ExportError(RuntimeError):

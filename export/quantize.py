@@ -6,6 +6,8 @@ What each head gets (chosen by measurement, ``bench/heads.py``; see docs/perform
   per output channel (symmetric), activations uint8 with ranges calibrated (MinMax) on the
   model's own latents.  ONNX Runtime fuses each DequantizeLinear-Conv-QuantizeLinear into an
   integer conv.
+- geometry_scaled: the same, calibrated on the same latents at both scales it serves (1/2 and
+  1/4: its last convs see maps resampled to those sizes).
 - motion: dynamic int8 on its MatMul layers (the transformer decoder's linears and attention
   products): weights int8, activations quantised per call from their own range, so no
   calibration is needed and no range can be wrong for a scene unlike the calibration one.  Its
@@ -30,7 +32,7 @@ from typing import Any
 
 import numpy as np
 
-from .manifest import HEAD_NAMES, check_export, file_digest, read_manifest, write_manifest
+from .manifest import HEAD_NAMES, SCALED_DIVISORS, check_export, file_digest, read_manifest, write_manifest
 
 log = logging.getLogger("fourrc.export")
 
@@ -45,6 +47,8 @@ MOTION_BOUND = 0.01
 METHODS = {
     "geometry": "static QDQ int8 on Conv: weights int8 per channel (symmetric), activations uint8 "
     "calibrated (MinMax) on the model's own latents",
+    "geometry_scaled": "static QDQ int8 on Conv: weights int8 per channel (symmetric), activations uint8 "
+    "calibrated (MinMax) on the model's own latents at scales 1/2 and 1/4",
     "motion": "dynamic int8 on MatMul: weights int8, activations quantised per call",
     "camera": "fp32",
 }
@@ -112,8 +116,11 @@ def video_latents(model: Any, path: str | Path, frames: int = SCENE_FRAMES, reso
 
 
 def head_feeds(frames: Sequence) -> dict[str, list[dict[str, np.ndarray]]]:
-    """Batch-1 feeds of each head from ``FrameLatent`` records: one geometry call per frame, and
-    motion pairs (source i, target i + 1 and i + S/2, mod S), as queries ask them."""
+    """Batch-1 feeds of each head from ``FrameLatent`` records: one geometry call per frame, one
+    scaled geometry call per frame and divisor, and motion pairs (source i, target i + 1 and
+    i + S/2, mod S), as queries ask them."""
+    from .runtime import output_grid
+
     S = len(frames)
     geometry = [
         {
@@ -121,6 +128,11 @@ def head_feeds(frames: Sequence) -> dict[str, list[dict[str, np.ndarray]]]:
             "camera_token": f.camera_token[None].astype(np.float32),
         }
         for f in frames
+    ]
+    scaled = [
+        {**g, "output_grid": output_grid(1, *g["patch_tokens"].shape[2:4], k)}
+        for k in SCALED_DIVISORS
+        for g in geometry
     ]
     motion = []
     if frames[0].time_token is not None and S > 1:
@@ -133,7 +145,7 @@ def head_feeds(frames: Sequence) -> dict[str, list[dict[str, np.ndarray]]]:
                         "target_time_token": frames[j].time_token[None].astype(np.float32),
                     }
                 )
-    return {"geometry": geometry, "motion": motion}
+    return {"geometry": geometry, "geometry_scaled": scaled, "motion": motion}
 
 
 # --------------------------------------------------------------------------------------------
@@ -191,7 +203,8 @@ def _sessions(export_dir: Path, models: dict) -> dict:
 
 def measure_error(fp32_dir: Path, int8_dir: Path, frames: Sequence) -> dict[str, float]:
     """Median errors of the int8 heads against the fp32 heads on ``frames``' latents:
-    ``depth_median_rel`` (|d8 - d32| / d32), ``motion_median_of_scene`` (‖ΔP8 - ΔP32‖ / scene
+    ``depth_median_rel`` (|d8 - d32| / d32), ``scaled_depth_median_rel`` (the same of the
+    scaled geometry head, at its worse scale), ``motion_median_of_scene`` (‖ΔP8 - ΔP32‖ / scene
     scale), ``scene_scale`` (median ‖P‖ of the fp32 points, in the reference camera's frame), and
     ``motion_fp32_median_of_scene`` (the fp32 ΔP's own size, so a small error can be judged)."""
     feeds = head_feeds(frames)
@@ -205,6 +218,15 @@ def measure_error(fp32_dir: Path, int8_dir: Path, frames: Sequence) -> dict[str,
         pts.append(np.linalg.norm(p32, axis=-1).ravel())
     scale = float(np.median(np.concatenate(pts)))
     out = {"depth_median_rel": float(np.median(np.concatenate(rel))), "scene_scale": scale}
+    if "geometry_scaled" in a:  # the worse of its scales
+        by_size: dict[tuple, list] = {}
+        for f in feeds["geometry_scaled"]:
+            (d32,) = a["geometry_scaled"].run(["depth"], f)
+            (d8,) = b["geometry_scaled"].run(["depth"], f)
+            by_size.setdefault(f["output_grid"].shape, []).append(
+                (np.abs(d8 - d32) / np.maximum(np.abs(d32), 1e-12)).ravel()
+            )
+        out["scaled_depth_median_rel"] = max(float(np.median(np.concatenate(r))) for r in by_size.values())
     if "motion" in a and feeds["motion"]:
         err, size = [], []
         for f in feeds["motion"]:
@@ -232,8 +254,8 @@ def quantize_export(fp32_dir: Path, out_dir: Path, calibration: Sequence, held_o
         if entry is None:
             continue
         src, dst = fp32_dir / entry["file"], out_dir / entry["file"]
-        if name == "geometry":
-            quantize_geometry(src, dst, feeds["geometry"])
+        if name in ("geometry", "geometry_scaled"):
+            quantize_geometry(src, dst, feeds[name])
         elif name == "motion":
             quantize_motion(src, dst)
         else:
@@ -242,7 +264,11 @@ def quantize_export(fp32_dir: Path, out_dir: Path, calibration: Sequence, held_o
         entry["precision"] = METHODS[name]
         log.info("int8: %s.onnx %s", name, METHODS[name])
     error = measure_error(fp32_dir, out_dir, held_out)
-    within = error["depth_median_rel"] <= DEPTH_BOUND and error.get("motion_median_of_scene", 0.0) <= MOTION_BOUND
+    within = (
+        error["depth_median_rel"] <= DEPTH_BOUND
+        and error.get("scaled_depth_median_rel", 0.0) <= DEPTH_BOUND
+        and error.get("motion_median_of_scene", 0.0) <= MOTION_BOUND
+    )
     if not within:  # served anyway (it was asked for), but never silently
         log.warning(
             "int8 heads exceed the error bounds against fp32 on the held-out scene (%s; bounds: depth %s, ΔP %s "
@@ -258,7 +284,11 @@ def quantize_export(fp32_dir: Path, out_dir: Path, calibration: Sequence, held_o
         f"({len(calibration)} frames, stored as float16)",
         "error_vs_fp32": error,
         "error_on": f"held-out synthetic scene {CHECK_SEED} ({len(held_out)} frames, stored as float16)",
-        "bounds": {"depth_median_rel": DEPTH_BOUND, "motion_median_of_scene": MOTION_BOUND},
+        "bounds": {
+            "depth_median_rel": DEPTH_BOUND,
+            "scaled_depth_median_rel": DEPTH_BOUND,
+            "motion_median_of_scene": MOTION_BOUND,
+        },
         "within_bounds": within,
         "library": "onnxruntime.quantization",
     }

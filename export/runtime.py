@@ -4,6 +4,8 @@ No torch here.  Usage (server start-up)::
 
     heads = load_heads(export_dir, checkpoint_hash=info.hash, threads=cores // workers)
     geo = heads.geometry.run({"patch_tokens": tokens, "camera_token": cam})   # fp32 numpy in/out
+    half = heads.geometry_scaled.run({"patch_tokens": tokens, "camera_token": cam,
+                                      "output_grid": output_grid(B, h, w, 2)})  # maps at (14h//2, 14w//2)
     cams = heads.camera.run({"camera_token": cam, "image_size": np.array([H, W], np.int64)})
     if heads.motion is not None:
         mot = heads.motion.run({"source_tokens": s, "target_tokens": t, "target_time_token": tt})
@@ -29,7 +31,16 @@ from .manifest import HEAD_NAMES, check_export
 
 log = logging.getLogger("fourrc.export")
 
-_DTYPES = {"float32": np.float32, "float16": np.float16, "int64": np.int64, "int32": np.int32}
+_DTYPES = {"float32": np.float32, "float16": np.float16, "int64": np.int64, "int32": np.int32, "uint8": np.uint8}
+PATCH_SIZE = 14
+
+
+def output_grid(batch: int, h: int, w: int, divisor: int) -> np.ndarray:
+    """The ``output_grid`` input of ``geometry_scaled.onnx``: zeros (batch, 14h // divisor,
+    14w // divisor) uint8; only its shape is read, the size of the maps at scale 1/divisor."""
+    return np.zeros((batch, PATCH_SIZE * h // divisor, PATCH_SIZE * w // divisor), np.uint8)
+
+
 # Execution providers in priority order; only the available ones are used.
 PREFERRED_PROVIDERS = ("TensorrtExecutionProvider", "CUDAExecutionProvider", "CPUExecutionProvider")
 
@@ -103,7 +114,7 @@ class TensorSpec:
 class HeadSession:
     """One head model in one ``InferenceSession``.
 
-    ``name`` ("geometry" | "camera" | "motion"), ``input_names``, ``output_names``, ``inputs`` /
+    ``name`` ("geometry" | "geometry_scaled" | "camera" | "motion"), ``input_names``, ``output_names``, ``inputs`` /
     ``outputs`` (:class:`TensorSpec`), ``providers`` (what the session really uses), ``session``.
     """
 
@@ -168,10 +179,11 @@ class HeadSession:
         return dict(zip(self.output_names, results))
 
     def example_feeds(
-        self, batch: int = 1, h: int | None = None, w: int | None = None, seed: int | None = None
+        self, batch: int = 1, h: int | None = None, w: int | None = None, seed: int | None = None, divisor: int = 2
     ) -> dict[str, np.ndarray]:
-        """Inputs of the declared shapes (zeros, or seeded normal noise): for warm-up and tests."""
-        patch = int(self._dims.get("h", {}).get("patch_size", 14))
+        """Inputs of the declared shapes (zeros, or seeded normal noise): for warm-up and tests
+        (``divisor``: the scale 1/divisor of an ``output_grid``)."""
+        patch = int(self._dims.get("h", {}).get("patch_size", PATCH_SIZE))
         sizes = {
             "batch": batch,
             "h": h if h is not None else int(self._dims.get("h", {}).get("min", 3)),
@@ -183,6 +195,9 @@ class HeadSession:
             if spec.name == "image_size":
                 feeds[spec.name] = np.array([patch * sizes["h"], patch * sizes["w"]], np.int64)
                 continue
+            if spec.name == "output_grid":
+                feeds[spec.name] = output_grid(batch, sizes["h"], sizes["w"], divisor)
+                continue
             shape = tuple(d if isinstance(d, int) else sizes[d] for d in spec.shape)
             dtype = _DTYPES[spec.dtype]
             feeds[spec.name] = rng.standard_normal(shape).astype(dtype) if rng is not None else np.zeros(shape, dtype)
@@ -191,15 +206,22 @@ class HeadSession:
 
 @dataclass
 class HeadSessions:
-    """The loaded head sessions of one export: ``geometry``, ``camera``, ``motion`` (None when the
-    checkpoint has no motion head), the ``manifest`` dict and the ``export_dir``."""
+    """The loaded head sessions of one export: ``geometry``, ``geometry_scaled`` (the geometry
+    head at scale 1/2 or 1/4), ``camera``, ``motion`` (None when the checkpoint has no motion
+    head), the ``manifest`` dict and the ``export_dir``."""
 
     export_dir: Path
     manifest: dict[str, Any]
     geometry: HeadSession
+    geometry_scaled: HeadSession
     camera: HeadSession
     motion: HeadSession | None = None
     providers: tuple = field(default=())
+
+    @property
+    def scale_divisors(self) -> tuple[int, ...]:
+        """The k of the scales 1/k this export answers: 1, then those of ``geometry_scaled``."""
+        return (1, *self.manifest.get("dims", {}).get("Ho", {}).get("divisors", ()))
 
     @property
     def checkpoint_hash(self) -> str:

@@ -59,13 +59,16 @@ def test_manifest_records_int8_and_its_error(int8_export):
     m = check_export(int8_dir, int8=True)
     assert m["options"] == {"fp16": False, "int8": True}
     q = m["quantization"]
-    assert set(q["methods"]) == {"geometry", "camera", "motion"} and q["methods"]["camera"] == "fp32"
+    assert set(q["methods"]) == {"geometry", "geometry_scaled", "camera", "motion"} and q["methods"]["camera"] == "fp32"
     assert q["error_vs_fp32"]["depth_median_rel"] <= DEPTH_BOUND
+    assert 0 < q["error_vs_fp32"]["scaled_depth_median_rel"] <= DEPTH_BOUND
     assert q["error_vs_fp32"]["motion_median_of_scene"] <= MOTION_BOUND
     assert q["within_bounds"] is True
     with pytest.raises(Exception, match="int8"):
         check_export(fp32_dir, int8=True)  # the fp32 export is not taken for an int8 one
     geometry = {n.op_type for n in onnx.load(str(int8_dir / "geometry.onnx")).graph.node}
+    scaled = {n.op_type for n in onnx.load(str(int8_dir / "geometry_scaled.onnx")).graph.node}
+    assert {"QuantizeLinear", "DequantizeLinear", "Conv"} <= scaled
     motion = {n.op_type for n in onnx.load(str(int8_dir / "motion.onnx")).graph.node}
     assert {"QuantizeLinear", "DequantizeLinear", "Conv"} <= geometry  # static QDQ convs
     assert "MatMulInteger" in motion and "DynamicQuantizeLinear" in motion  # dynamic MatMuls
@@ -88,6 +91,7 @@ def test_error_within_bounds_on_held_out_latents(int8_export, default_model, sou
     model, _ = default_model
     err = measure_error(fp32_dir, int8_dir, _held_out_latents(model, source))
     assert err["depth_median_rel"] <= DEPTH_BOUND, err
+    assert err["scaled_depth_median_rel"] <= DEPTH_BOUND, err
     assert err["motion_median_of_scene"] <= MOTION_BOUND, err
     assert err["depth_median_rel"] > 0  # it really is another model (not the fp32 one twice)
 

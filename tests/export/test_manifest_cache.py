@@ -30,16 +30,17 @@ def _snapshot(folder):
 def test_manifest_contents(fp32_export, tiny_model):
     _, info = tiny_model
     m = read_manifest(fp32_export)
-    assert m["format_version"] == 1
+    assert m["format_version"] == 2
     assert m["checkpoint"]["hash"] == info.hash and m["checkpoint"]["preset"] == "tiny"
     assert m["exporter"] == "dynamo" and m["opset"] == 20
     assert m["versions"]["torch"] == torch.__version__
     assert m["versions"]["onnxruntime"] == onnxruntime.__version__
     assert set(m["versions"]) >= {"torch", "onnx", "onnxruntime", "onnxscript"}
     assert m["options"] == {"fp16": False}
-    assert m["heads"] == ["camera", "geometry", "motion"] and m["absent"] == {}
+    assert m["heads"] == ["camera", "geometry", "geometry_scaled", "motion"] and m["absent"] == {}
     assert m["per_shape"] is False
     assert m["dims"]["h"]["min"] == 3 and m["dims"]["batch"]["min"] == 1
+    assert m["dims"]["Ho"]["min"] == m["dims"]["Wo"]["min"] == 2 and m["dims"]["Ho"]["divisors"] == [2, 4]
 
     geo, cam, mot = (m["models"][k] for k in ("geometry", "camera", "motion"))
     assert geo["inputs"] == [
@@ -56,6 +57,22 @@ def test_manifest_contents(fp32_export, tiny_model):
         "intrinsics": ["batch", 3, 3],
         "points": ["batch", "14*h", "14*w", 3],
     }
+    # the scaled graph: the output size is the shape of output_grid, every map at (Ho, Wo)
+    scaled = m["models"]["geometry_scaled"]
+    assert scaled["inputs"] == geo["inputs"] + [
+        {"name": "output_grid", "dtype": "uint8", "shape": ["batch", "Ho", "Wo"]}
+    ]
+    assert {o["name"]: o["shape"] for o in scaled["outputs"]} == {
+        "depth": ["batch", "Ho", "Wo"],
+        "depth_conf": ["batch", "Ho", "Wo"],
+        "rays": ["batch", "Ho", "Wo", 6],
+        "ray_conf": ["batch", "Ho", "Wo"],
+        "extrinsics": ["batch", 3, 4],
+        "intrinsics": ["batch", 3, 3],
+        "points": ["batch", "Ho", "Wo", 3],
+    }
+    assert [s["divisor"] for s in scaled["parity"]["shapes"]] == [2, 4, 2, 4]  # each scale at each grid
+    assert "pixels of the (Ho, Wo) grid" in scaled["notes"]["intrinsics"]
     assert cam["inputs"][1] == {"name": "image_size", "dtype": "int64", "shape": [2]}
     assert "image_size" in cam["notes"]
     assert [i["shape"] for i in mot["inputs"]] == [["batch", 4, "h", "w", 384]] * 2 + [["batch", 4, 384]]
@@ -69,7 +86,8 @@ def test_manifest_contents(fp32_export, tiny_model):
         assert (par["atol"], par["rtol"]) == TOLERANCE_FP32
         assert 0 < par["worst_ratio"] <= 1, name
         assert set(par["max_abs_err"]) == {o["name"] for o in entry["outputs"]}
-        assert all(0 <= e < par["atol"] * 10 for e in par["max_abs_err"].values()), par
+        # points of the random heads reach ~100 (the scaled graph's check draws them): 1e-4 of that
+        assert all(0 <= e < 1e-2 for e in par["max_abs_err"].values()), par
         # One self-contained file per model (tiny: far below 2 GB), listed with size and digest.
         assert list(entry["files"]) == [entry["file"]] == [f"{name}.onnx"]
     check_export(fp32_export, info.hash, verify_digests=True)
@@ -130,9 +148,14 @@ def test_geometry_only_checkpoint_exports_geometry_and_camera(da3_export, da3_ch
     assert model.motion_head is None
     m = read_manifest(da3_export)
     assert m["checkpoint"]["hash"] == info.hash
-    assert m["heads"] == ["camera", "geometry"]
+    assert m["heads"] == ["camera", "geometry", "geometry_scaled"]
     assert m["models"]["motion"] is None and "motion head" in m["absent"]["motion"]
-    assert sorted(p.name for p in da3_export.iterdir()) == ["camera.onnx", "geometry.onnx", MANIFEST_NAME]
+    assert sorted(p.name for p in da3_export.iterdir()) == [
+        "camera.onnx",
+        "geometry.onnx",
+        "geometry_scaled.onnx",
+        MANIFEST_NAME,
+    ]
     heads = load_heads(da3_export, checkpoint_hash=info.hash, threads=2)
     assert heads.motion is None and not heads.has_motion
     lat = make_latents(3, 5, 3, seed=5)
@@ -170,13 +193,14 @@ def test_manifest_identical_across_two_exports(da3_export, da3_checkpoint, tmp_p
     # a first start says what it is doing before the minute it takes: once, then before each graph
     assert said[0].startswith(f"no ONNX heads for checkpoint {info.hash[:12]} in {cache}: exporting them once")
     assert [m for m in said if m.startswith("exporting ")] == [
-        "exporting geometry.onnx (1 of 2) ...",
-        "exporting camera.onnx (2 of 2) ...",
+        "exporting geometry.onnx (1 of 3) ...",
+        "exporting geometry_scaled.onnx (2 of 3) ...",
+        "exporting camera.onnx (3 of 3) ...",
     ]
     assert not (cache / f".{info.hash}.tmp-dead").exists() and (cache / f".{info.hash}-fp16.tmp-live").exists()
     again = cache / info.hash
     assert (again / MANIFEST_NAME).read_bytes() == (da3_export / MANIFEST_NAME).read_bytes()
-    for name in ("geometry.onnx", "camera.onnx"):
+    for name in ("geometry.onnx", "geometry_scaled.onnx", "camera.onnx"):
         assert (again / name).read_bytes() == (da3_export / name).read_bytes()
     before = _snapshot(again)
     assert main(["heads", "--checkpoint", str(path), "--cache", str(cache)]) == 0
@@ -230,6 +254,23 @@ def test_the_cache_does_not_reuse_an_export_of_another_fourrc_or_opset(fp32_expo
     with pytest.raises(StaleExportError, match="fourrc 0.0.1"):
         check_export(older, info.hash, made_by=made_by())
     assert not _valid(fp32_export, info.hash, False, opset=21)
+
+
+def test_an_export_of_the_format_before_the_scaled_head_is_not_reused(fp32_export, tmp_path, tiny_model):
+    """A cache entry of format 1 (no geometry_scaled.onnx) is stale: ensure_export makes it again
+    (as for another fourrc) instead of the server loading heads without the scaled one."""
+    from fourrc.export.exporter import _valid
+
+    _, info = tiny_model
+    old = _copy(fp32_export, tmp_path, "format1")
+    m = json.loads((old / MANIFEST_NAME).read_text())
+    m["format_version"] = 1
+    del m["models"]["geometry_scaled"]
+    (old / "geometry_scaled.onnx").unlink()
+    (old / MANIFEST_NAME).write_text(json.dumps(m))
+    with pytest.raises(StaleExportError, match="format version 1"):
+        check_export(old, info.hash)
+    assert not _valid(old, info.hash, False)
 
 
 @pytest.mark.parametrize(

@@ -70,6 +70,37 @@ def test_geometry_matches_eager(heads, tiny_model, make_latents, grid, batch):
         assert np.abs(ref[name]).max() > 0.5 and ref[name].std() > 1e-2, name
 
 
+@pytest.mark.parametrize("divisor", [2, 4])
+@pytest.mark.parametrize("batch", BATCHES)
+@pytest.mark.parametrize("grid", GRIDS)
+def test_scaled_geometry_matches_eager_scaled(heads, tiny_model, make_latents, grid, batch, divisor):
+    """geometry_scaled.onnx at scale 1/k equals the eager head with out_size (H // k, W // k), and
+    its cameras are geometry.onnx's, the intrinsics moved to the grid's pixels."""
+    from fourrc.export import output_grid
+    from fourrc.model.geometry import intrinsics_of_grid
+
+    model, _ = tiny_model
+    h, w = grid
+    H, W = 14 * h, 14 * w
+    size = (H // divisor, W // divisor)
+    lat = make_latents(batch, h, w, seed=400 + 10 * h + w + batch + divisor)
+    tokens, cam = torch.from_numpy(lat["patch_tokens"]), torch.from_numpy(lat["camera_token"])
+    with torch.inference_mode():
+        ref = {k: v.numpy() for k, v in model.geometry_head(tokens, cam, out_size=size).items()}
+    feeds = {"patch_tokens": lat["patch_tokens"], "camera_token": lat["camera_token"]}
+    got = heads.geometry_scaled.run({**feeds, "output_grid": output_grid(batch, h, w, divisor)})
+    assert got["depth"].shape == got["depth_conf"].shape == got["ray_conf"].shape == (batch, *size)
+    assert got["rays"].shape == (batch, *size, 6) and got["points"].shape == (batch, *size, 3)
+    _assert_close(got, ref, ref, ATOL, RTOL, f"scaled geometry 1/{divisor} b={batch} grid={grid}")
+    for name in ("depth", "rays", "points"):
+        assert np.abs(ref[name]).max() > 0.5 and ref[name].std() > 1e-2, name
+    full = heads.geometry.run(feeds)
+    np.testing.assert_allclose(got["extrinsics"], full["extrinsics"], atol=ATOL, rtol=RTOL)
+    K_s = intrinsics_of_grid(torch.from_numpy(full["intrinsics"]), (H, W), size).numpy()
+    np.testing.assert_allclose(got["intrinsics"], K_s, atol=ATOL, rtol=RTOL)
+    assert got["intrinsics"][0, 0, 0] < full["intrinsics"][0, 0, 0] / (divisor - 0.5)  # really rescaled
+
+
 @pytest.mark.parametrize("batch", BATCHES)
 @pytest.mark.parametrize("grid", GRIDS)
 def test_motion_matches_eager(heads, tiny_model, make_latents, grid, batch):

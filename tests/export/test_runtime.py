@@ -59,7 +59,8 @@ def test_not_an_export_folder(tmp_path):
 
 def test_session_settings(heads, tiny_model):
     assert heads.checkpoint_hash == tiny_model[1].hash
-    assert set(heads.sessions()) == {"geometry", "camera", "motion"}
+    assert set(heads.sessions()) == {"geometry", "geometry_scaled", "camera", "motion"}
+    assert heads.scale_divisors == (1, 2, 4)
     for s in heads.sessions().values():
         opts = s.session.get_session_options()
         assert opts.intra_op_num_threads == 2
@@ -67,6 +68,7 @@ def test_session_settings(heads, tiny_model):
         assert opts.get_session_config_entry("session.intra_op.allow_spinning") == "0"
         assert s.providers[-1] == "CPUExecutionProvider"
     assert heads.geometry.input_names == ("patch_tokens", "camera_token")
+    assert heads.geometry_scaled.input_names == ("patch_tokens", "camera_token", "output_grid")
     assert heads.camera.input_names == ("camera_token", "image_size")
     assert heads.motion.input_names == ("source_tokens", "target_tokens", "target_time_token")
     assert heads.motion.output_names == ("motion", "motion_conf")
