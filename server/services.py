@@ -214,6 +214,7 @@ class Services:
                 load_heads, Path(export_dir), info.hash, self.settings.ort_threads, name="load-heads"
             )
             self.query = self._query_service(self.sessions, info.hash)
+            self.model_info.scales = [1.0 / k for k in self.sessions.scale_divisors]
             if self.settings.runs_embedded_worker:
                 self._start_worker(model, info)
             else:
@@ -261,10 +262,13 @@ class Services:
                 metrics=self.metrics,
             )
 
+        # The scaled geometry head has a batcher of its own: its calls never merge with the
+        # full-resolution head's (another graph), and its own key keeps scales apart.
         batchers = HeadBatchers(
             geometry=batcher("geometry", sessions.geometry),
             camera=DirectHead("camera", sessions.camera.run, self.metrics),
             motion=batcher("motion", sessions.motion) if sessions.motion is not None else None,
+            geometry_scaled=batcher("geometry_scaled", sessions.geometry_scaled),
         )
         return QueryService(
             self.store,

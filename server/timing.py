@@ -4,8 +4,8 @@ Each HTTP request gets a fresh :class:`Timings` (set by ``api.server_timing.Serv
 through the :data:`CURRENT` context variable); the layers that spend the time add to it:
 
 - ``fetch``: reading the request's frame latents (hot cache or store, checksum, fp16 decode);
-- ``geometry``, ``camera``, ``motion``: the ONNX Runtime calls of that head that answered the
-  request, timed inside the worker thread (the bare ``session.run``; a call merged with other
+- ``geometry``, ``geometry_scaled`` (a query at scale < 1), ``camera``, ``motion``: the ONNX
+  Runtime calls of that head that answered the request, timed inside the worker thread (the bare ``session.run``; a call merged with other
   requests' items counts whole for each of them);
 - ``queue``: time the request's head calls waited for the head (the batcher's wait and other
   requests' calls ahead of it);
@@ -23,7 +23,7 @@ import contextlib
 import time
 from contextvars import ContextVar
 
-ORDER = ("fetch", "queue", "camera", "geometry", "motion", "render", "total")
+ORDER = ("fetch", "queue", "camera", "geometry", "geometry_scaled", "motion", "render", "total")
 
 
 class Timings:

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, WithJsonSchema
 
 Array = list[Any]  # an N-d array as nested lists (JSON) or {dtype, shape, data} (msgpack)
 # Request numbers are strict: `true` is not a frame index, nor "3" a pixel (no lax coercion).
@@ -47,6 +47,9 @@ class ModelInfo(BaseModel):
         "fp32", description="numerics of the ONNX heads answering queries (FOURRC_HEAD_PRECISION)"
     )
     preprocessing: Preprocessing | None = Field(None, description="the pre-processing this model's videos get")
+    scales: list[float] = Field(
+        [1.0], description="the output scales queries may ask for (`scale`): 1, and 0.5 and 0.25 with scaled heads"
+    )
 
 
 class VideoStatus(BaseModel):
@@ -122,22 +125,33 @@ class Limits(BaseModel):
 
 
 class QueryFields(BaseModel):
-    """Each present field is an array; which ones depends on ``fields``."""
+    """Each present field is an array; which ones depends on ``fields``.  (H, W) is the processed
+    frame; at ``scale`` 1/k every map is (Ho, Wo) = (H // k, W // k) instead."""
 
-    depth: Array | None = Field(None, description="(H, W) float32 z-depth, relative scale")
+    depth: Array | None = Field(None, description="(H, W) float32 z-depth, relative scale; (Ho, Wo) at scale < 1")
     depth_conf: Array | None = Field(None, description="(H, W) depth confidence (>= 1)")
-    rays: Array | None = Field(None, description="(8h, 8w, 6) ray map: world direction then origin")
-    ray_conf: Array | None = Field(None, description="(8h, 8w) ray confidence")
+    rays: Array | None = Field(
+        None, description="(8h, 8w, 6) ray map: world direction then origin; (Ho, Wo, 6) at scale < 1"
+    )
+    ray_conf: Array | None = Field(None, description="(8h, 8w) ray confidence; (Ho, Wo) at scale < 1")
     extrinsics: Array | None = Field(None, description="(3, 4) world-to-camera [R|t], OpenCV convention")
-    intrinsics: Array | None = Field(None, description="(3, 3) pixel intrinsics of the processed frame")
+    intrinsics: Array | None = Field(
+        None,
+        description="(3, 3) pixel intrinsics of the returned maps: of the processed frame at scale 1, of the "
+        "(Ho, Wo) grid at scale < 1 (points are unprojected with them)",
+    )
     points: Array | None = Field(None, description="(H, W, 3) base point map P_i in world coordinates")
-    motion: Array | None = Field(None, description="(H, W, 3) displacement ΔP from t_source to t_target, world")
+    motion: Array | None = Field(
+        None,
+        description="(H, W, 3) displacement ΔP from t_source to t_target, world; at scale < 1 the full-resolution "
+        "ΔP resampled to (Ho, Wo)",
+    )
     motion_conf: Array | None = Field(None, description="(H, W) motion confidence (= depth_conf when target == source)")
     points_target: Array | None = Field(None, description="(H, W, 3) P_i(τ) = points + motion, world")
     colors: Array | None = Field(
         None,
         description="(H, W, 3) uint8 RGB of the source frame as the encoder saw it: "
-        "the colour of each point of points / points_target",
+        "the colour of each point of points / points_target (at scale < 1 the pixel nearest each grid point)",
     )
 
 
@@ -160,6 +174,11 @@ class BatchQuery(BaseModel):
     video_id: str
     pairs: list[QueryPair] = Field(min_length=1)
     fields: list[str] | None = Field(None, description="as in GET /query; default by pair")
+    # Any value is let through to the query's own check, so that every value not served is the
+    # documented 422 invalid_scale; the schema says what is served.
+    scale: Annotated[Any, WithJsonSchema({"type": "number", "enum": [1, 0.5, 0.25]})] = Field(
+        1, description="output resolution of every pair, as in GET /query: 1, 0.5 or 0.25"
+    )
 
 
 class BatchResult(BaseModel):

@@ -7,6 +7,9 @@ concurrent requests share ONNX Runtime calls.
 Every answer is in the world frame of frame 0's camera (the paper's; ``fourrc.model.world_frame``):
 the heads answer in the encoder's reference view, and the answers are re-expressed with frame 0's
 camera, decoded once per video from the cached camera tokens (the ``cams`` extra, hot-cached).
+
+At scale 1/k (``scale=``, :mod:`fourrc.server.query.scale`) the geometry comes from the scaled
+geometry head, and the motion head's full-resolution ΔP is resampled to the same grid.
 """
 
 from __future__ import annotations
@@ -25,18 +28,22 @@ from fourrc.server.heads.batcher import DirectHead, HeadBatcher, Overloaded
 from fourrc.server.ingest.identity import public_id
 from fourrc.server.jobs.records import ACTIVE, JobStore
 from fourrc.server.query.fields import GEOMETRY_FIELDS, MOTION_FIELDS
-from fourrc.server.query.sampling import bilinear
+from fourrc.server.query.sampling import bilinear, grid_coordinates, resize_align_corners
+from fourrc.server.query.scale import output_size
 from fourrc.server.store import HotFrameCache, LatentStore, StoreUnavailable, VideoGone, VideoMeta
 from fourrc.server.store.frame_images import decode_png, image_name
 
 
 @dataclass
 class HeadBatchers:
-    """The batchers of the heads a deployment has (motion is None for a geometry-only model)."""
+    """The batchers of the heads a deployment has (motion is None for a geometry-only model).
+    ``geometry_scaled`` answers every scale < 1: its calls of different scales have inputs of
+    different shapes, which the batcher never merges."""
 
     geometry: HeadBatcher
     camera: DirectHead
     motion: HeadBatcher | None
+    geometry_scaled: HeadBatcher | None = None
 
 
 class QueryService:
@@ -158,13 +165,22 @@ class QueryService:
             raise Unavailable(f"{exc}; retry shortly", retry_after_s=1) from exc
 
     # -- head calls --------------------------------------------------------------------------
-    async def geometry(self, meta: VideoMeta, frames: list[FrameLatent]) -> dict[str, np.ndarray]:
-        """The geometry head's outputs for ``frames``, in frame 0's camera."""
+    async def geometry(self, meta: VideoMeta, frames: list[FrameLatent], divisor: int = 1) -> dict[str, np.ndarray]:
+        """The geometry head's outputs for ``frames``, in frame 0's camera, at scale 1/divisor
+        (every map (H // k, W // k), the intrinsics in its pixels)."""
         feeds = {
             "patch_tokens": np.stack([f.patch_tokens for f in frames]).astype(np.float32),
             "camera_token": np.stack([f.camera_token for f in frames]).astype(np.float32),
         }
-        out, first = await gather_or_cancel(self._call(self.heads.geometry, feeds), self.first_camera(meta))
+        head = self.heads.geometry
+        if divisor != 1:
+            if self.heads.geometry_scaled is None:
+                raise Unprocessable("this server's heads answer scale 1 only", code="invalid_scale")
+            head = self.heads.geometry_scaled
+            # only the shape of output_grid is read; it carries the batch dim so that the batcher
+            # can split and merge it with the tokens
+            feeds["output_grid"] = np.zeros((len(frames), *output_size(meta.image_size, divisor)), np.uint8)
+        out, first = await gather_or_cancel(self._call(head, feeds), self.first_camera(meta))
         return rebase_outputs(out, first)
 
     async def motion(
@@ -185,9 +201,12 @@ class QueryService:
         return rebase_outputs(out, first)
 
     # -- queries -----------------------------------------------------------------------------
-    async def query_pairs(self, meta: VideoMeta, pairs: list[tuple[int, int]], fields: tuple[str, ...]) -> list[dict]:
+    async def query_pairs(
+        self, meta: VideoMeta, pairs: list[tuple[int, int]], fields: tuple[str, ...], divisor: int = 1
+    ) -> list[dict]:
         """Answers for (source, target) frame pairs, computed with batched head calls: one
-        geometry call over the distinct sources and one motion call over the moving pairs."""
+        geometry call over the distinct sources and one motion call over the moving pairs; every
+        map at scale 1/divisor."""
         moving = [k for k, (s, t) in enumerate(pairs) if s != t]
         want_motion = any(f in MOTION_FIELDS for f in fields)
         sources = sorted({s for s, _ in pairs})
@@ -199,7 +218,7 @@ class QueryService:
         heads_run = needed_geo or (want_motion and bool(moving))  # else only colours: no latent is read
         needed = set(sources) | ({t for k, (_, t) in enumerate(pairs) if k in moving} if want_motion else set())
         frames = await self.frames(meta, sorted(needed)) if heads_run else {}
-        geo_task = self.geometry(meta, [frames[s] for s in sources]) if needed_geo else None
+        geo_task = self.geometry(meta, [frames[s] for s in sources], divisor) if needed_geo else None
         mot_task = (
             self.motion(meta, [frames[pairs[k][0]] for k in moving], [frames[pairs[k][1]] for k in moving])
             if want_motion and moving
@@ -207,6 +226,12 @@ class QueryService:
         )
         colors_task = gather_or_cancel(*(self.frame_rgb(meta, s) for s in sources)) if "colors" in fields else _none()
         geo, mot, rgb = await gather_or_cancel(geo_task or _none(), mot_task or _none(), colors_task)
+        size = output_size(meta.image_size, divisor)
+        if divisor != 1:  # the motion head decodes the full frame; its maps join the geometry's grid
+            if mot is not None:
+                mot = {k: resize_align_corners(mot[k], size) for k in ("motion", "motion_conf")}
+            if rgb is not None:
+                rgb = [nearest_pixels(image, size) for image in rgb]
         row_of = {s: r for r, s in enumerate(sources)}
         motion_row = {k: r for r, k in enumerate(moving)}
         results = []
@@ -219,7 +244,7 @@ class QueryService:
                 out.update({f: g[f] for f in fields if f in GEOMETRY_FIELDS})
             if want_motion:
                 if s == t:  # zero by definition (paper §3.1); the head is not run
-                    delta = np.zeros((*meta.image_size, 3), np.float32)
+                    delta = np.zeros((*size, 3), np.float32)
                     conf = g["depth_conf"]
                 else:
                     delta = mot["motion"][motion_row[k]]
@@ -329,6 +354,15 @@ class QueryService:
         except ValueError as exc:  # corrupt in the store: a miss, never wrong colours
             await self._drop_corrupt(meta)
             raise video_gone(meta.video_id) from exc
+
+
+def nearest_pixels(image: np.ndarray, size: tuple[int, int]) -> np.ndarray:
+    """``image`` (H, W, C) at the pixels nearest the (Ho, Wo) grid's align-corners positions:
+    the colours of a scaled answer's points are pixels the encoder saw, not blends."""
+    H, W = image.shape[:2]
+    rows = np.rint(grid_coordinates(H, size[0])).astype(np.int64)
+    cols = np.rint(grid_coordinates(W, size[1])).astype(np.int64)
+    return image[rows[:, None], cols[None, :]]
 
 
 # /tracks: motion-head calls of one request in flight at once (chunks of 8 targets each).

@@ -12,6 +12,7 @@ from fourrc.server.api.schemas import BatchQuery, BatchResult, QueryResult
 from fourrc.server.api.wire import array_response
 from fourrc.server.errors import Unprocessable
 from fourrc.server.query.fields import FIELDS_DOC, parse_fields
+from fourrc.server.query.scale import SCALE_DOC, SCALE_TEXTS, parse_scale
 
 router = APIRouter(tags=["query"], dependencies=[Depends(get_tenant), Depends(reject_unknown_query)])
 
@@ -34,16 +35,20 @@ class PairParams:
         None, ge=0, le=1e7, description="target time in seconds, snapped to the nearest frame"
     )
     fields: str | None = Query(None, description=FIELDS_DOC)
+    # Read as text and checked by parse_scale, so that every value not served (0.3, "half",
+    # true) is the one documented 422 invalid_scale, not a generic validation error.
+    scale: str = Query("1", description=SCALE_DOC, json_schema_extra={"enum": list(SCALE_TEXTS)})
 
 
 async def _answer_pair(request: Request, video_id: str, p: PairParams, caller: QueryCaller):
     with caller.timer("query"):
+        divisor = parse_scale(p.scale, text=True)
         query = caller.query
         meta = await caller.video(video_id)
         query.frame_index(meta, p.source, "source")
         tgt = resolve_target(query, meta, p.source, p.target, p.target_time)
         selected = parse_fields(p.fields, moving=tgt != p.source)
-        (result,) = await query.query_pairs(meta, [(p.source, tgt)], selected)
+        (result,) = await query.query_pairs(meta, [(p.source, tgt)], selected, divisor)
         result.update(video_id=video_id, requested_time=p.target_time)
         return array_response(request, result)
 
@@ -80,6 +85,7 @@ async def get_video_query(
 )
 async def post_query(body: BatchQuery, request: Request, caller: QueryCaller = Depends(query_caller)):
     with caller.timer("batch"):
+        divisor = parse_scale(body.scale)
         query = caller.query
         if len(body.pairs) > query.max_batch_pairs:
             raise Unprocessable(f"{len(body.pairs)} pairs; the limit is {query.max_batch_pairs}", code="too_many_pairs")
@@ -91,7 +97,7 @@ async def post_query(body: BatchQuery, request: Request, caller: QueryCaller = D
             requested.append(p.target_time)
         # one field selection for the batch: explicit, or the defaults of a moving pair
         selected = parse_fields(body.fields, moving=any(s != t for s, t in pairs))
-        results = await query.query_pairs(meta, pairs, selected)
+        results = await query.query_pairs(meta, pairs, selected, divisor)
         for r, req in zip(results, requested):
             r.update(video_id=body.video_id, requested_time=req)
         return array_response(request, {"video_id": body.video_id, "results": results})
