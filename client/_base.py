@@ -275,6 +275,16 @@ def _fields_list(fields: Any) -> list[str] | None:
     return list(fields)
 
 
+def _scale(value: Any) -> float | None:
+    """A query's ``scale`` as sent (None: not sent, the server's default 1); the server says
+    which scales it serves (``model_info().scales``) and refuses others (``invalid_scale``)."""
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise TypeError(f"scale must be a number (1, 0.5 or 0.25), not {type(value).__name__}")
+    return float(value)
+
+
 def _int(value: Any, what: str) -> int:
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
         raise TypeError(f"{what} must be an int frame index, not {type(value).__name__}")
@@ -519,6 +529,7 @@ class _BaseClient:
         target_time: float | None,
         fields: Any,
         cls: type[QueryResult],
+        scale: Any = None,
     ) -> _Call:
         if target is not None and target_time is not None:
             raise ValueError("give target or target_time, not both")
@@ -528,6 +539,7 @@ class _BaseClient:
             "target": None if target is None else _int(target, "target"),
             "target_time": None if target_time is None else float(target_time),
             "fields": _fields_param(fields),
+            "scale": _scale(scale),
         }
         return _Call(
             "GET",
@@ -537,11 +549,17 @@ class _BaseClient:
             parse=lambda r: cls.from_dict(read_document(r), video_id),
         )
 
-    def _geometry_call(self, video_id: str, frame: int, fields: Any) -> _Call:
-        return self._query_get(video_id, frame, target=None, target_time=None, fields=fields, cls=Geometry)
+    def _geometry_call(self, video_id: str, frame: int, fields: Any, scale: Any = None) -> _Call:
+        return self._query_get(video_id, frame, target=None, target_time=None, fields=fields, cls=Geometry, scale=scale)
 
     def _motion_call(
-        self, video_id: str, source: int, target: int | None, target_time: float | None, fields: Any
+        self,
+        video_id: str,
+        source: int,
+        target: int | None,
+        target_time: float | None,
+        fields: Any,
+        scale: Any = None,
     ) -> _Call:
         if target is None and target_time is None:
             raise ValueError("motion() needs a target frame or a target_time")
@@ -552,23 +570,30 @@ class _BaseClient:
             target_time=target_time,
             fields=MOTION_DEFAULT_FIELDS if fields is None else fields,
             cls=Motion,
+            scale=scale,
         )
 
-    def _points_call(self, video_id: str, source: int, target: int | None, target_time: float | None) -> _Call:
+    def _points_call(
+        self, video_id: str, source: int, target: int | None, target_time: float | None, scale: Any = None
+    ) -> _Call:
         still = target_time is None and (target is None or target == source)
         fields = ("points", "depth_conf", "colors") if still else ("points_target", "motion_conf", "colors")
-        call = self._query_get(video_id, source, target=target, target_time=target_time, fields=fields, cls=QueryResult)
+        call = self._query_get(
+            video_id, source, target=target, target_time=target_time, fields=fields, cls=QueryResult, scale=scale
+        )
         parse = call.parse
         call.parse = lambda r: parse(r).point_map()
         return call
 
-    def _batch_call(self, video_id: str, pairs: Any, fields: Any) -> _Call:
+    def _batch_call(self, video_id: str, pairs: Any, fields: Any, scale: Any = None) -> _Call:
         body_pairs = [_pair(p) for p in pairs]
         if not body_pairs:
             raise ValueError("query() needs at least one pair")
         body = {"video_id": video_id, "pairs": body_pairs}
         if fields is not None:
             body["fields"] = _fields_list(fields)
+        if scale is not None:
+            body["scale"] = _scale(scale)
 
         def parse(r: httpx.Response) -> list[QueryResult]:
             doc = read_document(r)

@@ -107,17 +107,21 @@ class Video(VideoStatus):
                 raise w.timeout_error()
             time.sleep(w.poll_sleep(poll_interval))
 
-    def geometry(self, frame: int, fields: str | Sequence[str] | None = None) -> Geometry:
+    def geometry(
+        self, frame: int, fields: str | Sequence[str] | None = None, *, scale: float | None = None
+    ) -> Geometry:
         """Geometry of ``frame``: by default ``depth``, ``depth_conf``, ``extrinsics``,
         ``intrinsics`` and ``points``; ``fields`` selects others (``rays``, ``ray_conf``, the
-        aliases ``camera``, ``geometry``, ``all``).
+        aliases ``camera``, ``geometry``, ``all``).  ``scale`` (1, 0.5 or 0.25; default 1): every
+        map at (H // k, W // k) for scale 1/k, the intrinsics in pixels of those maps.
 
         Example::
 
             g = video.geometry(0, fields=["depth", "camera"])
             print(g.depth.shape, g.extrinsics)
+            small = video.geometry(0, scale=0.25)  # (H // 4, W // 4) maps, cheaper
         """
-        return self._client._run(self._client._geometry_call(self.id, frame, fields))
+        return self._client._run(self._client._geometry_call(self.id, frame, fields, scale))
 
     def motion(
         self,
@@ -126,39 +130,52 @@ class Video(VideoStatus):
         *,
         target_time: float | None = None,
         fields: str | Sequence[str] | None = None,
+        scale: float | None = None,
     ) -> Motion:
         """Motion of ``source``'s pixels to frame ``target`` (or to ``target_time`` seconds,
         snapped to the nearest frame): ``motion`` ΔP (H, W, 3), ``motion_conf`` and
-        ``points_target`` unless ``fields`` says otherwise.
+        ``points_target`` unless ``fields`` says otherwise; ``scale`` as in :meth:`geometry`
+        (the motion head decodes the full frame, its ΔP is resampled to the scaled grid).
 
         Example::
 
             m = video.motion(0, 5)
             print(m.target_time, abs(m.motion).max())
         """
-        return self._client._run(self._client._motion_call(self.id, source, target, target_time, fields))
+        return self._client._run(self._client._motion_call(self.id, source, target, target_time, fields, scale))
 
-    def points(self, source: int, target: int | None = None, *, target_time: float | None = None) -> PointMap:
+    def points(
+        self,
+        source: int,
+        target: int | None = None,
+        *,
+        target_time: float | None = None,
+        scale: float | None = None,
+    ) -> PointMap:
         """The world point map P_i(τ) of frame ``source`` at the target's time: the base points
-        when the target is the source (or omitted), else points + motion.
+        when the target is the source (or omitted), else points + motion; ``scale`` as in
+        :meth:`geometry` (a quarter of the points per side at 0.25).
 
         Example::
 
             video.points(0).to_ply("frame0.ply")
             video.points(0, 7).to_ply("frame0_at_7.ply")
         """
-        return self._client._run(self._client._points_call(self.id, source, target, target_time))
+        return self._client._run(self._client._points_call(self.id, source, target, target_time, scale))
 
-    def query(self, pairs: Iterable[Any], fields: str | Sequence[str] | None = None) -> list[QueryResult]:
+    def query(
+        self, pairs: Iterable[Any], fields: str | Sequence[str] | None = None, *, scale: float | None = None
+    ) -> list[QueryResult]:
         """A batch of pairs in one request (``POST /query``), answered with batched head calls.
         Each pair is ``(source, target)``, a source index, or a dict
-        ``{"source": i, "target": j}`` / ``{"source": i, "target_time": seconds}``.
+        ``{"source": i, "target": j}`` / ``{"source": i, "target_time": seconds}``; ``scale``
+        (as in :meth:`geometry`) applies to every pair.
 
         Example::
 
             results = video.query([(0, t) for t in range(video.frame_count)], fields="motion")
         """
-        return self._client._run(self._client._batch_call(self.id, pairs, fields))
+        return self._client._run(self._client._batch_call(self.id, pairs, fields, scale))
 
     def tracks(self, source: int, xy: Any, targets: Iterable[int] | None = None, coords: str = "processed") -> Tracks:
         """3D trajectories of pixels ``xy`` (K, 2) = (x, y) of frame ``source`` at ``targets``
@@ -488,9 +505,11 @@ class AsyncVideo(VideoStatus):
                 raise w.timeout_error()
             await _async_sleep(w.poll_sleep(poll_interval))
 
-    async def geometry(self, frame: int, fields: str | Sequence[str] | None = None) -> Geometry:
+    async def geometry(
+        self, frame: int, fields: str | Sequence[str] | None = None, *, scale: float | None = None
+    ) -> Geometry:
         """See :meth:`Video.geometry`.  Example: ``(await video.geometry(0)).depth``."""
-        return await self._client._run(self._client._geometry_call(self.id, frame, fields))
+        return await self._client._run(self._client._geometry_call(self.id, frame, fields, scale))
 
     async def motion(
         self,
@@ -499,17 +518,27 @@ class AsyncVideo(VideoStatus):
         *,
         target_time: float | None = None,
         fields: str | Sequence[str] | None = None,
+        scale: float | None = None,
     ) -> Motion:
         """See :meth:`Video.motion`.  Example: ``await video.motion(0, target_time=0.5)``."""
-        return await self._client._run(self._client._motion_call(self.id, source, target, target_time, fields))
+        return await self._client._run(self._client._motion_call(self.id, source, target, target_time, fields, scale))
 
-    async def points(self, source: int, target: int | None = None, *, target_time: float | None = None) -> PointMap:
+    async def points(
+        self,
+        source: int,
+        target: int | None = None,
+        *,
+        target_time: float | None = None,
+        scale: float | None = None,
+    ) -> PointMap:
         """See :meth:`Video.points`.  Example: ``(await video.points(0, 3)).to_ply("p.ply")``."""
-        return await self._client._run(self._client._points_call(self.id, source, target, target_time))
+        return await self._client._run(self._client._points_call(self.id, source, target, target_time, scale))
 
-    async def query(self, pairs: Iterable[Any], fields: str | Sequence[str] | None = None) -> list[QueryResult]:
+    async def query(
+        self, pairs: Iterable[Any], fields: str | Sequence[str] | None = None, *, scale: float | None = None
+    ) -> list[QueryResult]:
         """See :meth:`Video.query`.  Example: ``await video.query([(0, 1), (0, 2)])``."""
-        return await self._client._run(self._client._batch_call(self.id, pairs, fields))
+        return await self._client._run(self._client._batch_call(self.id, pairs, fields, scale))
 
     async def tracks(
         self, source: int, xy: Any, targets: Iterable[int] | None = None, coords: str = "processed"

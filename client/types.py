@@ -56,7 +56,8 @@ class ModelInfo:
     """The model a server answers with (``GET /model``); ``trained`` is False for the untrained
     stand-in, whose answers have the right shapes but no meaning.  ``format``: the checkpoint
     layout ("4rc" for the released weights); ``preprocessing``: how its videos' frames are
-    processed (``name``, ``resize``, ``normalization``, ``resolution``, ``max_frames``)."""
+    processed (``name``, ``resize``, ``normalization``, ``resolution``, ``max_frames``);
+    ``scales``: the output scales a query may ask for (``scale=``)."""
 
     hash: str
     preset: str
@@ -64,6 +65,7 @@ class ModelInfo:
     motion: bool
     format: str | None = None
     preprocessing: dict | None = None
+    scales: tuple[float, ...] = (1.0,)
 
     @classmethod
     def from_dict(cls, d: dict | None) -> ModelInfo | None:
@@ -76,6 +78,7 @@ class ModelInfo:
             motion=bool(d["motion"]),
             format=d.get("format"),
             preprocessing=d.get("preprocessing"),
+            scales=tuple(float(x) for x in d.get("scales") or (1.0,)),
         )
 
 
@@ -277,7 +280,8 @@ class QueryResult:
     ``ray_conf`` (8h, 8w), ``extrinsics`` (3, 4), ``intrinsics`` (3, 3), ``points`` (H, W, 3)) and
     motion to the target time (``motion`` (H, W, 3) = ΔP, ``motion_conf`` (H, W),
     ``points_target`` (H, W, 3) = points + motion), all in world coordinates; ``colors``
-    (H, W, 3) uint8, the source frame's pixels (the colour of each point).
+    (H, W, 3) uint8, the source frame's pixels (the colour of each point).  At ``scale`` 1/k
+    every map, rays included, is (H // k, W // k) and ``intrinsics`` are in its pixels.
     """
 
     video_id: str

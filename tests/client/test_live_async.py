@@ -65,6 +65,13 @@ async def test_async_every_method(anyio_backend, fourrc_server, sample_video, vi
         results = await v.query([(1, 4), {"source": 0, "target": 0}], fields="points_target")
         assert [type(r) for r in results] == [QueryResult, QueryResult]
         np.testing.assert_allclose(results[0].points_target, p.points, **TOL)
+        small = await v.geometry(1, scale=0.25)
+        assert small.depth.shape == (H // 4, W // 4)
+        assert (await v.motion(1, 4, scale=0.5)).motion.shape == (H // 2, W // 2, 3)
+        assert (await v.points(1, 4, scale=0.5)).points.shape == (H // 2, W // 2, 3)
+        (half,) = await v.query([(1, 4)], fields="points_target", scale=0.5)
+        np.testing.assert_allclose(half.points_target, (await v.points(1, 4, scale=0.5)).points, **TOL)
+        assert (await client.model_info()).scales == (1.0, 0.5, 0.25)
         tr = await v.tracks(1, [(3, 4), (W - 1, H - 1)], targets=[1, 4])
         assert isinstance(tr, Tracks) and tr.tracks.shape == (2, 2, 3)
         np.testing.assert_allclose(tr.tracks[1], p.points[[4, H - 1], [3, W - 1]], **TOL)

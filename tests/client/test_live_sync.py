@@ -165,6 +165,30 @@ def test_motion_and_points(video):
         video.motion(0)
 
 
+def test_scale_reaches_every_query_method(client, video):
+    H, W = video.image_size
+    assert client.model_info().scales == (1.0, 0.5, 0.25)
+    g = video.geometry(2, scale=0.5)
+    assert g.depth.shape == (H // 2, W // 2) and g.points.shape == (H // 2, W // 2, 3)
+    full = video.geometry(2)
+    assert g.intrinsics[0, 0] < full.intrinsics[0, 0] / 1.9  # in pixels of the returned maps
+    m = video.motion(0, 3, scale=0.25)
+    assert m.motion.shape == m.points_target.shape == (H // 4, W // 4, 3)
+    p = video.points(0, 3, scale=0.25)
+    assert p.points.shape == (H // 4, W // 4, 3) and p.colors.shape == (H // 4, W // 4, 3)
+    np.testing.assert_allclose(p.points, m.points_target, **TOL)
+    (r,) = video.query([(1, 4)], fields="all", scale=0.5)
+    assert r.rays.shape == (H // 2, W // 2, 6) and r.motion_conf.shape == (H // 2, W // 2)
+    with pytest.raises(BadRequestError) as info:
+        video.geometry(0, scale=0.3)
+    assert (info.value.status_code, info.value.code) == (422, "invalid_scale")
+    with pytest.raises(BadRequestError) as info:
+        video.query([0], scale=2)
+    assert info.value.code == "invalid_scale"
+    with pytest.raises(TypeError):
+        video.geometry(0, scale="0.5")
+
+
 def test_batch_query(video):
     t4 = video.timestamps[4]
     results = video.query([(0, 0), (0, 3), {"source": 1, "target_time": t4}, 2], fields=["points_target", "depth"])
