@@ -360,7 +360,8 @@ def machine_peak(threads: int, width: int = 384, tokens: int = 432, hw: tuple[in
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("export_dir", type=Path)
-    ap.add_argument("--head", default="motion", choices=("geometry", "camera", "motion"))
+    ap.add_argument("--head", default="motion", choices=("geometry", "geometry_scaled", "camera", "motion"))
+    ap.add_argument("--divisor", type=int, default=2, help="geometry_scaled: the scale 1/divisor")
     ap.add_argument("--grid", type=int, nargs=2, default=(18, 24), metavar=("H", "W"), help="patch grid")
     ap.add_argument("--threads", type=int, default=1)
     args = ap.parse_args(argv)
@@ -369,7 +370,7 @@ def main(argv=None) -> int:
 
     heads = load_heads(args.export_dir, threads=args.threads)
     sess = heads.sessions()[args.head]
-    feeds = sess.example_feeds(1, *args.grid, seed=0)
+    feeds = sess.example_feeds(1, *args.grid, seed=0, divisor=args.divisor)
     flops = count_flops(sess.path, {k: v.shape for k, v in feeds.items()}, feeds, split_stages=args.head == "motion")
     prof = profile_families(sess.path, feeds, args.threads, split_stages=args.head == "motion")
     peak = machine_peak(args.threads)
