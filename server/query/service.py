@@ -7,6 +7,9 @@ concurrent requests share ONNX Runtime calls.
 Every answer is in the world frame of frame 0's camera (the paper's; ``fourrc.model.world_frame``):
 the heads answer in the encoder's reference view, and the answers are re-expressed with frame 0's
 camera, decoded once per video from the cached camera tokens (the ``cams`` extra, hot-cached).
+
+At scale 1/k (``scale=``, :mod:`fourrc.server.query.scale`) the geometry comes from the scaled
+geometry head, and the motion head's full-resolution ΔP is resampled to the same grid.
 """
 
 from __future__ import annotations
@@ -25,18 +28,22 @@ from fourrc.server.heads.batcher import DirectHead, HeadBatcher, Overloaded
 from fourrc.server.ingest.identity import public_id
 from fourrc.server.jobs.records import ACTIVE, JobStore
 from fourrc.server.query.fields import GEOMETRY_FIELDS, MOTION_FIELDS
-from fourrc.server.query.sampling import bilinear
+from fourrc.server.query.sampling import bilinear, grid_coordinates, resize_align_corners
+from fourrc.server.query.scale import output_size
 from fourrc.server.store import HotFrameCache, LatentStore, StoreUnavailable, VideoGone, VideoMeta
 from fourrc.server.store.frame_images import decode_png, image_name
 
 
 @dataclass
 class HeadBatchers:
-    """The batchers of the heads a deployment has (motion is None for a geometry-only model)."""
+    """The batchers of the heads a deployment has (motion is None for a geometry-only model).
+    ``geometry_scaled`` answers every scale < 1: its calls of different scales have inputs of
+    different shapes, which the batcher never merges."""
 
     geometry: HeadBatcher
     camera: DirectHead
     motion: HeadBatcher | None
+    geometry_scaled: HeadBatcher | None = None
 
 
 class QueryService:
@@ -159,14 +166,23 @@ class QueryService:
 
     # -- head calls --------------------------------------------------------------------------
     async def geometry(
-        self, meta: VideoMeta, frames: list[FrameLatent], keep: set[str] | None = None
+        self, meta: VideoMeta, frames: list[FrameLatent], divisor: int = 1, keep: set[str] | None = None
     ) -> dict[str, np.ndarray]:
-        """The geometry head's outputs for ``frames`` (only those in ``keep``, if given), in frame 0's camera."""
+        """The geometry head's outputs for ``frames`` (only those in ``keep``, if given), in frame 0's
+        camera, at scale 1/divisor (every map (H // k, W // k), the intrinsics in its pixels)."""
         feeds = {
             "patch_tokens": np.stack([f.patch_tokens for f in frames]).astype(np.float32),
             "camera_token": np.stack([f.camera_token for f in frames]).astype(np.float32),
         }
-        out, first = await gather_or_cancel(self._call(self.heads.geometry, feeds), self.first_camera(meta))
+        head = self.heads.geometry
+        if divisor != 1:
+            if self.heads.geometry_scaled is None:
+                raise Unprocessable("this server's heads answer scale 1 only", code="invalid_scale")
+            head = self.heads.geometry_scaled
+            # only the shape of output_grid is read; it carries the batch dim so that the batcher
+            # can split and merge it with the tokens
+            feeds["output_grid"] = np.zeros((len(frames), *output_size(meta.image_size, divisor)), np.uint8)
+        out, first = await gather_or_cancel(self._call(head, feeds), self.first_camera(meta))
         if keep is not None:  # what is not answered is not re-expressed either
             out = {k: v for k, v in out.items() if k in keep}
         return rebase_outputs(out, first)
@@ -189,9 +205,12 @@ class QueryService:
         return rebase_outputs(out, first)
 
     # -- queries -----------------------------------------------------------------------------
-    async def query_pairs(self, meta: VideoMeta, pairs: list[tuple[int, int]], fields: tuple[str, ...]) -> list[dict]:
+    async def query_pairs(
+        self, meta: VideoMeta, pairs: list[tuple[int, int]], fields: tuple[str, ...], divisor: int = 1
+    ) -> list[dict]:
         """Answers for (source, target) frame pairs, computed with batched head calls: one
-        geometry call over the distinct sources and one motion call over the moving pairs."""
+        geometry call over the distinct sources and one motion call over the moving pairs; every
+        map at scale 1/divisor."""
         moving = [k for k, (s, t) in enumerate(pairs) if s != t]
         want_motion = any(f in MOTION_FIELDS for f in fields)
         sources = sorted({s for s, _ in pairs})
@@ -206,7 +225,7 @@ class QueryService:
         keep = {f for f in fields if f in GEOMETRY_FIELDS}
         keep |= {"points"} if "points_target" in fields else set()
         keep |= {"depth_conf"} if want_motion and len(moving) < len(pairs) else set()
-        geo_task = self.geometry(meta, [frames[s] for s in sources], keep) if needed_geo else None
+        geo_task = self.geometry(meta, [frames[s] for s in sources], divisor, keep) if needed_geo else None
         mot_task = (
             self.motion(meta, [frames[pairs[k][0]] for k in moving], [frames[pairs[k][1]] for k in moving])
             if want_motion and moving
@@ -214,6 +233,12 @@ class QueryService:
         )
         colors_task = gather_or_cancel(*(self.frame_rgb(meta, s) for s in sources)) if "colors" in fields else _none()
         geo, mot, rgb = await gather_or_cancel(geo_task or _none(), mot_task or _none(), colors_task)
+        size = output_size(meta.image_size, divisor)
+        if divisor != 1:  # the motion head decodes the full frame; its maps join the geometry's grid
+            if mot is not None:
+                mot = {k: resize_align_corners(mot[k], size) for k in ("motion", "motion_conf")}
+            if rgb is not None:
+                rgb = [nearest_pixels(image, size) for image in rgb]
         row_of = {s: r for r, s in enumerate(sources)}
         motion_row = {k: r for r, k in enumerate(moving)}
         results = []
@@ -226,7 +251,7 @@ class QueryService:
                 out.update({f: g[f] for f in fields if f in GEOMETRY_FIELDS})
             if want_motion:
                 if s == t:  # zero by definition (paper §3.1); the head is not run
-                    delta = np.zeros((*meta.image_size, 3), np.float32)
+                    delta = np.zeros((*size, 3), np.float32)
                     conf = g["depth_conf"]
                 else:
                     delta = mot["motion"][motion_row[k]]
@@ -255,7 +280,7 @@ class QueryService:
             )
         frames = await self.frames(meta, sorted({source, *targets}))
         geo, rgb = await gather_or_cancel(
-            self.geometry(meta, [frames[source]], {"points", "depth_conf"}), self.frame_rgb(meta, source)
+            self.geometry(meta, [frames[source]], keep={"points", "depth_conf"}), self.frame_rgb(meta, source)
         )
         base = bilinear(geo["points"], xy)[0]  # (K, 3)
         base_conf = bilinear(geo["depth_conf"], xy)[0]
@@ -338,6 +363,15 @@ class QueryService:
         except ValueError as exc:  # corrupt in the store: a miss, never wrong colours
             await self._drop_corrupt(meta)
             raise video_gone(meta.video_id) from exc
+
+
+def nearest_pixels(image: np.ndarray, size: tuple[int, int]) -> np.ndarray:
+    """``image`` (H, W, C) at the pixels nearest the (Ho, Wo) grid's align-corners positions:
+    the colours of a scaled answer's points are pixels the encoder saw, not blends."""
+    H, W = image.shape[:2]
+    rows = np.rint(grid_coordinates(H, size[0])).astype(np.int64)
+    cols = np.rint(grid_coordinates(W, size[1])).astype(np.int64)
+    return image[rows[:, None], cols[None, :]]
 
 
 # /tracks: motion-head calls of one request in flight at once (chunks of 8 targets each).
