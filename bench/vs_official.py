@@ -1,6 +1,6 @@
 """fourrc against the official 4RC code, in one run: the official ``Arc`` forward vs one ``POST /query``.
 
-    .venv/bin/python bench/vs_official.py --reference ../shared/reference/4rc \
+    .venv/bin/python bench/vs_official.py --reference DIR \
         [--python PY] [--frames 8 --height 196 --width 252] [--repeats 3] [--threads 2] [--json PATH]
 
 ``--reference DIR`` is a checkout of the official code with its harness (``reference_4rc.py``, see
