@@ -84,7 +84,8 @@ class LossConfig:
     ones separately and add the two means, so the few moving pixels of a clip weigh as much as
     all its static ones (the paper: one mean over all).  ``motion_epe``: weight of a plain mean
     EPE of ΔP over the moving pixels, without confidence (0 = none), which raising confidence on
-    static pixels cannot lower.  Moving = GT ‖ΔP‖ above ``losses.MOVING_EPS`` at some target.
+    static pixels cannot lower; ``motion_static_epe`` the same over the static pixels.  Moving = GT
+    ‖ΔP‖ above ``losses.MOVING_EPS`` at some target.
     ``correspondence``: weight of the auxiliary patch-matching loss on the encoder's tokens
     (``losses.correspondence_loss``, training only; 0 = none), ``correspondence_temperature`` its τ.
     """
@@ -101,6 +102,7 @@ class LossConfig:
     cam_parts: list[float] = field(default_factory=lambda: [1.0, 1.0, 1.0])
     motion_split: bool = False
     motion_epe: float = 0.0
+    motion_static_epe: float = 0.0
     correspondence: float = 0.0
     correspondence_temperature: float = 0.1
 
@@ -112,7 +114,11 @@ class OptimConfig:
     input makes its ReLU trunk die at the encoder's rate (``forward.init_camera_decoder_from_data``).
     ``clip``: ``global`` (one gradient norm over all parameters, clipped to ``grad_clip``) or
     ``per_module`` (each module's own: the motion head's DPT was measured at norms ~10^4-10^5
-    beside ~5 for the encoder, so a global clip shrinks every other module's step by as much)."""
+    beside ~5 for the encoder, so a global clip shrinks every other module's step by as much).
+    ``motion_lr_scale``: learning-rate multiplier of the motion head.  ``trainable``: comma-separated
+    parameter-name prefixes that train (e.g. ``motion_head``); empty = every parameter.  A phase
+    that freezes the encoder runs it without a graph (a motion-only phase then costs the encoder's
+    forward and the motion head's forward and backward)."""
 
     lr: float = 3e-4
     weight_decay: float = 0.05
@@ -121,7 +127,9 @@ class OptimConfig:
     min_lr_ratio: float = 0.05
     grad_clip: float = 1.0
     camera_lr_scale: float = 1.0
+    motion_lr_scale: float = 1.0
     clip: str = "global"
+    trainable: str = ""
 
 
 @dataclass
@@ -137,7 +145,9 @@ class TrainConfig:
     the start of the run (``forward.add_position_signal``; 0 = none).  ``camera_reinit``: restart the
     camera decoder from real camera tokens at the start of the run
     (``forward.init_camera_decoder_from_data``, on ``CAMERA_INIT_CLIPS`` clips of their own seed
-    stream).
+    stream).  ``reinit``: comma-separated parameter-name prefixes (e.g. ``motion_head``) that
+    ``init_from`` does not load: they start from the seeded init, to restart a module whose units
+    died in an earlier run (the training log's ``motion_live`` / ``cam_live`` at 0).
 
     ``batch_size``: clips per optimiser step, of one shape (``data.sample_batch``; clip 0 is the
     batch-1 clip; the loss is their mean, the lr is not rescaled; 1 = the paper's per-GPU batch).
@@ -160,6 +170,7 @@ class TrainConfig:
     camera_encoder: bool = False
     position_signal: float = 0.0
     camera_reinit: bool = False
+    reinit: str = ""
     batch_size: int = 1
     device: str = "auto"
     amp: bool = False
@@ -214,14 +225,16 @@ class TrainConfig:
             raise ValueError("data.long_side must be [min, max] with 28 <= min <= max")
         if not 0 < d.aspect[0] <= d.aspect[1]:
             raise ValueError("data.aspect must be [min, max] with 0 < min <= max")
-        if not self.optim.camera_lr_scale > 0:
-            raise ValueError("optim.camera_lr_scale must be > 0")
+        if not self.optim.camera_lr_scale > 0 or not self.optim.motion_lr_scale > 0:
+            raise ValueError("optim.camera_lr_scale and optim.motion_lr_scale must be > 0")
         if self.steps < 1:
             raise ValueError("steps must be >= 1")
         if self.batch_size < 1:
             raise ValueError("batch_size must be >= 1")
         if self.init_keys not in ("all", "shared"):
             raise ValueError(f"init_keys must be all or shared; got {self.init_keys!r}")
+        if self.reinit.strip() and not self.init_from:
+            raise ValueError("reinit restarts modules of init_from; set init_from or leave reinit empty")
         if not self.eval_every >= 0:
             raise ValueError("eval_every must be >= 0 (seconds; 0 = no held-out evaluation)")
         if not 1 <= d.dynamic_objects <= 6 or not 0 < d.dynamic_scale[0] <= d.dynamic_scale[1]:
@@ -261,6 +274,7 @@ class TrainConfig:
             "motion",
             "motion_grad",
             "motion_epe",
+            "motion_static_epe",
             "correspondence",
         ):
             if not getattr(loss, name) >= 0:

@@ -20,6 +20,7 @@ by ``tests/train/test_forward.py`` against ``FourRC.encode`` + ``decode_geometry
 
 from __future__ import annotations
 
+import contextlib
 import math
 
 import torch
@@ -57,7 +58,9 @@ def forward_train_batch(
     clip: one encoder pass, one DPT pass over the B·S frames, one motion-head pass over the
     B·(S-1) (query, target) pairs.  Returns :func:`forward_train`'s dict per clip."""
     B, S = images.shape[:2]
-    enc = model.encoder(images, timestamps.to(images.device), None, ref_view_strategy=ref_view_strategy)
+    frozen = not any(p.requires_grad for p in model.encoder.parameters())  # no graph to keep
+    with torch.set_grad_enabled(torch.is_grad_enabled() and not frozen):
+        enc = model.encoder(images, timestamps.to(images.device), None, ref_view_strategy=ref_view_strategy)
     pt = enc.patch_tokens  # (B, S, 4, h, w, 2C)
     pose_enc = model.geometry_head.pose_encoding(enc.camera_token.reshape(B * S, -1)).reshape(B, S, -1)
     outs = [
@@ -148,6 +151,24 @@ def camera_trunk_live(model, camera_tokens: torch.Tensor) -> float:
     with torch.no_grad():
         h = model.geometry_head.camera.backbone(camera_tokens.float())
     return float((h.std(0) > 1e-6).float().mean())
+
+
+@contextlib.contextmanager
+def motion_dpt_live(model):
+    """Within the block, ``live["motion"]`` is the fraction of the motion DPT's last hidden
+    channels (``output_conv2``'s ReLU, the only path from every earlier layer to ΔP) that are
+    positive at some pixel of the latest motion-head pass: the training log's ``motion_live``.
+    0 means a dead head: ΔP is a constant, and no gradient reaches anything before the last conv."""
+    live: dict[str, float] = {}
+
+    def hook(_module, _inputs, out):
+        live["motion"] = float((out.detach() > 0).transpose(0, 1).flatten(1).any(1).float().mean())
+
+    handle = model.motion_head.dpt.scratch.output_conv2[0].register_forward_hook(hook)
+    try:
+        yield live
+    finally:
+        handle.remove()
 
 
 @torch.no_grad()

@@ -39,6 +39,7 @@ from .forward import (
     forward_train_batch,
     init_camera_decoder_from_data,
     init_for_training,
+    motion_dpt_live,
 )
 from .losses import total_loss
 from .targets import build_targets
@@ -48,7 +49,17 @@ LOG = "log.jsonl"
 EVAL_LOG = "eval.jsonl"
 # Keys that change where and how fast a run computes, not what: a run may resume elsewhere.
 HARDWARE_KEYS = frozenset({"device", "workers", "threads"})
-TERMS = ("depth", "depth_grad", "ray", "cam", "motion", "motion_grad", "motion_epe", "correspondence")
+TERMS = (
+    "depth",
+    "depth_grad",
+    "ray",
+    "cam",
+    "motion",
+    "motion_grad",
+    "motion_epe",
+    "motion_static_epe",
+    "correspondence",
+)
 
 
 def lr_factor(step: int, cfg: TrainConfig) -> float:
@@ -85,6 +96,11 @@ def build_model(cfg: TrainConfig, initialise: bool = True) -> FourRC:
                 init_for_training(model)
         sd = loaded.state_dict()
         own = model.state_dict()
+        fresh = tuple(p.strip() for p in cfg.reinit.split(",") if p.strip())
+        unknown = [p for p in fresh if not any(k.startswith(p) for k in own)]
+        if unknown:
+            raise ValueError(f"reinit: no parameter starts with {unknown}")
+        sd = {k: v for k, v in sd.items() if not k.startswith(fresh)} if fresh else sd
         if cfg.init_keys == "shared":
             sd = {k: v for k, v in sd.items() if k in own and own[k].shape == v.shape}
         dropped = sorted(k for k in sd if k not in own)
@@ -93,10 +109,9 @@ def build_model(cfg: TrainConfig, initialise: bool = True) -> FourRC:
                 f"init_from {cfg.init_from}: keys the model does not have: {dropped[:5]} (init_keys: shared allows it)"
             )
         res = model.load_state_dict({k: v for k, v in sd.items() if k in own}, strict=False)
-        if res.missing_keys and cfg.init_keys == "all":
-            raise ValueError(
-                f"init_from {cfg.init_from}: missing keys {res.missing_keys[:5]} (init_keys: shared allows it)"
-            )
+        missing = [k for k in res.missing_keys if not k.startswith(fresh)] if fresh else res.missing_keys
+        if missing and cfg.init_keys == "all":
+            raise ValueError(f"init_from {cfg.init_from}: missing keys {missing[:5]} (init_keys: shared allows it)")
     else:
         with torch.random.fork_rng(devices=[]):
             torch.manual_seed(cfg.seed)
@@ -133,21 +148,19 @@ def build_optimizer(model: torch.nn.Module, cfg: TrainConfig):
     """AdamW; no weight decay on biases, norms, tokens and embeddings (1-d parameters and the
     learned tokens / position table)."""
     o = cfg.optim
-    groups: dict[tuple[bool, bool], list] = {(c, d): [] for c in (False, True) for d in (True, False)}
+    scales = {"geometry_head.camera.": o.camera_lr_scale, "motion_head.": o.motion_lr_scale}
+    groups: dict[tuple[float, bool], list] = {}
     for name, p in model.named_parameters():
         if not p.requires_grad:
             continue
         no_decay = p.ndim <= 1 or name.endswith(("cls_token", "camera_token", "pos_embed", "base_token"))
-        groups[(name.startswith("geometry_head.camera."), not no_decay)].append(p)
-    # Group 0 (the encoder's weights) is the one whose lr the log reports.
+        scale = next((v for k, v in scales.items() if name.startswith(k)), 1.0)
+        groups.setdefault((scale, not no_decay), []).append(p)
+    # Group 0 (the first trainable module's weights, the encoder's in a full run) is the one whose
+    # lr the log reports.
     groups = [
-        {
-            "params": ps,
-            "weight_decay": o.weight_decay if decay else 0.0,
-            "lr": o.lr * (o.camera_lr_scale if cam else 1.0),
-        }
-        for (cam, decay), ps in groups.items()
-        if ps
+        {"params": ps, "weight_decay": o.weight_decay if decay else 0.0, "lr": o.lr * scale}
+        for (scale, decay), ps in groups.items()
     ]
     try:  # the fused kernel is ~4x faster on CPU than the default loop (same update rule)
         opt = torch.optim.AdamW(groups, lr=o.lr, betas=tuple(o.betas), fused=True)
@@ -155,6 +168,19 @@ def build_optimizer(model: torch.nn.Module, cfg: TrainConfig):
         opt = torch.optim.AdamW(groups, lr=o.lr, betas=tuple(o.betas))
     sched = torch.optim.lr_scheduler.LambdaLR(opt, lambda s: lr_factor(s, cfg))
     return opt, sched
+
+
+def apply_trainable(model, cfg: TrainConfig) -> None:
+    """Freeze every parameter outside ``cfg.optim.trainable`` (all train when it is empty)."""
+    prefixes = tuple(p.strip() for p in cfg.optim.trainable.split(",") if p.strip())
+    if not prefixes:
+        return
+    names = [n for n, _ in model.named_parameters()]
+    unknown = [p for p in prefixes if not any(n.startswith(p) for n in names)]
+    if unknown:
+        raise ValueError(f"optim.trainable: no parameter starts with {unknown}")
+    for name, p in model.named_parameters():
+        p.requires_grad_(name.startswith(prefixes))
 
 
 def clip_modules(model) -> dict[str, list]:
@@ -200,7 +226,7 @@ def train_step(model, opt, sched, cfg: TrainConfig, step: int, clips: list | Non
     L = cfg.loss
     images = torch.stack([c.images for c in clips]).to(dev)
     times = torch.stack([c.timestamps for c in clips]).to(dev)
-    with torch.autocast(dev.type, dtype=torch.bfloat16, enabled=cfg.amp):
+    with torch.autocast(dev.type, dtype=torch.bfloat16, enabled=cfg.amp), motion_dpt_live(model) as live:
         outs = forward_train_batch(
             model,
             images,
@@ -208,7 +234,7 @@ def train_step(model, opt, sched, cfg: TrainConfig, step: int, clips: list | Non
             [c.query for c in clips],
             cfg.data.ref_view_strategy,
             dense=bool(L.depth or L.depth_grad or L.ray),
-            motion=bool(L.motion or L.motion_grad),
+            motion=bool(L.motion or L.motion_grad or L.motion_epe or L.motion_static_epe),
         )
     losses, clip_terms = [], []
     for clip, out in zip(clips, outs):
@@ -244,6 +270,7 @@ def train_step(model, opt, sched, cfg: TrainConfig, step: int, clips: list | Non
         "data_sec": t_data,
         "ref": outs[0]["reference_view"],
         "cam_live": cam_live,
+        "motion_live": live.get("motion", float("nan")),
         "clips": len(clips),
         **{k: clips[0].info[k] for k in info},
     }
@@ -385,7 +412,7 @@ def load_state(path: Path, model, opt, sched) -> tuple[int, float]:
 class Progress:
     """A small progress line: step, loss terms (mean over the last ``every`` steps), the camera
     decoder's live fraction (``cam_live``; flagged when it is 0: the pose no longer depends on the
-    video), lr, clips/s (over the same window), ETA.  Rewrites one line on a terminal, prints lines
+    video) and the motion DPT's (``motion_live``, when the motion head runs; flagged at 0), lr, clips/s (over the same window), ETA.  Rewrites one line on a terminal, prints lines
     otherwise."""
 
     def __init__(self, total: int, every: int, stream=None) -> None:
@@ -411,6 +438,11 @@ class Progress:
         live_s = f"cam_live {live:.2f}" + (
             " (CAMERA DECODER DEAD: lower optim.camera_lr_scale, set camera_reinit)" if live == 0 else ""
         )
+        mlive = max((r.get("motion_live", float("nan")) for r in w), default=float("nan"))
+        if math.isfinite(mlive):
+            live_s += f" motion_live {mlive:.2f}" + (
+                " (MOTION HEAD DEAD: set reinit: motion_head)" if mlive == 0 else ""
+            )
         skipped = sum(bool(r.get("skipped")) for r in w)  # their NaN loss is left out of the means
         skipped_s = f" | SKIPPED {skipped} of {len(w)} steps (non-finite loss or gradient)" if skipped else ""
         line = (
@@ -511,6 +543,7 @@ def train(cfg: TrainConfig, resume: bool = False, stream=None, time_limit: float
     device = resolve_device(cfg.device)
     resuming = resume and ckpt.exists()
     model = build_model(cfg, initialise=not resuming).to(device)
+    apply_trainable(model, cfg)
     opt, sched = build_optimizer(model, cfg)
     start, elapsed = 0, 0.0
     if resuming:

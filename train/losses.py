@@ -26,7 +26,9 @@ gradients), the L1 norm over the 6 channels for rays, the Euclidean norm for 3-D
   the mean over all supervised pixels lets a clip whose objects cover 5 % of the image be met by
   predicting zero motion with high confidence on the static 95 %.  ``motion_split`` averages the
   moving and the static pixels separately and adds the two means; ``motion_epe`` adds a plain
-  mean ‖ΔP̂ − ΔP‖ over every valid moving pixel, which no confidence can discount.
+  mean ‖ΔP̂ − ΔP‖ over every valid moving pixel, which no confidence can discount, and
+  ``motion_static_epe`` the same over the static ones (a phase without the confidence term still
+  holds static pixels at zero).
 - **Correspondence** (ours, training only, off by default; ``LossConfig.correspondence``): an
   InfoNCE loss on the encoder's last-level patch tokens, from the synth's exact matches
   (``targets.patch_matches``): each query-frame patch's token must be closest, among frame k's
@@ -111,8 +113,8 @@ def moving_mask(gt_motion: torch.Tensor, valid: torch.Tensor) -> torch.Tensor:
 
 
 def moving_epe(pred: torch.Tensor, gt: torch.Tensor, moving: torch.Tensor, targets: list[int]) -> torch.Tensor:
-    """Plain mean ‖ΔP̂ − ΔP‖ over the ``moving`` (H, W) pixels and the K target frames; 0 with a
-    graph when nothing moves.  ``pred`` (K, H, W, 3), ``gt`` (S, H, W, 3)."""
+    """Plain mean ‖ΔP̂ − ΔP‖ over the ``moving`` (H, W) pixels (any pixel mask) and the K target
+    frames; 0 with a graph when the mask is empty.  ``pred`` (K, H, W, 3), ``gt`` (S, H, W, 3)."""
     if not bool(moving.any()):
         return (pred * 0).sum()
     return (pred[:, moving] - gt[targets][:, moving]).norm(dim=-1).mean()
@@ -212,11 +214,15 @@ def total_loss(
             )
         )
         total = total + cfg.motion * l_mot + cfg.motion_grad * l_mgrad
-        terms.update(motion=l_mot.item(), motion_grad=l_mgrad.item(), motion_epe=nan)
+        terms.update(motion=l_mot.item(), motion_grad=l_mgrad.item(), motion_epe=nan, motion_static_epe=nan)
         if cfg.motion_epe:
             l_epe = moving_epe(out["motion"], tgt.motion, moving, out["targets"])
             total = total + cfg.motion_epe * l_epe
             terms["motion_epe"] = l_epe.item()
+        if cfg.motion_static_epe:
+            l_sepe = moving_epe(out["motion"], tgt.motion, tgt.motion_valid & ~moving, out["targets"])
+            total = total + cfg.motion_static_epe * l_sepe
+            terms["motion_static_epe"] = l_sepe.item()
     else:
-        terms.update(motion=nan, motion_grad=nan, motion_epe=nan)
+        terms.update(motion=nan, motion_grad=nan, motion_epe=nan, motion_static_epe=nan)
     return total, terms

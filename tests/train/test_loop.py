@@ -289,6 +289,12 @@ def test_progress_line_flags_a_dead_camera_decoder():
         line = out.getvalue()
         assert f"cam_live {live:.2f}" in line and ("CAMERA DECODER DEAD" in line) == dead
         assert "step 2/4" in line and "2.000 clips/s" in line
+        assert "motion_live" not in line  # a run whose motion head does not run
+    out = io.StringIO()
+    p = Progress(total=2, every=2, stream=out)
+    for s in range(2):
+        p.update({**rec(s, 0.5), "motion_live": 0.0})
+    assert "motion_live 0.00 (MOTION HEAD DEAD" in out.getvalue()
 
 
 def test_zero_weighted_heads_are_skipped_and_the_camera_loss_is_unchanged(tmp_path):

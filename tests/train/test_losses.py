@@ -181,9 +181,12 @@ def test_total_loss_is_finite_and_differentiable(clip):
             "motion",
             "motion_grad",
             "motion_epe",
+            "motion_static_epe",
             "correspondence",
         }
-        assert all(math.isnan(terms[k]) for k in ("motion_epe", "correspondence"))  # weight 0: not computed
+        assert all(
+            math.isnan(terms[k]) for k in ("motion_epe", "motion_static_epe", "correspondence")
+        )  # weight 0: not computed
     loss.backward()
     assert model.motion_head.dpt.scratch.output_conv2[-1].weight.grad.abs().sum() > 0
     assert model.geometry_head.camera.fc_t.weight.grad.abs().sum() > 0

@@ -7,12 +7,13 @@ import json
 from pathlib import Path
 
 import numpy as np
+import pytest
 import torch
 
 from fourrc.model import FourRC, ModelConfig, load_checkpoint, save_checkpoint
 from fourrc.train.config import DataConfig, LossConfig, TrainConfig
 from fourrc.train.data import sample_clip
-from fourrc.train.loop import build_model, train
+from fourrc.train.loop import apply_trainable, build_model, build_optimizer, train
 from fourrc.train.losses import moving_epe, moving_mask, total_loss
 from fourrc.train.targets import build_targets
 
@@ -75,6 +76,33 @@ def test_split_motion_loss_makes_zero_motion_cost_more_and_the_plain_epe_is_the_
     assert float(moving_epe(exact, tgt.motion, none, out["targets"])) == 0.0
 
 
+def test_a_motion_only_phase_trains_the_motion_head_alone_on_the_plain_epe(tmp_path):
+    cfg = TrainConfig.load(SMOKE)
+    cfg.preset, cfg.run_dir, cfg.name, cfg.steps = "4rc-tiny", str(tmp_path), "motion-only", 2
+    cfg.data = DataConfig(frames=[3, 3], long_side=[42, 42], min_short_side=28, dynamic_p=1.0)
+    cfg.loss = LossConfig(
+        depth=0, depth_grad=0, ray=0, cam=0, motion=0, motion_grad=0, motion_epe=1, motion_static_epe=1
+    )
+    cfg.optim.trainable, cfg.optim.lr, cfg.optim.motion_lr_scale = "motion_head", 1e-3, 2.0
+    before = build_model(cfg).state_dict()
+    train(cfg, stream=open("/dev/null", "w"))
+    after = load_checkpoint(tmp_path / "motion-only" / "final")[0].state_dict()
+    changed = {k for k in before if not torch.equal(before[k].half().float(), after[k].float())}
+    assert changed and all(k.startswith("motion_head.") for k in changed), sorted(changed)[:5]
+    assert any(k.startswith("motion_head.decoder.") for k in changed)
+    recs = [json.loads(line) for line in (tmp_path / "motion-only" / "log.jsonl").read_text().splitlines()]
+    assert all(r["motion_epe"] >= 0 and r["motion_static_epe"] > 0 and np.isnan(r["depth"]) for r in recs)
+    assert any(r["motion_epe"] > 0 for r in recs)  # a clip's objects may all be out of view
+    model = build_model(cfg)
+    apply_trainable(model, cfg)
+    opt, _ = build_optimizer(model, cfg)
+    assert {g["initial_lr"] for g in opt.param_groups} == {2e-3}
+    assert sum(len(g["params"]) for g in opt.param_groups) == len(list(model.motion_head.parameters()))
+    cfg.optim.trainable = "motion_hed"
+    with pytest.raises(ValueError, match="motion_hed"):
+        apply_trainable(model, cfg)
+
+
 def test_init_keys_shared_takes_the_other_designs_encoder_and_geometry_head(tmp_path):
     torch.manual_seed(1)
     src = FourRC(ModelConfig(preset="tiny"))  # fourrc's first design
@@ -99,6 +127,51 @@ def test_init_keys_shared_takes_the_other_designs_encoder_and_geometry_head(tmp_
     assert "encoder.time_token" not in shared and any(k.startswith("motion_head.decoder.") for k in set(own) - shared)
     for k, v in own.items():
         assert torch.equal(v, theirs[k] if k in shared else seeded[k]), k
+
+
+def test_reinit_restarts_a_dead_motion_head_and_motion_live_sees_it(tmp_path):
+    """A motion head whose last hidden ReLU layer died gives a constant ΔP and no gradient before
+    its last conv; ``motion_live`` reads 0 and ``reinit: motion_head`` starts it afresh from the
+    seeded init while every other weight still comes from ``init_from``."""
+    from fourrc.train.data import sample_batch
+    from fourrc.train.forward import forward_train_batch, motion_dpt_live
+
+    torch.manual_seed(3)
+    dead = FourRC(ModelConfig(preset="4rc-tiny"))
+    with torch.no_grad():
+        dead.motion_head.dpt.scratch.output_conv2[0].bias.fill_(-1e4)
+    save_checkpoint(dead, tmp_path / "dead")
+    cfg = TrainConfig.load(SMOKE)
+    cfg.preset, cfg.init_from, cfg.run_dir = "4rc-tiny", str(tmp_path / "dead"), str(tmp_path)
+    cfg.data = DataConfig(frames=[3, 3], long_side=[42, 42], min_short_side=28, dynamic_p=1.0)
+    clips = sample_batch(cfg.data, None, 0, 0, 2)
+
+    def motion_and_live(model):
+        with torch.no_grad(), motion_dpt_live(model) as live:
+            outs = forward_train_batch(
+                model,
+                torch.stack([c.images for c in clips]),
+                torch.stack([c.timestamps for c in clips]),
+                [c.query for c in clips],
+                cfg.data.ref_view_strategy,
+                dense=False,
+                motion=True,
+            )
+        return torch.stack([o["motion"] for o in outs]), live["motion"]
+
+    motion, live = motion_and_live(build_model(cfg))
+    assert live == 0.0 and torch.allclose(motion, motion.flatten(0, -2)[0].expand_as(motion))
+    cfg.reinit = "motion_head"
+    model = build_model(cfg)
+    motion, live = motion_and_live(model)
+    assert live > 0.5 and motion.std() > 0
+    seeded = build_model(TrainConfig.from_dict({**cfg.to_dict(), "init_from": None, "reinit": ""})).state_dict()
+    stored = load_checkpoint(tmp_path / "dead")[0].state_dict()
+    for k, v in model.state_dict().items():
+        assert torch.equal(v, seeded[k] if k.startswith("motion_head.") else stored[k]), k
+    cfg.reinit = "motion_hed"
+    with pytest.raises(ValueError, match="motion_hed"):
+        build_model(cfg)
 
 
 def test_held_out_curves_are_written_during_the_run(tmp_path):
