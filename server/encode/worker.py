@@ -198,9 +198,12 @@ class EncodeWorker:
                 task.cancel()
                 # its finally first: a progress report in flight lands before the hand-back
                 await asyncio.wait({task}, timeout=5)
-                log.info("handing job back on shutdown", extra={"video_id": delivery.video_id})
-                await self._hand_back(delivery)
-                self.handed_back = True
+                if task.done() and not task.cancelled():  # the cancel came after its last await
+                    log.info("job finished during shutdown", extra={"video_id": delivery.video_id})
+                else:
+                    log.info("handing job back on shutdown", extra={"video_id": delivery.video_id})
+                    await self._hand_back(delivery)
+                    self.handed_back = True
             except Exception:  # noqa: BLE001 - reported below; the delivery is reclaimed later
                 pass
         stopper.cancel()

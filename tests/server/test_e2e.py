@@ -298,7 +298,8 @@ def test_redis_worker_shutdown_hands_the_job_back(redis_deployment, synthetic_vi
     d = redis_deployment
     for w in d.workers:
         w.stop()
-    leaving = d.worker("leaving", FOURRC_WORKER_GRACE_S="0.2").wait_started()
+    # no grace: a job that finishes in the moment between SIGTERM and the cancel is not handed back
+    leaving = d.worker("leaving", FOURRC_WORKER_GRACE_S="0").wait_started()
     with httpx.Client(base_url=d.apis[1].url, timeout=120) as a:
         r = upload(a, TEST_DATA / "bikes.mp4", max_frames=40, resolution=252, start=0.5)
         assert r.status_code == 202, r.text
