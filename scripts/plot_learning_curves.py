@@ -5,7 +5,7 @@
 Each RUN_DIR is a ``fourrc train`` run directory (``fourrc.train.loop``):
 
 - ``log.jsonl``: one record per training step (``step``, ``loss``, the loss terms ``depth``,
-  ``depth_grad``, ``ray``, ``cam``, ``motion``, ``motion_grad``, ``motion_epe``,
+  ``depth_grad``, ``ray``, ``cam``, ``motion``, ``motion_grad``, ``motion_epe``, ``motion_static_epe``,
   ``correspondence`` (``fourrc.train.loop.TERMS``; NaN when off), ``sec`` = the step's seconds,
   ``clips``);
 - ``eval.jsonl`` (optional): one record per held-out evaluation and scene set, ``{"step",
@@ -48,7 +48,18 @@ OTHER_COLOURS = ("tab:green", "tab:purple", "tab:brown", "tab:pink")
 LOSS_COLOURS = dict(
     zip(
         LOSS_KEYS,
-        ("black", "tab:blue", "tab:cyan", "tab:green", "tab:red", "tab:orange", "tab:olive", "tab:purple", "tab:brown"),
+        (
+            "black",
+            "tab:blue",
+            "tab:cyan",
+            "tab:green",
+            "tab:red",
+            "tab:orange",
+            "tab:olive",
+            "tab:purple",
+            "tab:gray",
+            "tab:brown",
+        ),
         strict=True,
     )
 )
