@@ -72,6 +72,21 @@ class AugmentConfig:
     grayscale_p: float = 0.05
 
 
+# The weighted terms of the objective (LossConfig's weights of the same names), in the order the
+# training log and its plots give them.
+LOSS_TERMS = (
+    "depth",
+    "depth_grad",
+    "ray",
+    "cam",
+    "motion",
+    "motion_grad",
+    "motion_epe",
+    "motion_static_epe",
+    "correspondence",
+)
+
+
 @dataclass
 class LossConfig:
     """L = L_depth + L_ray + L_cam + L_motion (paper eq. 5), each with its weight.
@@ -265,18 +280,7 @@ class TrainConfig:
         for name, (lo, hi) in (("data.object_speed", d.object_speed), ("data.camera_speed", d.camera_speed)):
             if not 0 <= lo <= hi:
                 raise ValueError(f"{name} must be [min, max] with 0 <= min <= max")
-        for name in (
-            "alpha",
-            "depth",
-            "depth_grad",
-            "ray",
-            "cam",
-            "motion",
-            "motion_grad",
-            "motion_epe",
-            "motion_static_epe",
-            "correspondence",
-        ):
+        for name in ("alpha", *LOSS_TERMS):
             if not getattr(loss, name) >= 0:
                 raise ValueError(f"loss.{name} must be >= 0")
         if not all(w >= 0 for w in loss.cam_parts):

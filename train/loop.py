@@ -31,7 +31,7 @@ import torch
 
 from fourrc.model import FourRC, ModelConfig
 
-from .config import TrainConfig
+from .config import LOSS_TERMS, TrainConfig
 from .data import sample_batch, sample_clip
 from .forward import (
     add_position_signal,
@@ -49,17 +49,7 @@ LOG = "log.jsonl"
 EVAL_LOG = "eval.jsonl"
 # Keys that change where and how fast a run computes, not what: a run may resume elsewhere.
 HARDWARE_KEYS = frozenset({"device", "workers", "threads"})
-TERMS = (
-    "depth",
-    "depth_grad",
-    "ray",
-    "cam",
-    "motion",
-    "motion_grad",
-    "motion_epe",
-    "motion_static_epe",
-    "correspondence",
-)
+TERMS = LOSS_TERMS
 
 
 def lr_factor(step: int, cfg: TrainConfig) -> float:
