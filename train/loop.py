@@ -86,10 +86,7 @@ def build_model(cfg: TrainConfig, initialise: bool = True) -> FourRC:
                 init_for_training(model)
         sd = loaded.state_dict()
         own = model.state_dict()
-        fresh = tuple(p.strip() for p in cfg.reinit.split(",") if p.strip())
-        unknown = [p for p in fresh if not any(k.startswith(p) for k in own)]
-        if unknown:
-            raise ValueError(f"reinit: no parameter starts with {unknown}")
+        fresh = name_prefixes(cfg.reinit, own, "reinit")
         sd = {k: v for k, v in sd.items() if not k.startswith(fresh)} if fresh else sd
         if cfg.init_keys == "shared":
             sd = {k: v for k, v in sd.items() if k in own and own[k].shape == v.shape}
@@ -160,15 +157,21 @@ def build_optimizer(model: torch.nn.Module, cfg: TrainConfig):
     return opt, sched
 
 
-def apply_trainable(model, cfg: TrainConfig) -> None:
-    """Freeze every parameter outside ``cfg.optim.trainable`` (all train when it is empty)."""
-    prefixes = tuple(p.strip() for p in cfg.optim.trainable.split(",") if p.strip())
-    if not prefixes:
-        return
-    names = [n for n, _ in model.named_parameters()]
+def name_prefixes(spec: str, names, setting: str) -> tuple[str, ...]:
+    """The comma-separated parameter-name prefixes of ``spec`` (``reinit``, ``optim.trainable``);
+    a prefix no name in ``names`` starts with is a ValueError naming ``setting``."""
+    prefixes = tuple(p.strip() for p in spec.split(",") if p.strip())
     unknown = [p for p in prefixes if not any(n.startswith(p) for n in names)]
     if unknown:
-        raise ValueError(f"optim.trainable: no parameter starts with {unknown}")
+        raise ValueError(f"{setting}: no parameter starts with {unknown}")
+    return prefixes
+
+
+def apply_trainable(model, cfg: TrainConfig) -> None:
+    """Freeze every parameter outside ``cfg.optim.trainable`` (all train when it is empty)."""
+    prefixes = name_prefixes(cfg.optim.trainable, [n for n, _ in model.named_parameters()], "optim.trainable")
+    if not prefixes:
+        return
     for name, p in model.named_parameters():
         p.requires_grad_(name.startswith(prefixes))
 

@@ -8,7 +8,7 @@ import pytest
 import torch
 
 from fourrc.model import geometry
-from fourrc.train.config import DataConfig, LossConfig
+from fourrc.train.config import LOSS_TERMS, DataConfig, LossConfig
 from fourrc.train.data import sample_clip
 from fourrc.train.losses import (
     camera_loss,
@@ -173,17 +173,7 @@ def test_total_loss_is_finite_and_differentiable(clip):
     tgt = build_targets(clip, out["reference_view"], out["ray_hw"])
     for frac in (None, 0.25):
         loss, terms = total_loss(out, tgt, LossConfig(), clip.query, frac)
-        assert torch.isfinite(loss) and set(terms) == {
-            "depth",
-            "depth_grad",
-            "ray",
-            "cam",
-            "motion",
-            "motion_grad",
-            "motion_epe",
-            "motion_static_epe",
-            "correspondence",
-        }
+        assert torch.isfinite(loss) and set(terms) == set(LOSS_TERMS)  # every term the log names
         assert all(
             math.isnan(terms[k]) for k in ("motion_epe", "motion_static_epe", "correspondence")
         )  # weight 0: not computed
