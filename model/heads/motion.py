@@ -106,7 +106,9 @@ class CrossAttention(nn.Module):
         k, v = kv.unbind(0)
         q, k = self.q_norm(q), self.k_norm(k)
         if self.rope is not None and pos_q is not None and pos_k is not None:
-            q, k = self.rope(q, pos_q), self.rope(k, pos_k)
+            table_q = self.rope.table(pos_q, self.head_dim, q.dtype)
+            table_k = table_q if pos_k is pos_q else self.rope.table(pos_k, self.head_dim, k.dtype)
+            q, k = self.rope.rotate(q, table_q), self.rope.rotate(k, table_k)
         out = F.scaled_dot_product_attention(q, k, v)
         return self.proj(out.transpose(1, 2).reshape(B, N, D))
 

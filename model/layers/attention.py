@@ -48,6 +48,7 @@ class Attention(nn.Module):
         q, k, v = qkv.unbind(0)  # (B, heads, N, D)
         q, k = self.q_norm(q), self.k_norm(k)
         if self.rope is not None and pos is not None:
-            q, k = self.rope(q, pos), self.rope(k, pos)
+            table = self.rope.table(pos, self.head_dim, q.dtype)  # one table for q and k
+            q, k = self.rope.rotate(q, table), self.rope.rotate(k, table)
         x = F.scaled_dot_product_attention(q, k, v, attn_mask=attn_mask)
         return self.proj(x.transpose(1, 2).reshape(B, N, C))

@@ -326,3 +326,33 @@ def test_time_token_is_fps_and_offset_invariant_and_changes_with_time(enc, enc_d
     assert not torch.allclose(o.time_token[:, :, -1], o.camera_token)
     # a DA3 (time-token-free) encoder ignores time altogether
     assert _run(enc_da3, x).time_token is None
+
+
+def _rope_per_half(q: torch.Tensor, pos: torch.Tensor, freq: float = 100.0) -> torch.Tensor:
+    """DA3's formula written out: each half rotated by its axis, rotate-half ``(a, b) -> (-b, a)``."""
+
+    def rope_1d(x, p):
+        d = x.shape[-1]
+        inv_freq = 1.0 / (freq ** (torch.arange(0, d, 2).float() / d))
+        angles = p.to(torch.float32)[..., None] * inv_freq
+        angles = torch.cat((angles, angles), dim=-1).to(x.dtype)[:, None]
+        half = d // 2
+        rotated = torch.cat((-x[..., half:], x[..., :half]), dim=-1)
+        return x * angles.cos() + rotated * angles.sin()
+
+    d = q.shape[-1] // 2
+    return torch.cat((rope_1d(q[..., :d], pos[..., 0]), rope_1d(q[..., d:], pos[..., 1])), dim=-1)
+
+
+@pytest.mark.parametrize("dtype", [torch.float32, torch.float16, torch.bfloat16])
+@pytest.mark.parametrize("head_dim", [16, 64, 96])
+def test_rope_one_pass_rotation_is_bit_identical_to_the_per_half_formula(dtype, head_dim):
+    rope = RotaryPositionEmbedding2D(100.0)
+    gen = torch.Generator().manual_seed(head_dim)
+    q = torch.randn(2, 3, 40, head_dim, generator=gen).to(dtype)
+    pos = torch.randint(0, 37, (2, 40, 2), generator=gen)
+    assert torch.equal(rope(q, pos), _rope_per_half(q, pos))
+    assert torch.equal(rope(q, pos[:1]), _rope_per_half(q, pos[:1]))  # positions broadcast over the batch
+    table = rope.table(pos, head_dim, dtype)  # one table serves queries and keys alike
+    k = torch.randn(2, 3, 40, head_dim, generator=gen).to(dtype)
+    assert torch.equal(rope.rotate(k, table), _rope_per_half(k, pos))
