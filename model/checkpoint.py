@@ -27,8 +27,9 @@ repository: fetched with ``huggingface_hub`` when online, read from its cache wh
 Key checking is strict otherwise: a missing, unexpected or mis-shaped key is a
 :class:`CheckpointError` naming the keys.  Floating tensors are loaded into fp32 whatever their stored dtype.
 
-``CheckpointInfo.hash``: sha256 (hex) over the weight file's bytes followed by the canonical JSON
-of ``{"format", "model"}``; stable across loads and machines.
+``CheckpointInfo.hash``: sha256 (hex) over the weight file's tensors (name, dtype, shape and data
+of each, by name; not the file's header) followed by the canonical JSON of ``{"format", "model"}``;
+stable across loads, machines and re-saves of the same weights.
 """
 
 from __future__ import annotations
@@ -36,6 +37,7 @@ from __future__ import annotations
 import hashlib
 import json
 import logging
+import struct
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -117,10 +119,31 @@ def _config_digest(fmt: str, config: ModelConfig) -> bytes:
 
 
 def _file_hash(weights: Path, fmt: str, config: ModelConfig) -> str:
+    """The hash of a safetensors file's tensors, not of its bytes: a file holds a JSON header
+    whose key order and ``__metadata__`` vary between writers (and between two saves of the same
+    weights), so each tensor is hashed as ``name|dtype|shape|`` and its data, by name, followed by
+    the config.  The same weights thus keep one hash, and with it their ONNX export and the
+    videos encoded by them."""
     h = hashlib.sha256()
     with open(weights, "rb") as f:
-        for chunk in iter(lambda: f.read(1 << 22), b""):
-            h.update(chunk)
+        try:
+            (size,) = struct.unpack("<Q", f.read(8))
+            header = json.loads(f.read(size))
+        except (struct.error, ValueError) as exc:
+            raise CheckpointError(f"{weights}: not a safetensors file ({exc})") from exc
+        base = 8 + size
+        for name in sorted(k for k in header if k != "__metadata__"):
+            entry = header[name]
+            start, end = entry["data_offsets"]
+            h.update(f"{name}|{entry['dtype']}|{tuple(entry['shape'])}|".encode())
+            f.seek(base + start)
+            remaining = end - start
+            while remaining:
+                chunk = f.read(min(remaining, 1 << 22))
+                if not chunk:
+                    raise CheckpointError(f"{weights}: truncated (tensor {name} ends past the file)")
+                h.update(chunk)
+                remaining -= len(chunk)
     h.update(_config_digest(fmt, config))
     return h.hexdigest()
 

@@ -65,6 +65,40 @@ def test_round_trip_identical_outputs_and_stable_hash(tmp_path, tiny, images):
     assert save_checkpoint(other, tmp_path / "other").hash != info.hash
 
 
+def _rewrite_header(src, dst, metadata: dict) -> None:
+    """``src`` with its header's tensor entries in reverse order and other ``__metadata__``: the
+    same tensors, other bytes (what two writers, or two saves of the same weights, produce)."""
+    import shutil
+    import struct
+
+    raw = (src / "model.safetensors").read_bytes()
+    (size,) = struct.unpack("<Q", raw[:8])
+    header = json.loads(raw[8 : 8 + size])
+    header.pop("__metadata__", None)
+    new = json.dumps({"__metadata__": metadata, **dict(reversed(list(header.items())))}).encode()
+    new += b" " * (-len(new) % 8)
+    shutil.copytree(src, dst)
+    (dst / "model.safetensors").write_bytes(struct.pack("<Q", len(new)) + new + raw[8 + size :])
+
+
+def test_hash_is_of_the_tensors_not_the_file_header(tmp_path, tiny):
+    saved = save_checkpoint(tiny, tmp_path / "ck")
+    _rewrite_header(tmp_path / "ck", tmp_path / "reordered", {"written_by": "another tool"})
+    a = (tmp_path / "ck" / "model.safetensors").read_bytes()
+    b = (tmp_path / "reordered" / "model.safetensors").read_bytes()
+    assert a != b
+    assert load_checkpoint(tmp_path / "reordered")[1].hash == saved.hash
+    # one changed value is another hash
+    stored = load_file(str(tmp_path / "ck" / "model.safetensors"))
+    name = sorted(stored)[0]
+    stored[name] = stored[name].clone()
+    stored[name].view(-1)[0] += 1.0
+    (tmp_path / "changed").mkdir()
+    (tmp_path / "changed" / "config.json").write_text((tmp_path / "ck" / "config.json").read_text())
+    save_file(stored, str(tmp_path / "changed" / "model.safetensors"))
+    assert load_checkpoint(tmp_path / "changed")[1].hash != saved.hash
+
+
 def test_fp16_storage_loads_into_fp32(tmp_path, tiny, images):
     s32 = save_checkpoint(tiny, tmp_path / "f32")
     s16 = save_checkpoint(tiny, tmp_path / "f16", dtype=torch.float16)
