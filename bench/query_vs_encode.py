@@ -82,9 +82,14 @@ class Server:
             if self.proc.poll() is not None:
                 raise SystemExit(f"server exited; see {self.log.name}")
             try:
-                if httpx.get(self.url + "/readyz", timeout=5).status_code == 200:
+                r = httpx.get(self.url + "/readyz", timeout=5)
+                if r.status_code == 200:
                     return self
-            except httpx.TransportError:
+                model_check = str(r.json().get("checks", {}).get("model", ""))
+                if model_check.startswith("failed"):  # the model will not load: waiting cannot help
+                    self.proc.terminate()
+                    raise SystemExit(f"server not ready: {model_check}; see {self.log.name}")
+            except (httpx.TransportError, ValueError):
                 pass
             time.sleep(0.5)
         raise SystemExit("server not ready")
