@@ -15,9 +15,9 @@ Unlike the upstream class:
 - both halves are rotated in one pass: with the quarters of D written (q0, q1 | q2, q3), the
   rotated tokens are (-q1, q0 | -q3, q2) = swap(x) * sign, so the sign goes into the sin table
   (``sin_signed``) and the swap is one reversed slice.  ``(-b)·s`` and ``b·(-s)`` are the same
-  IEEE product, so this is bit-identical to the per-half formula, and an exported attention
-  carries 6 nodes per rotation instead of ~30 (the heads run in ONNX Runtime, where a node's
-  dispatch costs about as much as a small kernel).  :meth:`table` is computed once per
+  IEEE product, so this is bit-identical to the per-half formula, and the exported graphs are
+  smaller (the tiny motion head: 785 nodes instead of 965; the heads run in ONNX Runtime, where a
+  node's dispatch costs about as much as a small kernel).  :meth:`table` is computed once per
   positions and shared by the queries and keys that use them.
 """
 
