@@ -27,7 +27,7 @@ import torch
 
 from fourrc.train.config import TrainConfig
 from fourrc.train.data import sample_batch
-from fourrc.train.forward import forward_train_batch
+from fourrc.train.forward import forward_clips
 from fourrc.train.loop import apply_trainable, build_model, build_optimizer, train_step
 from fourrc.train.losses import moving_epe, moving_mask
 from fourrc.train.targets import build_targets
@@ -41,15 +41,7 @@ def pool_epe(model, cfg: TrainConfig, pool: list[list]) -> tuple[float, float]:
     model.eval()
     ours, zero = [], []
     for clips in pool:
-        outs = forward_train_batch(
-            model,
-            torch.stack([c.images for c in clips]),
-            torch.stack([c.timestamps for c in clips]),
-            [c.query for c in clips],
-            cfg.data.ref_view_strategy,
-            dense=False,
-            motion=True,
-        )
+        outs = forward_clips(model, clips, cfg.data.ref_view_strategy, dense=False, motion=True)
         for clip, out in zip(clips, outs):
             tgt = build_targets(clip, out["reference_view"], out["ray_hw"])
             moving = moving_mask(tgt.motion, tgt.motion_valid)

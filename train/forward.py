@@ -45,6 +45,15 @@ def forward_train(
     return forward_train_batch(model, images[None], timestamps[None], [query], ref_view_strategy, dense, motion)[0]
 
 
+def forward_clips(model, clips, ref_view_strategy: str = "saddle_balanced", dense: bool = True, motion: bool = True):
+    """:func:`forward_train_batch` over ``clips`` of one shape (``.images``, ``.timestamps``,
+    ``.query`` each, as ``train.data`` samples them), stacked onto the model's device."""
+    dev = next(model.parameters()).device
+    images = torch.stack([c.images for c in clips]).to(dev)
+    times = torch.stack([c.timestamps for c in clips]).to(dev)
+    return forward_train_batch(model, images, times, [c.query for c in clips], ref_view_strategy, dense, motion)
+
+
 def forward_train_batch(
     model,
     images: torch.Tensor,

@@ -36,7 +36,7 @@ from .data import sample_batch, sample_clip
 from .forward import (
     add_position_signal,
     camera_trunk_live,
-    forward_train_batch,
+    forward_clips,
     init_camera_decoder_from_data,
     init_for_training,
     motion_dpt_live,
@@ -217,14 +217,10 @@ def train_step(model, opt, sched, cfg: TrainConfig, step: int, clips: list | Non
     model.train()
     dev = next(model.parameters()).device
     L = cfg.loss
-    images = torch.stack([c.images for c in clips]).to(dev)
-    times = torch.stack([c.timestamps for c in clips]).to(dev)
     with torch.autocast(dev.type, dtype=torch.bfloat16, enabled=cfg.amp), motion_dpt_live(model) as live:
-        outs = forward_train_batch(
+        outs = forward_clips(
             model,
-            images,
-            times,
-            [c.query for c in clips],
+            clips,
             cfg.data.ref_view_strategy,
             dense=bool(L.depth or L.depth_grad or L.ray),
             motion=bool(L.motion or L.motion_grad or L.motion_epe or L.motion_static_epe),

@@ -134,7 +134,7 @@ def test_reinit_restarts_a_dead_motion_head_and_motion_live_sees_it(tmp_path):
     its last conv; ``motion_live`` reads 0 and ``reinit: motion_head`` starts it afresh from the
     seeded init while every other weight still comes from ``init_from``."""
     from fourrc.train.data import sample_batch
-    from fourrc.train.forward import forward_train_batch, motion_dpt_live
+    from fourrc.train.forward import forward_clips, motion_dpt_live
 
     torch.manual_seed(3)
     dead = FourRC(ModelConfig(preset="4rc-tiny"))
@@ -148,15 +148,7 @@ def test_reinit_restarts_a_dead_motion_head_and_motion_live_sees_it(tmp_path):
 
     def motion_and_live(model):
         with torch.no_grad(), motion_dpt_live(model) as live:
-            outs = forward_train_batch(
-                model,
-                torch.stack([c.images for c in clips]),
-                torch.stack([c.timestamps for c in clips]),
-                [c.query for c in clips],
-                cfg.data.ref_view_strategy,
-                dense=False,
-                motion=True,
-            )
+            outs = forward_clips(model, clips, cfg.data.ref_view_strategy, dense=False, motion=True)
         return torch.stack([o["motion"] for o in outs]), live["motion"]
 
     motion, live = motion_and_live(build_model(cfg))
