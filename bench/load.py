@@ -71,6 +71,7 @@ def start_server(
     torch_threads: int | None = None,
     precision: str = "fp32",
     batch_wait_ms: float | None = None,
+    uvicorn_args: tuple[str, ...] = (),
 ) -> tuple[subprocess.Popen, str]:
     port = free_port()
     env = {k: v for k, v in os.environ.items() if not k.startswith("FOURRC_")}
@@ -100,6 +101,7 @@ def start_server(
             str(port),
             "--log-level",
             "warning",
+            *uvicorn_args,
         ],
         cwd=ROOT,
         env=env,
@@ -177,7 +179,13 @@ async def main(args) -> None:
     url = args.url
     if url is None:
         proc, url = start_server(
-            tmp, args.threads, args.ort_threads, args.torch_threads, args.head_precision, args.batch_wait_ms
+            tmp,
+            args.threads,
+            args.ort_threads,
+            args.torch_threads,
+            args.head_precision,
+            args.batch_wait_ms,
+            tuple(args.uvicorn.split()),
         )
     loopback_only(url)
     headers = {"Authorization": f"Bearer {args.api_key}"} if args.api_key else {}
@@ -309,4 +317,9 @@ if __name__ == "__main__":
     p.add_argument("--torch-threads", type=int, default=None, help="its encoder's torch threads (default: --threads)")
     p.add_argument("--head-precision", choices=("fp32", "int8"), default="fp32", help="FOURRC_HEAD_PRECISION")
     p.add_argument("--batch-wait-ms", type=float, default=None, help="FOURRC_BATCH_MAX_WAIT_MS (default: the server's)")
+    p.add_argument(
+        "--uvicorn",
+        default="",
+        help="extra uvicorn arguments of the started server, e.g. '--loop asyncio --http h11' (default: its auto choice)",
+    )
     asyncio.run(main(p.parse_args()))
