@@ -47,6 +47,21 @@ def _as_scalar(value, like_device, dtype=torch.float32) -> torch.Tensor:
     return torch.full((), value, dtype=dtype, device=like_device)
 
 
+def uv_axes(width, height, aspect_ratio=None, device: torch.device | str | None = None):
+    """The two axes of :func:`create_uv_grid`: ``u (width,)`` and ``v (height,)``, fp32."""
+    wf = _as_scalar(width, device)
+    hf = _as_scalar(height, device)
+    a = wf / hf if aspect_ratio is None else _as_scalar(aspect_ratio, device)
+    diag = torch.sqrt(a * a + 1.0)
+    span_x = a / diag
+    span_y = 1.0 / diag
+    xs = torch.arange(width, device=device, dtype=torch.float32)
+    ys = torch.arange(height, device=device, dtype=torch.float32)
+    u = span_x * (2.0 * xs - (wf - 1.0)) / wf
+    v = span_y * (2.0 * ys - (hf - 1.0)) / hf
+    return u, v
+
+
 def create_uv_grid(
     width,
     height,
@@ -64,16 +79,7 @@ def create_uv_grid(
 
     ``width``/``height`` may be ints or symbolic sizes; ``aspect_ratio`` a float or a 0-d tensor.
     """
-    wf = _as_scalar(width, device)
-    hf = _as_scalar(height, device)
-    a = wf / hf if aspect_ratio is None else _as_scalar(aspect_ratio, device)
-    diag = torch.sqrt(a * a + 1.0)
-    span_x = a / diag
-    span_y = 1.0 / diag
-    xs = torch.arange(width, device=device, dtype=torch.float32)
-    ys = torch.arange(height, device=device, dtype=torch.float32)
-    u = span_x * (2.0 * xs - (wf - 1.0)) / wf
-    v = span_y * (2.0 * ys - (hf - 1.0)) / hf
+    u, v = uv_axes(width, height, aspect_ratio, device)
     uu, vv = torch.meshgrid(u, v, indexing="xy")  # (height, width) each
     grid = torch.stack((uu, vv), dim=-1)
     return grid if dtype is None else grid.to(dtype)
@@ -107,11 +113,19 @@ def add_uv_pos_embed(x: torch.Tensor, aspect_ratio, ratio: float = UV_EMBED_RATI
     """DA3 ``_add_pos_embed``: ``x (B, C, h, w)`` + ratio · UV embedding of the (h, w) grid.
 
     ``aspect_ratio`` is the *image's* W/H (the same at every pyramid level, as in DA3).
+
+    Computed by axis: the embedding's first C/2 channels depend on the column only and the last
+    C/2 on the row only (:func:`position_grid_to_embed`), so the sines are taken over w + h
+    positions and broadcast in the adds instead of over h·w (in a head at 252 px that was ~15 %
+    of its time).  ``(x + e_x) + 0`` and ``(x + 0) + e_y`` are DA3's ``x + e`` bit for bit.
     """
-    h, w = x.shape[-2], x.shape[-1]
-    pe = create_uv_grid(w, h, aspect_ratio=aspect_ratio, dtype=x.dtype, device=x.device)
-    pe = position_grid_to_embed(pe, x.shape[1]).to(x.dtype) * ratio  # (h, w, C)
-    return x + pe.permute(2, 0, 1)[None]
+    h, w, C = x.shape[-2], x.shape[-1], x.shape[1]
+    u, v = (t.to(x.dtype) for t in uv_axes(w, h, aspect_ratio, x.device))  # DA3 makes the grid in x's dtype
+    ex = make_sincos_pos_embed(C // 2, u).to(x.dtype) * ratio  # (w, C/2)
+    ey = make_sincos_pos_embed(C // 2, v).to(x.dtype) * ratio  # (h, C/2)
+    by_column = torch.cat([ex, torch.zeros_like(ex)], dim=1).transpose(0, 1)[:, None, :]  # (C, 1, w)
+    by_row = torch.cat([torch.zeros_like(ey), ey], dim=1).transpose(0, 1)[:, :, None]  # (C, h, 1)
+    return x + by_column + by_row
 
 
 def image_aspect_ratio(h, w, device=None) -> torch.Tensor:

@@ -70,6 +70,21 @@ def test_sincos_embedding_channel_layout():
     torch.testing.assert_close(emb, expected)
 
 
+@pytest.mark.parametrize("dtype", [torch.float32, torch.float16, torch.bfloat16])
+@pytest.mark.parametrize("shape", [(32, 56, 72), (24, 7, 9), (64, 3, 5), (8, 1, 1)])
+def test_uv_embedding_added_by_axis_equals_the_full_grid_embedding(dtype, shape):
+    # add_uv_pos_embed broadcasts the column and row halves; DA3 adds the (h, w, C) embedding of
+    # the grid (made in x's dtype).  The two must agree bit for bit, in every dtype.
+    from fourrc.model.heads.dpt import add_uv_pos_embed
+
+    C, h, w = shape
+    x = torch.randn(2, C, h, w, generator=torch.Generator().manual_seed(C + h)).to(dtype)
+    aspect = torch.tensor(252 / 196)
+    grid = create_uv_grid(w, h, aspect_ratio=aspect, dtype=dtype)
+    full = x + (position_grid_to_embed(grid, C).to(dtype) * 0.1).permute(2, 0, 1)[None]
+    assert torch.equal(add_uv_pos_embed(x, aspect), full)
+
+
 # ---------------------------------------------------------------------------------- DualDPT
 
 
