@@ -279,17 +279,9 @@ class QueryService:
                 code="point_out_of_range",
             )
         frames = await self.frames(meta, sorted({source, *targets}))
-        geo, rgb = await gather_or_cancel(
-            self.geometry(meta, [frames[source]], keep={"points", "depth_conf"}), self.frame_rgb(meta, source)
-        )
-        base = bilinear(geo["points"], xy)[0]  # (K, 3)
-        base_conf = bilinear(geo["depth_conf"], xy)[0]
-        tracks = np.empty((len(targets), xy.shape[0], 3), np.float32)
-        conf = np.empty((len(targets), xy.shape[0]), np.float32)
         moving = [r for r, t in enumerate(targets) if t != source]
-        for r, t in enumerate(targets):
-            if t == source:
-                tracks[r], conf[r] = base, base_conf
+        delta = np.zeros((len(targets), xy.shape[0], 3), np.float32)  # ΔP at each point, 0 at the source
+        conf = np.empty((len(targets), xy.shape[0]), np.float32)
         # Dense motion per target, sampled and dropped chunk by chunk as each chunk's call returns:
         # memory stays bounded by the chunks in flight (at most TRACK_CHUNKS_IN_FLIGHT, enough to
         # keep the batcher busy), not by all targets' dense maps, and a long video's chunks do not
@@ -299,10 +291,21 @@ class QueryService:
         async def sample(rows: list[int]) -> None:
             async with in_flight:
                 out = await self.motion(meta, [frames[source]] * len(rows), [frames[targets[r]] for r in rows])
-            tracks[rows] = base[None] + bilinear(out["motion"], xy)
+            delta[rows] = bilinear(out["motion"], xy)
             conf[rows] = bilinear(out["motion_conf"], xy)
 
-        await gather_or_cancel(*(sample(moving[c : c + chunk]) for c in range(0, len(moving), chunk)))
+        # The base points' geometry call runs beside the motion calls (as in query_pairs): ΔP does
+        # not depend on it, and the two heads are separate sessions.
+        (geo, rgb), *_ = await gather_or_cancel(
+            gather_or_cancel(
+                self.geometry(meta, [frames[source]], keep={"points", "depth_conf"}), self.frame_rgb(meta, source)
+            ),
+            *(sample(moving[c : c + chunk]) for c in range(0, len(moving), chunk)),
+        )
+        base = bilinear(geo["points"], xy)[0].astype(np.float32)  # (K, 3)
+        tracks = base[None] + delta
+        still = [r for r, t in enumerate(targets) if t == source]
+        conf[still] = bilinear(geo["depth_conf"], xy)[0]
         nearest = np.rint(xy).astype(np.int64)  # the colour of the pixel nearest each point
         return {
             "source": source,
