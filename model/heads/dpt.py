@@ -10,9 +10,11 @@ Everything here reproduces Depth Anything 3's numerics and parameter names:
   bilinear upsample (``align_corners=True``) to the next level's size or x2, then the 1x1
   ``out_conv``.
 - :func:`make_scratch`: ``layer{1..4}_rn``, 3x3 convs without bias to ``features`` channels.
-- The UV positional embedding (:func:`create_uv_grid`, :func:`position_grid_to_embed`,
-  :func:`make_sincos_pos_embed`, :func:`add_uv_pos_embed`), added to each level's features
-  after its projection and to the fused map after its upsampling, as DA3's heads do.
+- The UV positional embedding, added to each level's features after its projection and to the
+  fused map after its upsampling, as DA3's heads do: :func:`add_uv_pos_embed` computes it by
+  axis (:func:`uv_axes`, :func:`make_sincos_pos_embed`); :func:`create_uv_grid` and
+  :func:`position_grid_to_embed` are DA3's full-grid form, kept as the definition it is tested
+  equal to.
 - :class:`DPT`: a single-branch DPT (DA3's ``DPT`` with ``pos_embed=True`` and the token LayerNorm,
   no sky head), used by the motion head.  DualDPT's main branch is the same computation.
 
@@ -116,8 +118,8 @@ def add_uv_pos_embed(x: torch.Tensor, aspect_ratio, ratio: float = UV_EMBED_RATI
 
     Computed by axis: the embedding's first C/2 channels depend on the column only and the last
     C/2 on the row only (:func:`position_grid_to_embed`), so the sines are taken over w + h
-    positions and broadcast in the adds instead of over h·w (in a head at 252 px that was ~15 %
-    of its time).  ``(x + e_x) + 0`` and ``(x + 0) + e_y`` are DA3's ``x + e`` bit for bit.
+    positions and broadcast in the adds instead of over h·w (the shipped geometry head at 252 px
+    runs 1.22x faster for it).  ``(x + e_x) + 0`` and ``(x + 0) + e_y`` are DA3's ``x + e`` bit for bit.
     """
     h, w, C = x.shape[-2], x.shape[-1], x.shape[1]
     u, v = (t.to(x.dtype) for t in uv_axes(w, h, aspect_ratio, x.device))  # DA3 makes the grid in x's dtype
