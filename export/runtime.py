@@ -12,11 +12,13 @@ No torch here.  Usage (server start-up)::
 
 ``HeadSession.run`` is safe to call from several threads at once (ONNX Runtime's ``Run`` is
 thread-safe and releases the GIL); it holds no per-call state.  Inputs may be fp16 (the cached
-latents): they are cast to the model's declared input dtype (fp32) on the way in.
+latents): they are cast to the model's declared input dtype (fp32) on the way in, in the calling
+thread (:func:`half_to_float`), so a server hands them over as stored.
 """
 
 from __future__ import annotations
 
+import functools
 import logging
 import os
 from collections.abc import Mapping, Sequence
@@ -65,6 +67,29 @@ def session_options(threads: int = 0, spinning: bool = False) -> ort.SessionOpti
     so.add_session_config_entry("session.intra_op.allow_spinning", "1" if spinning else "0")
     so.log_severity_level = 3  # errors only
     return so
+
+
+@functools.cache
+def _cast_session() -> ort.InferenceSession:
+    from onnx import TensorProto, helper
+
+    graph = helper.make_graph(
+        [helper.make_node("Cast", ["x"], ["y"], to=TensorProto.FLOAT)],
+        "half_to_float",
+        [helper.make_tensor_value_info("x", TensorProto.FLOAT16, None)],
+        [helper.make_tensor_value_info("y", TensorProto.FLOAT, None)],
+    )
+    model = helper.make_model(graph, opset_imports=[helper.make_opsetid("", 17)], ir_version=8)
+    return ort.InferenceSession(model.SerializeToString(), session_options(threads=1), providers=["CPUExecutionProvider"])
+
+
+def half_to_float(arr: np.ndarray) -> np.ndarray:
+    """fp16 -> fp32, exactly as ``arr.astype(np.float32)`` (inf, NaN and subnormals included),
+    through ONNX Runtime's vectorised Cast: numpy converts half precision element by element,
+    ~1.7 ms for one 252 px frame's patch tokens (4, 18, 14, 768) against 0.07 ms here."""
+    if arr.size == 0:
+        return arr.astype(np.float32)
+    return _cast_session().run(None, {"x": np.ascontiguousarray(arr)})[0]
 
 
 def default_providers(export_dir: str | os.PathLike | None = None, fp16: bool = False) -> list:
@@ -156,7 +181,10 @@ class HeadSession:
             )
         out = {}
         for spec in self.inputs:
-            arr = np.ascontiguousarray(feeds[spec.name], dtype=_DTYPES[spec.dtype])
+            arr = feeds[spec.name]
+            if spec.dtype == "float32" and getattr(arr, "dtype", None) == np.float16:
+                arr = half_to_float(arr)
+            arr = np.ascontiguousarray(arr, dtype=_DTYPES[spec.dtype])
             if arr.ndim != len(spec.shape):
                 raise ValueError(f"{self.name} head: {spec.name} must have shape {list(spec.shape)}, got {arr.shape}")
             for size, want in zip(arr.shape, spec.shape):

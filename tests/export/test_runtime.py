@@ -135,3 +135,17 @@ def test_concurrent_runs_match_sequential(heads, make_latents):
     for (_, _, i), out in results.items():
         for k in ("motion", "motion_conf"):
             np.testing.assert_allclose(out[k], expected[i][k], rtol=1e-6, atol=1e-7)
+
+
+def test_half_to_float_equals_numpy_on_every_half():
+    from fourrc.export.runtime import half_to_float
+
+    every = np.arange(1 << 16, dtype=np.uint16).view(np.float16)  # zeros, subnormals, inf, NaN
+    got, want = half_to_float(every), every.astype(np.float32)
+    assert got.dtype == np.float32 and got.shape == every.shape
+    finite = ~np.isnan(want)
+    np.testing.assert_array_equal(got[finite].view(np.uint32), want[finite].view(np.uint32))  # signed zeros too
+    assert np.isnan(got[~finite]).all()
+    strided = every.reshape(256, 256)[:, ::3]  # not contiguous
+    np.testing.assert_array_equal(half_to_float(strided), strided.astype(np.float32))
+    assert half_to_float(np.zeros((0, 4), np.float16)).shape == (0, 4)
