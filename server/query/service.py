@@ -165,14 +165,25 @@ class QueryService:
             raise Unavailable(f"{exc}; retry shortly", retry_after_s=1) from exc
 
     # -- head calls --------------------------------------------------------------------------
+    async def _with_first_camera(
+        self, head: HeadBatcher, feeds: dict[str, np.ndarray], meta: VideoMeta
+    ) -> tuple[dict[str, np.ndarray], np.ndarray]:
+        """The head's outputs on ``feeds`` and frame 0's extrinsic, read beside the call; when the
+        cameras are hot-cached (every query after a video's first) no task is made for it."""
+        cached = self.hot.get(meta.video_id, meta.generation, -1)
+        if cached is not None:
+            return await self._call(head, feeds), cached["extrinsics"][0]
+        return await gather_or_cancel(self._call(head, feeds), self.first_camera(meta))
+
     async def geometry(
         self, meta: VideoMeta, frames: list[FrameLatent], divisor: int = 1, keep: set[str] | None = None
     ) -> dict[str, np.ndarray]:
         """The geometry head's outputs for ``frames`` (only those in ``keep``, if given), in frame 0's
         camera, at scale 1/divisor (every map (H // k, W // k), the intrinsics in its pixels)."""
+        # Tokens go to the head as cached (fp16): its session casts them in the head's thread.
         feeds = {
-            "patch_tokens": np.stack([f.patch_tokens for f in frames]).astype(np.float32),
-            "camera_token": np.stack([f.camera_token for f in frames]).astype(np.float32),
+            "patch_tokens": np.stack([f.patch_tokens for f in frames]),
+            "camera_token": np.stack([f.camera_token for f in frames]),
         }
         head = self.heads.geometry
         if divisor != 1:
@@ -182,7 +193,7 @@ class QueryService:
             # only the shape of output_grid is read; it carries the batch dim so that the batcher
             # can split and merge it with the tokens
             feeds["output_grid"] = np.zeros((len(frames), *output_size(meta.image_size, divisor)), np.uint8)
-        out, first = await gather_or_cancel(self._call(head, feeds), self.first_camera(meta))
+        out, first = await self._with_first_camera(head, feeds, meta)
         if keep is not None:  # what is not answered is not re-expressed either
             out = {k: v for k, v in out.items() if k in keep}
         return rebase_outputs(out, first)
@@ -197,11 +208,11 @@ class QueryService:
                 code="motion_unavailable",
             )
         feeds = {
-            "source_tokens": np.stack([f.patch_tokens for f in sources]).astype(np.float32),
-            "target_tokens": np.stack([f.patch_tokens for f in targets]).astype(np.float32),
-            "target_time_token": np.stack([f.time_token for f in targets]).astype(np.float32),
+            "source_tokens": np.stack([f.patch_tokens for f in sources]),
+            "target_tokens": np.stack([f.patch_tokens for f in targets]),
+            "target_time_token": np.stack([f.time_token for f in targets]),
         }
-        out, first = await gather_or_cancel(self._call(self.heads.motion, feeds), self.first_camera(meta))
+        out, first = await self._with_first_camera(self.heads.motion, feeds, meta)
         return rebase_outputs(out, first)
 
     # -- queries -----------------------------------------------------------------------------
@@ -231,8 +242,8 @@ class QueryService:
             if want_motion and moving
             else None
         )
-        colors_task = gather_or_cancel(*(self.frame_rgb(meta, s) for s in sources)) if "colors" in fields else _none()
-        geo, mot, rgb = await gather_or_cancel(geo_task or _none(), mot_task or _none(), colors_task)
+        colors_task = gather_or_cancel(*(self.frame_rgb(meta, s) for s in sources)) if "colors" in fields else None
+        geo, mot, rgb = await gather_or_cancel(geo_task, mot_task, colors_task)
         size = output_size(meta.image_size, divisor)
         if divisor != 1:  # the motion head decodes the full frame; its maps join the geometry's grid
             if mot is not None:
@@ -383,16 +394,19 @@ TRACK_CHUNKS_IN_FLIGHT = 2
 
 async def gather_or_cancel(*aws):
     """``asyncio.gather``, except that when one fails (or the caller is cancelled) the others are
-    cancelled too: their head calls leave the batchers' queues instead of running for nobody."""
-    tasks = [asyncio.ensure_future(a) for a in aws]
+    cancelled too: their head calls leave the batchers' queues instead of running for nobody.
+    A ``None`` entry gives ``None``; a lone awaitable is awaited in place (a task per awaitable
+    costs a query a few event-loop steps)."""
+    given = [a for a in aws if a is not None]
+    if len(given) <= 1:
+        result = await given[0] if given else None
+        return [result if a is not None else None for a in aws]
+    tasks = [asyncio.ensure_future(a) for a in given]
     try:
-        return await asyncio.gather(*tasks)
+        results = iter(await asyncio.gather(*tasks))
     except BaseException:
         for t in tasks:
             t.cancel()
         await asyncio.gather(*tasks, return_exceptions=True)
         raise
-
-
-async def _none():
-    return None
+    return [next(results) if a is not None else None for a in aws]
