@@ -15,7 +15,10 @@ The design promises that a query's cost does not grow with N: compare the motion
 Each response's ``Server-Timing`` header (``fourrc.server.timing``) gives, for the same calls, the
 bare ONNX Runtime time of the head that answered (timed in the server's worker thread) and the
 other stages (latent fetch, wait for the head, response rendering); the second table sets the
-end-to-end p50 against the bare head's p50, the overhead a query pays on top of its head.
+end-to-end p50 against the bare head's p50, the overhead a query pays on top of its head.  Each
+query is timed with two clients, call by call: the SDK's transport (httpx) and a bare HTTP/1.1
+keep-alive connection (``http.client``), the floor any client reaches; the difference is the
+Python client's own cost per request, not the server's.
 """
 
 from __future__ import annotations
@@ -27,7 +30,9 @@ import subprocess
 import sys
 import tempfile
 import time
+from http.client import HTTPConnection
 from pathlib import Path
+from urllib.parse import urlencode
 
 import httpx
 
@@ -138,6 +143,7 @@ def run_preset(
         "FOURRC_TORCH_THREADS": str(threads),
         "FOURRC_ONNX_CACHE_DIR": str(onnx_cache),
         "FOURRC_HEAD_PRECISION": precision,
+        "FOURRC_QUERY_RATE_PER_S": "10000",  # two clients' queries back to back: above the default 50/s
     }
     if preset != "tiny":
         env["FOURRC_CHECKPOINT"] = str(small_checkpoint(ROOT / ".cache" / "bench-query"))
@@ -152,7 +158,9 @@ def run_preset(
             doc = upload_and_wait(http, path, n, resolution)
             videos[n] = doc
         lat = {(n, kind): [] for n in frame_counts for kind in ("geometry", "motion")}
+        raw_lat = {key: [] for key in lat}  # the same queries over a bare HTTP/1.1 connection
         stages = {key: [] for key in lat}  # Server-Timing of each timed call, ms per stage
+        raw = HTTPConnection("127.0.0.1", server.port)
         for i in range(repeats + 3):
             for n in frame_counts:
                 vid = videos[n]["id"]
@@ -161,11 +169,19 @@ def run_preset(
                     ("geometry", {"fields": "depth,points"}),
                     ("motion", {"target": (src + n // 2) % n, "fields": "motion"}),  # the motion head alone
                 ):
+                    query = {"video_id": vid, "source": src, **params}
                     t0 = time.perf_counter()
-                    r = http.get("/query", params={"video_id": vid, "source": src, **params})
+                    r = http.get("/query", params=query)
                     r.raise_for_status()
+                    t1 = time.perf_counter()
+                    raw.request("GET", "/query?" + urlencode(query), headers={"Accept": "application/msgpack"})
+                    rr = raw.getresponse()
+                    if rr.status != 200 or len(rr.read()) != len(r.content):
+                        raise SystemExit(f"raw HTTP query answered {rr.status}")
+                    t2 = time.perf_counter()
                     if i >= 3:  # warm-up
-                        lat[(n, kind)].append(time.perf_counter() - t0)
+                        lat[(n, kind)].append(t1 - t0)
+                        raw_lat[(n, kind)].append(t2 - t1)
                         stages[(n, kind)].append(parse_server_timing(r.headers["server-timing"]))
     H, W = videos[frame_counts[0]]["image_size"]
     weights = "seeded random weights" if preset != "tiny" else ("trained" if model["trained"] else "untrained")
@@ -182,19 +198,24 @@ def run_preset(
             f"| {n} | {enc:.2f} | {pct(g, 0.5) * 1e3:.1f} / {pct(g, 0.95) * 1e3:.1f} | "
             f"{pct(m, 0.5) * 1e3:.1f} / {pct(m, 0.95) * 1e3:.1f} | {enc / pct(m, 0.5):.0f}x |"
         )
-    print("\nEnd to end (client) against the bare head (Server-Timing of the same calls), p50 ms:")
-    print("| N frames | query | end to end | head | end to end / head | fetch | queue | render | server total |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("\nEnd to end (client) against the bare head (Server-Timing of the httpx calls), p50 ms:")
+    print(
+        "| N frames | query | end to end httpx | end to end HTTP | head | httpx / head | HTTP / head "
+        "| fetch | queue | render | server total |"
+    )
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for n in frame_counts:
         for kind in ("geometry", "motion"):
             e2e = statistics.median(lat[(n, kind)]) * 1e3
+            e2e_raw = statistics.median(raw_lat[(n, kind)]) * 1e3
             st = {
                 k: statistics.median(d.get(k, 0.0) for d in stages[(n, kind)])
                 for k in ("fetch", "queue", "render", "total")
             }
             head = statistics.median(d[kind] for d in stages[(n, kind)])
             print(
-                f"| {n} | {kind} | {e2e:.1f} | {head:.1f} | {e2e / head:.2f}x | {st['fetch']:.2f} | "
+                f"| {n} | {kind} | {e2e:.1f} | {e2e_raw:.1f} | {head:.1f} | {e2e / head:.2f}x | "
+                f"{e2e_raw / head:.2f}x | {st['fetch']:.2f} | "
                 f"{st['queue']:.2f} | {st['render']:.2f} | {st['total']:.1f} |"
             )
     if len(frame_counts) >= 2:
