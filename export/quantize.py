@@ -9,9 +9,11 @@ What each head gets (chosen by measurement, ``bench/heads.py``; see docs/perform
 - geometry_scaled: the same, calibrated on the same latents at both scales it serves (1/2 and
   1/4: its last convs see maps resampled to those sizes).
 - motion: dynamic int8 on its MatMul layers (the transformer decoder's linears and attention
-  products): weights int8, activations quantised per call from their own range, so no
-  calibration is needed and no range can be wrong for a scene unlike the calibration one.  Its
-  DPT convs stay fp32.
+  products): weights int8, activations quantised per call from their own range, so no range can
+  be wrong for a scene unlike the calibration one.  Its DPT convs get the geometry head's static
+  QDQ int8, calibrated on motion pairs of the same latents, except the full-resolution output
+  convs after the last upsampling: ΔP is small beside the scene (a static uint8 range there
+  rounds a shipped model's ΔP of ~1e-4 scene scales to zero), so those stay fp32.
 - camera: fp32 (a few small Gemms on one token per frame: nothing to gain).
 
 Calibration latents are the model's own: a synthetic scene (``fourrc.synth``) rendered at the
@@ -49,7 +51,8 @@ METHODS = {
     "calibrated (MinMax) on the model's own latents",
     "geometry_scaled": "static QDQ int8 on Conv: weights int8 per channel (symmetric), activations uint8 "
     "calibrated (MinMax) on the model's own latents at scales 1/2 and 1/4",
-    "motion": "dynamic int8 on MatMul: weights int8, activations quantised per call",
+    "motion": "dynamic int8 on MatMul: weights int8, activations quantised per call; static QDQ int8 on Conv "
+    "(as geometry, calibrated on motion pairs) except the output convs after the last Resize, which stay fp32",
     "camera": "fp32",
 }
 
@@ -163,7 +166,10 @@ class _Feeds:
         return next(self._it, None)
 
 
-def quantize_geometry(src: Path, dst: Path, calibration: list[dict[str, np.ndarray]]) -> None:
+def quantize_geometry(
+    src: Path, dst: Path, calibration: list[dict[str, np.ndarray]], keep_fp32: Sequence[str] = ()
+) -> None:
+    """Static QDQ int8 on the Conv layers of ``src`` but the nodes named in ``keep_fp32``."""
     from onnxruntime.quantization import CalibrationMethod, QuantFormat, QuantType, quantize_static
 
     with tempfile.TemporaryDirectory() as tmp:  # the calibrator writes augmented models beside it
@@ -173,6 +179,7 @@ def quantize_geometry(src: Path, dst: Path, calibration: list[dict[str, np.ndarr
             _Feeds(calibration),
             quant_format=QuantFormat.QDQ,
             op_types_to_quantize=["Conv"],
+            nodes_to_exclude=list(keep_fp32),
             per_channel=True,
             activation_type=QuantType.QUInt8,
             weight_type=QuantType.QInt8,
@@ -182,10 +189,23 @@ def quantize_geometry(src: Path, dst: Path, calibration: list[dict[str, np.ndarr
         )
 
 
-def quantize_motion(src: Path, dst: Path) -> None:
+def output_convs(model_path: Path) -> list[str]:
+    """Names of the Conv nodes after the graph's last Resize (in the exported, topologically
+    sorted order): a DPT's full-resolution output convs."""
+    import onnx
+
+    nodes = onnx.load(str(model_path), load_external_data=False).graph.node
+    last = max((i for i, n in enumerate(nodes) if n.op_type == "Resize"), default=-1)
+    return [n.name for n in nodes[last + 1 :] if n.op_type == "Conv"]
+
+
+def quantize_motion(src: Path, dst: Path, calibration: list[dict[str, np.ndarray]]) -> None:
     from onnxruntime.quantization import QuantType, quantize_dynamic
 
-    quantize_dynamic(str(src), str(dst), op_types_to_quantize=["MatMul"], weight_type=QuantType.QInt8)
+    with tempfile.TemporaryDirectory() as tmp:
+        convs = Path(tmp) / "motion-conv-int8.onnx"
+        quantize_geometry(src, convs, calibration, keep_fp32=output_convs(src))
+        quantize_dynamic(str(convs), str(dst), op_types_to_quantize=["MatMul"], weight_type=QuantType.QInt8)
 
 
 def _sessions(export_dir: Path, models: dict) -> dict:
@@ -257,7 +277,7 @@ def quantize_export(fp32_dir: Path, out_dir: Path, calibration: Sequence, held_o
         if name in ("geometry", "geometry_scaled"):
             quantize_geometry(src, dst, feeds[name])
         elif name == "motion":
-            quantize_motion(src, dst)
+            quantize_motion(src, dst, feeds[name])
         else:
             shutil.copyfile(src, dst)
         entry["files"] = {dst.name: {"bytes": dst.stat().st_size, "sha256": file_digest(dst)}}

@@ -72,6 +72,17 @@ def test_manifest_records_int8_and_its_error(int8_export):
     motion = {n.op_type for n in onnx.load(str(int8_dir / "motion.onnx")).graph.node}
     assert {"QuantizeLinear", "DequantizeLinear", "Conv"} <= geometry  # static QDQ convs
     assert "MatMulInteger" in motion and "DynamicQuantizeLinear" in motion  # dynamic MatMuls
+    assert {"QuantizeLinear", "DequantizeLinear"} <= motion  # and static QDQ DPT convs
+    from fourrc.export.quantize import output_convs
+
+    kept = output_convs(fp32_dir / "motion.onnx")
+    assert kept, "the motion DPT has full-resolution output convs"
+    graph = onnx.load(str(int8_dir / "motion.onnx")).graph
+    dequantized = {o for n in graph.node if n.op_type == "DequantizeLinear" for o in n.output}
+    convs = {n.name: n for n in graph.node if n.op_type == "Conv"}
+    for name in kept:  # fp32 weights and input: no DequantizeLinear feeds them
+        assert name in convs and not set(convs[name].input) & dequantized, name
+    assert any(set(n.input) & dequantized for n in convs.values())  # the other convs are int8
     assert (int8_dir / "camera.onnx").read_bytes() == (fp32_dir / "camera.onnx").read_bytes()
 
 
@@ -93,6 +104,9 @@ def test_error_within_bounds_on_held_out_latents(int8_export, default_model, sou
     assert err["depth_median_rel"] <= DEPTH_BOUND, err
     assert err["scaled_depth_median_rel"] <= DEPTH_BOUND, err
     assert err["motion_median_of_scene"] <= MOTION_BOUND, err
+    # ΔP itself survives int8, not only the bound: this model's ΔP is ~1e-4 of the scene, so a
+    # head that rounded it to zero would still pass the scene-scale bound above.
+    assert err["motion_median_of_scene"] <= 0.05 * err["motion_fp32_median_of_scene"], err
     assert err["depth_median_rel"] > 0  # it really is another model (not the fp32 one twice)
 
 
