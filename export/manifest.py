@@ -28,7 +28,8 @@ from pathlib import Path
 from typing import Any
 
 # 2: geometry_scaled.onnx joined the heads; 3: the DPTs' UV embedding by axis (the same outputs,
-# faster graphs); 4: the int8 motion head's DPT convs are int8 too.  A cached export of another version is stale and is made again
+# faster graphs); 4: the int8 motion head's DPT convs are int8 too, and the geometry heads unproject
+# points in one homogeneous product.  A cached export of another version is stale and is made again
 # (``ensure_export``), so a server never starts without a head it expects, nor on slower graphs.
 FORMAT_VERSION = 4
 MANIFEST_NAME = "manifest.json"
