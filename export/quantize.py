@@ -8,9 +8,10 @@ What each head gets (chosen by measurement, ``bench/heads.py``; see docs/perform
   integer conv.
 - geometry_scaled: the same, calibrated on the same latents at both scales it serves (1/2 and
   1/4: its last convs see maps resampled to those sizes).
-- motion: dynamic int8 on its MatMul layers (the transformer decoder's linears and attention
-  products): weights int8, activations quantised per call from their own range, so no range can
-  be wrong for a scene unlike the calibration one.  Its DPT convs get the geometry head's static
+- motion: dynamic int8 on the MatMuls of the transformer decoder's linears: weights int8,
+  activations quantised per call from their own range, so no range can be wrong for a scene
+  unlike the calibration one.  The attention products (activation by activation) stay fp32:
+  quantising them as well measured no faster.  Its DPT convs get the geometry head's static
   QDQ int8, calibrated on motion pairs of the same latents, except the full-resolution output
   convs after the last upsampling: ΔP is small beside the scene (a static uint8 range there
   rounds a shipped model's ΔP of ~1e-4 scene scales to zero), so those stay fp32.
@@ -166,7 +167,7 @@ class _Feeds:
         return next(self._it, None)
 
 
-def quantize_geometry(
+def quantize_convs(
     src: Path, dst: Path, calibration: list[dict[str, np.ndarray]], keep_fp32: Sequence[str] = ()
 ) -> None:
     """Static QDQ int8 on the Conv layers of ``src`` but the nodes named in ``keep_fp32``."""
@@ -204,7 +205,7 @@ def quantize_motion(src: Path, dst: Path, calibration: list[dict[str, np.ndarray
 
     with tempfile.TemporaryDirectory() as tmp:
         convs = Path(tmp) / "motion-conv-int8.onnx"
-        quantize_geometry(src, convs, calibration, keep_fp32=output_convs(src))
+        quantize_convs(src, convs, calibration, keep_fp32=output_convs(src))
         quantize_dynamic(str(convs), str(dst), op_types_to_quantize=["MatMul"], weight_type=QuantType.QInt8)
 
 
@@ -275,7 +276,7 @@ def quantize_export(fp32_dir: Path, out_dir: Path, calibration: Sequence, held_o
             continue
         src, dst = fp32_dir / entry["file"], out_dir / entry["file"]
         if name in ("geometry", "geometry_scaled"):
-            quantize_geometry(src, dst, feeds[name])
+            quantize_convs(src, dst, feeds[name])
         elif name == "motion":
             quantize_motion(src, dst, feeds[name])
         else:

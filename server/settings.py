@@ -72,9 +72,9 @@ class Settings(BaseSettings):
     )
     head_precision: Literal["fp32", "int8"] = Field(
         "fp32",
-        description="numerics of the ONNX heads: int8 = static int8 DPT convs (the motion head's full-resolution "
-        "output convs stay fp32) and dynamic int8 motion MatMuls (camera fp32) for the CPU, 1.3-2.6x faster; the export measures its error against fp32 and warns "
-        "above 1 % median (docs/performance.md); made once into FOURRC_ONNX_CACHE_DIR at start, or ahead of time "
+        description="numerics of the ONNX heads: int8 = static int8 DPT convs (the motion head's "
+        "full-resolution output convs stay fp32) and dynamic int8 motion MatMuls (camera fp32) for the CPU, "
+        "1.3-2.6x faster; the export measures its error against fp32 and warns above 1 % median (docs/performance.md); made once into FOURRC_ONNX_CACHE_DIR at start, or ahead of time "
         "with `--cache DIR --int8` of the ONNX export command",
     )
     ort_threads: int = Field(
