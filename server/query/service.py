@@ -33,6 +33,9 @@ from fourrc.server.query.scale import output_size
 from fourrc.server.store import HotFrameCache, LatentStore, StoreUnavailable, VideoGone, VideoMeta
 from fourrc.server.store.frame_images import decode_png, image_name
 
+# The hot cache's slot for a video's camera-head outputs (its frames' latents are slots 0..N-1).
+CAMERAS_SLOT = -1
+
 
 @dataclass
 class HeadBatchers:
@@ -170,7 +173,7 @@ class QueryService:
     ) -> tuple[dict[str, np.ndarray], np.ndarray]:
         """The head's outputs on ``feeds`` and frame 0's extrinsic, read beside the call; when the
         cameras are hot-cached (every query after a video's first) no task is made for it."""
-        cached = self.hot.get(meta.video_id, meta.generation, -1)
+        cached = self._cached_cameras(meta)
         if cached is not None:
             return await self._call(head, feeds), cached["extrinsics"][0]
         return await gather_or_cancel(self._call(head, feeds), self.first_camera(meta))
@@ -342,9 +345,13 @@ class QueryService:
         """Frame 0's world-to-camera extrinsic (3, 4) in the encoder's reference-view frame."""
         return (await self._raw_cameras(meta))["extrinsics"][0]
 
+    def _cached_cameras(self, meta: VideoMeta) -> dict[str, np.ndarray] | None:
+        """:meth:`_raw_cameras` if the hot cache holds it, else None."""
+        return self.hot.get(meta.video_id, meta.generation, CAMERAS_SLOT)
+
     async def _raw_cameras(self, meta: VideoMeta) -> dict[str, np.ndarray]:
         """The camera head on every frame's camera token (the encoder's frame), hot-cached."""
-        cached = self.hot.get(meta.video_id, meta.generation, -1)
+        cached = self._cached_cameras(meta)
         if cached is None:
             blob = await self._read_extra(meta, "cams")
             try:
@@ -356,7 +363,7 @@ class QueryService:
                 raise video_gone(meta.video_id) from exc
             size = np.asarray(meta.image_size, np.int64)  # (2,) [H, W], one value for the whole video
             cached = await self._call(self.heads.camera, {"camera_token": tokens, "image_size": size})
-            self.hot.put(meta.video_id, meta.generation, -1, cached, sum(v.nbytes for v in cached.values()))
+            self.hot.put(meta.video_id, meta.generation, CAMERAS_SLOT, cached, sum(v.nbytes for v in cached.values()))
         return cached
 
     async def _read_extra(self, meta: VideoMeta, name: str) -> bytes:
