@@ -29,9 +29,10 @@ from typing import Any
 
 # 2: geometry_scaled.onnx joined the heads; 3: the DPTs' UV embedding by axis (the same outputs,
 # faster graphs); 4: the int8 motion head's DPT convs are int8 too, and the geometry heads unproject
-# points in one homogeneous product.  A cached export of another version is stale and is made again
+# points in one homogeneous product; 5: the DPTs' x2 resizes have constant scales (ORT's blocked
+# upsample).  A cached export of another version is stale and is made again
 # (``ensure_export``), so a server never starts without a head it expects, nor on slower graphs.
-FORMAT_VERSION = 4
+FORMAT_VERSION = 5
 MANIFEST_NAME = "manifest.json"
 HEAD_NAMES = ("geometry", "geometry_scaled", "camera", "motion")
 # Smallest patch grid side the exported heads accept (DualDPT's stride-2 level needs >= 3; see

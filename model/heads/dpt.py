@@ -183,9 +183,12 @@ class FeatureFusionBlock(nn.Module):
             y = y + self.resConfUnit1(lateral)
         y = self.resConfUnit2(y)
         if size is None:
-            # DA3's custom_interpolate turns scale_factor=2 into an explicit size; same here.
-            size = (y.shape[-2] * 2, y.shape[-1] * 2)
-        y = F.interpolate(y, size=size, mode="bilinear", align_corners=True)
+            # The same values as DA3's explicit size 2x (align-corners sampling depends on the
+            # sizes only), but a constant x2 lets ONNX Runtime run it as its blocked-layout
+            # (NCHWc) upsample beside the convs: ~4x faster than a Resize to a computed size.
+            y = F.interpolate(y, scale_factor=2, mode="bilinear", align_corners=True)
+        else:
+            y = F.interpolate(y, size=size, mode="bilinear", align_corners=True)
         return self.out_conv(y)
 
 
@@ -235,9 +238,12 @@ def run_fusion_chain(
     r3 = getattr(scratch, f"refinenet3{suffix}")
     r2 = getattr(scratch, f"refinenet2{suffix}")
     r1 = getattr(scratch, f"refinenet1{suffix}")
+    # l3 is twice l4 only for even grids (l4 = ceil(h/2)), so refinenet4 resizes to l3's size;
+    # l2 and l1 are exactly 2x and 4x l3 (transposed convs of stride 2 and 4), so refinenet3 and
+    # refinenet2 resize by a constant x2.
     out4 = r4(l4, None, size=l3.shape[2:])
-    out3 = r3(out4, l3, size=l2.shape[2:])
-    out2 = r2(out3, l2, size=l1.shape[2:])
+    out3 = r3(out4, l3)
+    out2 = r2(out3, l2)
     out1 = r1(out2, l1, size=out_size)
     return [out4, out3, out2, out1]
 

@@ -30,7 +30,7 @@ def _snapshot(folder):
 def test_manifest_contents(fp32_export, tiny_model):
     _, info = tiny_model
     m = read_manifest(fp32_export)
-    assert m["format_version"] == 4
+    assert m["format_version"] == 5
     assert m["checkpoint"]["hash"] == info.hash and m["checkpoint"]["preset"] == "tiny"
     assert m["exporter"] == "dynamo" and m["opset"] == 20
     assert m["versions"]["torch"] == torch.__version__

@@ -220,3 +220,19 @@ def test_fp16_matches_eager_within_its_bound(heads16, tiny_model, make_latents, 
     _assert_close(mot, _eager_motion(model, lat), mot, atol, rtol, f"fp16 motion b={batch} grid={grid}")
     cam = heads16.camera.run({"camera_token": lat["camera_token"], "image_size": np.array([14 * h, 14 * w], np.int64)})
     _assert_close(cam, ref, cam, ATOL, RTOL, "fp16 export's camera (fp32)")
+
+
+def test_dpt_x2_upsamplings_run_in_the_blocked_layout(fp32_export, tmp_path):
+    """The fusion chains' constant x2 resizes become ONNX Runtime's NCHWc ``Upsample`` (the fast
+    path; a Resize to a computed size stays a plain Resize): refinenet1..3 of both DualDPT chains
+    in geometry, of the track DPT in motion."""
+    import onnxruntime as ort
+
+    for name, expected in (("geometry", 6), ("motion", 3)):
+        so = ort.SessionOptions()
+        so.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
+        so.optimized_model_filepath = str(tmp_path / f"{name}.optimized.onnx")
+        ort.InferenceSession(str(fp32_export / f"{name}.onnx"), so, providers=["CPUExecutionProvider"])
+        nodes = onnx.load(so.optimized_model_filepath).graph.node
+        blocked = [n for n in nodes if n.op_type == "Upsample" and n.domain == "com.microsoft.nchwc"]
+        assert len(blocked) == expected, (name, sorted({(n.op_type, n.domain) for n in nodes}))

@@ -123,7 +123,7 @@ def _dualdpt_as_da3(dpt: DualDPT, feats: torch.Tensor) -> dict[str, torch.Tensor
         x = r[3](l4, None, size=l3.shape[2:])
         x = r[2](x, l3, size=l2.shape[2:])
         x = r[1](x, l2, size=l1.shape[2:])
-        return r[0](x, l1)  # x2: (8h, 8w)
+        return r[0](x, l1, size=(2 * l1.shape[2], 2 * l1.shape[3]))  # DA3's x2 as a size: (8h, 8w)
 
     main = F.interpolate(sc.output_conv1(chain("")), size=(14 * h, 14 * w), mode="bilinear", align_corners=True)
     main = sc.output_conv2(add_uv_pos_embed(main, aspect))
