@@ -208,12 +208,17 @@ class HeadSession:
         results = self.session.run(list(self.output_names), self._feed(feeds))
         return dict(zip(self.output_names, results))
 
+    @property
+    def patch_size(self) -> int:
+        """Pixels per patch side of the maps this head decodes (its export's ``dims``)."""
+        return int(self._dims.get("h", {}).get("patch_size", PATCH_SIZE))
+
     def example_feeds(
         self, batch: int = 1, h: int | None = None, w: int | None = None, seed: int | None = None, divisor: int = 2
     ) -> dict[str, np.ndarray]:
         """Inputs of the declared shapes (zeros, or seeded normal noise): for warm-up and tests
         (``divisor``: the scale 1/divisor of an ``output_grid``)."""
-        patch = int(self._dims.get("h", {}).get("patch_size", PATCH_SIZE))
+        patch = self.patch_size
         sizes = {
             "batch": batch,
             "h": h if h is not None else int(self._dims.get("h", {}).get("min", 3)),

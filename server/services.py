@@ -21,7 +21,7 @@ from fourrc.server import threads
 from fourrc.server.api.schemas import ModelInfo, Preprocessing
 from fourrc.server.auth import ApiKeyAuth, KeyRing
 from fourrc.server.encode.worker import ENCODER_RUNS, EncodeWorker, WorkerOptions
-from fourrc.server.heads.batcher import DirectHead, HeadBatcher
+from fourrc.server.heads.batcher import DirectHead, HeadBatcher, pixel_budget
 from fourrc.server.jobs.queue import JobQueue, MemoryJobQueue, RedisJobQueue
 from fourrc.server.jobs.records import ACTIVE, JobStore, MemoryJobStore, RedisJobStore
 from fourrc.server.limits import MemoryTokenBucket, RedisTokenBucket, TenantLimits
@@ -274,13 +274,14 @@ class Services:
     def _query_service(self, sessions: HeadSessions, model_hash: str) -> QueryService:
         s = self.settings
 
-        def batcher(name, session):
+        def batcher(name, session, max_items=None):
             return HeadBatcher(
                 name,
                 session.run,
                 max_batch=s.batch_max_size,
                 max_wait_ms=s.batch_max_wait_ms,
                 max_queue=s.query_queue_max,
+                max_items=max_items,
                 metrics=self.metrics,
             )
 
@@ -289,7 +290,15 @@ class Services:
         batchers = HeadBatchers(
             geometry=batcher("geometry", sessions.geometry),
             camera=DirectHead("camera", sessions.camera.run, self.metrics),
-            motion=batcher("motion", sessions.motion) if sessions.motion is not None else None,
+            motion=batcher(
+                "motion",
+                sessions.motion,
+                pixel_budget(
+                    s.batch_motion_pixels_per_thread * self.threads[0], "source_tokens", sessions.motion.patch_size
+                ),
+            )
+            if sessions.motion is not None
+            else None,
             geometry_scaled=batcher("geometry_scaled", sessions.geometry_scaled),
         )
         return QueryService(

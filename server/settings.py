@@ -171,6 +171,15 @@ class Settings(BaseSettings):
 
     # --- queries ----------------------------------------------------------------------------
     batch_max_size: int = Field(8, gt=0, description="most requests merged into one head call")
+    batch_motion_pixels_per_thread: int = Field(
+        100_000,
+        gt=0,
+        description="most output pixels (pairs x H x W) in one motion head call per ONNX Runtime thread, at least one "
+        "pair: larger batches and many-pair requests run in chunks.  Past ~1e5 pixels a thread the motion DPT's "
+        "full-resolution maps outgrow its caches and a bigger call is slower per pair (default model, 252x196, "
+        "7 pairs: 1 thread 1.09-1.13x faster in calls of 2 than in one call; 2 threads, calls of 4, 0.99-1.04x; "
+        "bench/pairs.py)",
+    )
     batch_max_wait_ms: float = Field(
         0.0,
         ge=0,

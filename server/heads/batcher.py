@@ -2,8 +2,10 @@
 
 Requests that arrive while a call is running (or within ``max_wait_ms`` of an idle head) are
 merged into one ONNX Runtime call when their inputs have the same trailing shapes (same patch
-grid), up to ``max_batch`` items; a request of more items is run in chunks of ``max_batch`` (the
-memory of one call grows with its batch: ~50 MiB per motion pair at 252 px for ``tiny``), at most
+grid), up to ``max_batch`` items, or fewer where ``max_items`` says so for inputs of that shape
+(the motion head's pixel budget, :func:`pixel_budget`); a request of more items is run in chunks
+of that size (the memory of one call grows with its batch: ~50 MiB per motion pair at 252 px
+for ``tiny``), at most
 :data:`CHUNKS_IN_FLIGHT` of them queued at a time, each next one behind what arrived meanwhile, so
 that a large request shares the head with the others instead of holding it.  At most one call per
 head runs at a time: on CPU one call already uses every core, so concurrency comes from batching,
@@ -40,6 +42,7 @@ class _Pending:
     feeds: dict[str, np.ndarray]
     n: int
     key: tuple
+    limit: int  # most items of one call of this key
     future: asyncio.Future
     enqueued: float = field(default_factory=time.monotonic)
     started: float | None = None  # when its batch's call began
@@ -55,11 +58,13 @@ class HeadBatcher:
         max_batch: int = 8,
         max_wait_ms: float = 2.0,
         max_queue: int = 64,
+        max_items: Callable[[dict[str, np.ndarray]], int] | None = None,
         metrics=None,
     ):
         self.name = name
         self._run = run
         self.max_batch = max_batch
+        self._max_items = max_items  # (a request's feeds) -> most items per call for its shapes
         self.max_wait_s = max_wait_ms / 1000
         self.max_queue = max_queue
         self.metrics = metrics
@@ -75,15 +80,16 @@ class HeadBatcher:
     async def __call__(self, feeds: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
         """Run the head on ``feeds`` (each with the same leading batch size n >= 1)."""
         n = next(iter(feeds.values())).shape[0]
-        first = min(n, self.max_batch)
+        limit = self.max_batch if self._max_items is None else max(1, min(self.max_batch, self._max_items(feeds)))
+        first = min(n, limit)
         if self._queued_items + first > self.max_queue and self._queued_items > 0:
             raise Overloaded(
                 f"{self.name} head queue is full: {self._queued_items} items waiting, this request "
                 f"needs {first} in it, the limit is {self.max_queue}"
             )
         key = tuple((k, v.shape[1:], v.dtype.str) for k, v in sorted(feeds.items()))
-        starts = range(0, n, self.max_batch)
-        waiting = deque(self._enqueue(feeds, i, n, key) for i in starts[:CHUNKS_IN_FLIGHT])
+        starts = range(0, n, limit)
+        waiting = deque(self._enqueue(feeds, i, n, key, limit) for i in starts[:CHUNKS_IN_FLIGHT])
         parts = []
         try:
             for i in [*starts[CHUNKS_IN_FLIGHT:], None]:
@@ -91,7 +97,7 @@ class HeadBatcher:
                     parts.append(await waiting[0].future)  # left in ``waiting`` until done: withdrawn if cancelled
                     _record(self.name, waiting.popleft())
                 if i is not None:
-                    waiting.append(self._enqueue(feeds, i, n, key))
+                    waiting.append(self._enqueue(feeds, i, n, key, limit))
         except BaseException:  # cancelled (or a chunk failed): the rest must not run for nobody
             self._withdraw(list(waiting))
             raise
@@ -99,12 +105,13 @@ class HeadBatcher:
             return parts[0]
         return {k: np.concatenate([part[k] for part in parts]) for k in parts[0]}
 
-    def _enqueue(self, feeds: dict[str, np.ndarray], start: int, n: int, key: tuple) -> _Pending:
+    def _enqueue(self, feeds: dict[str, np.ndarray], start: int, n: int, key: tuple, limit: int) -> _Pending:
         """Queue the chunk of ``feeds`` from item ``start`` (views, no copies)."""
         chunk = _Pending(
-            {k: v[start : start + self.max_batch] for k, v in feeds.items()},
-            min(self.max_batch, n - start),
+            {k: v[start : start + limit] for k, v in feeds.items()},
+            min(limit, n - start),
             key,
+            limit,
             asyncio.get_running_loop().create_future(),
         )
         self._queue.append(chunk)
@@ -134,7 +141,7 @@ class HeadBatcher:
         rest = deque()
         while self._queue:
             p = self._queue.popleft()
-            if p.key == first.key and items + p.n <= self.max_batch:
+            if p.key == first.key and items + p.n <= first.limit:  # one key, one limit
                 batch.append(p)
                 items += p.n
             else:
@@ -145,7 +152,7 @@ class HeadBatcher:
     async def _drain(self) -> None:
         idle = True
         while self._queue:
-            if idle and self._queued_items < self.max_batch and self.max_wait_s > 0:
+            if idle and self._queued_items < self._queue[0].limit and self.max_wait_s > 0:
                 await asyncio.sleep(self.max_wait_s)  # give companions a moment to arrive
                 if not self._queue:  # all withdrawn meanwhile
                     break
@@ -178,6 +185,17 @@ class HeadBatcher:
             p.started, p.run_s = started, run_s
             if not p.future.done():  # the client may have gone away
                 p.future.set_result(part)
+
+
+def pixel_budget(max_pixels: int, tokens: str, patch_size: int) -> Callable[[dict[str, np.ndarray]], int]:
+    """``max_items`` for a head whose every item decodes maps of (patch·h, patch·w) pixels from
+    ``feeds[tokens]`` of shape (B, L, h, w, C): as many items as fit ``max_pixels``, at least 1."""
+
+    def max_items(feeds: dict[str, np.ndarray]) -> int:
+        h, w = feeds[tokens].shape[2:4]
+        return max(1, max_pixels // (patch_size * patch_size * h * w))
+
+    return max_items
 
 
 class DirectHead:

@@ -12,7 +12,7 @@ import onnxruntime as ort
 import pytest
 from onnx import TensorProto, helper
 
-from fourrc.server.heads.batcher import HeadBatcher, Overloaded
+from fourrc.server.heads.batcher import HeadBatcher, Overloaded, pixel_budget
 
 pytestmark = pytest.mark.anyio
 
@@ -241,3 +241,48 @@ async def test_a_failed_call_cancels_its_siblings():
     with pytest.raises(Overloaded):
         await asyncio.wait_for(gather_or_cancel(waiting(), waiting(), refused()), 5)
     assert cancelled == [True, True]
+
+
+@pytest.fixture(scope="module")
+def token_session(tmp_path_factory):
+    """y = 2 * x + 1 over patch tokens (B, L, h, w, C), every dim dynamic."""
+    dims = ["B", "L", "h", "w", "C"]
+    x = helper.make_tensor_value_info("x", TensorProto.FLOAT, dims)
+    y = helper.make_tensor_value_info("y", TensorProto.FLOAT, dims)
+    two = helper.make_tensor("two", TensorProto.FLOAT, [], [2.0])
+    one = helper.make_tensor("one", TensorProto.FLOAT, [], [1.0])
+    graph = helper.make_graph(
+        [helper.make_node("Mul", ["x", "two"], ["t"]), helper.make_node("Add", ["t", "one"], ["y"])],
+        "affine_tokens",
+        [x],
+        [y],
+        initializer=[two, one],
+    )
+    path = tmp_path_factory.mktemp("onnx") / "affine_tokens.onnx"
+    onnx.save(helper.make_model(graph, opset_imports=[helper.make_opsetid("", 17)]), path)
+    return ort.InferenceSession(str(path), providers=["CPUExecutionProvider"])
+
+
+def test_pixel_budget_counts_each_items_maps():
+    budget = pixel_budget(100_000, "x", 14)
+    assert budget({"x": np.zeros((1, 4, 14, 18, 2))}) == 2  # 196 x 252 = 49392 pixels an item
+    assert budget({"x": np.zeros((1, 4, 6, 8, 2))}) == 10  # 84 x 112 = 9408
+    assert budget({"x": np.zeros((1, 4, 37, 37, 2))}) == 1  # over budget alone: still one item
+
+
+async def test_the_pixel_budget_caps_merged_batches_and_chunks_per_grid(token_session):
+    """Large grids merge and chunk by the budget, small ones up to max_batch, and every request
+    gets its own rows back."""
+    run = Counting(token_session)
+    batcher = HeadBatcher("affine", run, max_batch=4, max_wait_ms=20, max_items=pixel_budget(3 * 28 * 28, "x", 14))
+    big = [np.full((1, 1, 2, 2, 3), i, np.float32) for i in range(5)]  # 28 x 28 pixels: 3 a call
+    small = [np.full((1, 1, 1, 1, 3), 10 + i, np.float32) for i in range(6)]  # 14 x 14: max_batch 4
+    outs = await asyncio.gather(*(batcher({"x": x}) for x in big + small))
+    assert sorted(run.batches) == [2, 2, 3, 4]
+    assert all(np.all(o["y"] == 2 * x + 1) for o, x in zip(outs, big + small))
+
+    run.batches.clear()
+    x = np.arange(7, dtype=np.float32).reshape(7, 1, 1, 1, 1) * np.ones((1, 1, 2, 2, 3), np.float32)
+    out = await batcher({"x": x})
+    assert run.batches == [3, 3, 1]
+    np.testing.assert_array_equal(out["y"], 2 * x + 1)

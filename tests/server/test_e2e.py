@@ -20,6 +20,7 @@ from support import assert_error, metric_value, msgpack_arrays, wait_status, wri
 RESOLUTION = 112  # processed frames 84 x 112 (patch grid 6 x 8) from 96 x 128 video
 FRAMES = 6
 MSGPACK = {"Accept": "application/msgpack"}
+MOTION_PAIRS_PER_CALL = 2  # the embedded server's motion pixel budget (1 ORT thread), in 84 x 112 pairs
 
 
 def get_mp(http: httpx.Client, url: str, **kw):
@@ -55,7 +56,12 @@ def synthetic_video(tmp_path_factory):
 
 @pytest.fixture(scope="session")
 def embedded_server(tmp_path_factory):
-    with LiveServer(tmp_path_factory.mktemp("embedded"), env={"FOURRC_MAX_UPLOAD_BYTES": "200000"}) as server:
+    env = {
+        "FOURRC_MAX_UPLOAD_BYTES": "200000",
+        "FOURRC_ORT_THREADS": "1",
+        "FOURRC_BATCH_MOTION_PIXELS_PER_THREAD": str(MOTION_PAIRS_PER_CALL * 84 * 112),
+    }
+    with LiveServer(tmp_path_factory.mktemp("embedded"), env=env) as server:
         yield server
 
 
@@ -182,6 +188,31 @@ def test_encode_once_then_query_everything(deployment, synthetic_video):
         assert up.delete(f"/videos/{vid}").status_code == 204
         assert q.get(f"/videos/{vid}").status_code == 404
         assert q.get("/query", params={"video_id": vid, "source": 0}).status_code == 404
+
+
+def test_motion_calls_keep_to_the_pixel_budget_and_answer_as_one(embedded_server, synthetic_video):
+    """5 motion pairs at a budget of 2 pairs' pixels run as 3 head calls (2 + 2 + 1) and answer
+    exactly as the pairs asked one by one."""
+    with httpx.Client(base_url=embedded_server.url, timeout=120) as http:
+        vid = upload(http, synthetic_video, max_frames=FRAMES, resolution=RESOLUTION).json()["id"]
+        wait_ready(http, vid)
+        pairs = [(0, 1), (1, 3), (2, 5), (4, 0), (5, 2)]
+        calls, items = "fourrc_head_calls_total", "fourrc_head_batch_size_sum"
+        before = http.get("/metrics").text
+        batch = post_mp(
+            http,
+            "/query",
+            {"video_id": vid, "pairs": [{"source": a, "target": b} for a, b in pairs], "fields": ["motion"]},
+        )
+        after = http.get("/metrics").text
+        delta = {
+            k: metric_value(after, k, 'head="motion"') - metric_value(before, k, 'head="motion"')
+            for k in (calls, items)
+        }
+        assert delta == {calls: 3, items: 5}
+        for (a, b), res in zip(pairs, batch["results"]):
+            one = get_mp(http, "/query", params={"video_id": vid, "source": a, "target": b, "fields": "motion"})
+            np.testing.assert_array_equal(res["fields"]["motion"], one["fields"]["motion"])
 
 
 def test_bad_input_gets_documented_errors_and_the_server_keeps_serving(embedded_server, synthetic_video, tmp_path):
