@@ -17,11 +17,10 @@ from fourrc.server.heads.batcher import HeadBatcher, Overloaded, pixel_budget
 pytestmark = pytest.mark.anyio
 
 
-@pytest.fixture(scope="module")
-def session(tmp_path_factory):
-    """y = 2 * x + 1 over (B, h, w, C) with every dim dynamic."""
-    x = helper.make_tensor_value_info("x", TensorProto.FLOAT, ["B", "h", "w", "C"])
-    y = helper.make_tensor_value_info("y", TensorProto.FLOAT, ["B", "h", "w", "C"])
+def affine_session(folder, dims: list[str]) -> ort.InferenceSession:
+    """y = 2 * x + 1 over ``dims``, every dim dynamic."""
+    x = helper.make_tensor_value_info("x", TensorProto.FLOAT, dims)
+    y = helper.make_tensor_value_info("y", TensorProto.FLOAT, dims)
     two = helper.make_tensor("two", TensorProto.FLOAT, [], [2.0])
     one = helper.make_tensor("one", TensorProto.FLOAT, [], [1.0])
     graph = helper.make_graph(
@@ -32,9 +31,15 @@ def session(tmp_path_factory):
         initializer=[two, one],
     )
     model = helper.make_model(graph, opset_imports=[helper.make_opsetid("", 17)])
-    path = tmp_path_factory.mktemp("onnx") / "affine.onnx"
+    path = folder / "affine.onnx"
     onnx.save(model, path)
     return ort.InferenceSession(str(path), providers=["CPUExecutionProvider"])
+
+
+@pytest.fixture(scope="module")
+def session(tmp_path_factory):
+    """The affine map over (B, h, w, C)."""
+    return affine_session(tmp_path_factory.mktemp("onnx"), ["B", "h", "w", "C"])
 
 
 class Counting:
@@ -245,22 +250,8 @@ async def test_a_failed_call_cancels_its_siblings():
 
 @pytest.fixture(scope="module")
 def token_session(tmp_path_factory):
-    """y = 2 * x + 1 over patch tokens (B, L, h, w, C), every dim dynamic."""
-    dims = ["B", "L", "h", "w", "C"]
-    x = helper.make_tensor_value_info("x", TensorProto.FLOAT, dims)
-    y = helper.make_tensor_value_info("y", TensorProto.FLOAT, dims)
-    two = helper.make_tensor("two", TensorProto.FLOAT, [], [2.0])
-    one = helper.make_tensor("one", TensorProto.FLOAT, [], [1.0])
-    graph = helper.make_graph(
-        [helper.make_node("Mul", ["x", "two"], ["t"]), helper.make_node("Add", ["t", "one"], ["y"])],
-        "affine_tokens",
-        [x],
-        [y],
-        initializer=[two, one],
-    )
-    path = tmp_path_factory.mktemp("onnx") / "affine_tokens.onnx"
-    onnx.save(helper.make_model(graph, opset_imports=[helper.make_opsetid("", 17)]), path)
-    return ort.InferenceSession(str(path), providers=["CPUExecutionProvider"])
+    """The affine map over patch tokens (B, L, h, w, C)."""
+    return affine_session(tmp_path_factory.mktemp("onnx"), ["B", "L", "h", "w", "C"])
 
 
 def test_pixel_budget_counts_each_items_maps():
