@@ -30,6 +30,7 @@ sys.path.insert(0, str(ROOT / "bench"))
 from query_vs_encode import Server, upload_and_wait  # noqa: E402
 from support import write_synthetic_video  # noqa: E402
 
+from fourrc.server.settings import Settings  # noqa: E402
 from fourrc.server.timing import parse as parse_server_timing  # noqa: E402
 
 
@@ -93,11 +94,12 @@ def main(argv: list[str] | None = None) -> None:
     )
     print("|---:|---:|---:|---:|---:|---:|")
     pixels = size[0] * size[1]
+    max_batch = Settings.model_fields["batch_max_size"].default  # the servers run with the default
     for t in a.threads:
         base = statistics.median(client_ms[t, a.budgets[0]])
         for b in a.budgets:
             e2e, head = statistics.median(client_ms[t, b]), statistics.median(head_ms[t, b])
-            per_call = min(pairs, 8, max(1, b * t // pixels))
+            per_call = min(pairs, max_batch, max(1, b * t // pixels))
             print(f"| {t} | {b} | {per_call} | {e2e:.1f} | {head:.1f} | {base / e2e:.2f}x |")
 
 
