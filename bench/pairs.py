@@ -22,6 +22,7 @@ import time
 from pathlib import Path
 
 import httpx
+import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
@@ -30,6 +31,8 @@ sys.path.insert(0, str(ROOT / "bench"))
 from query_vs_encode import Server, upload_and_wait  # noqa: E402
 from support import write_synthetic_video  # noqa: E402
 
+from fourrc.model.heads.dpt import PATCH_SIZE  # noqa: E402
+from fourrc.server.heads.batcher import pixel_budget  # noqa: E402
 from fourrc.server.settings import Settings  # noqa: E402
 from fourrc.server.timing import parse as parse_server_timing  # noqa: E402
 
@@ -68,7 +71,7 @@ def main(argv: list[str] | None = None) -> None:
                     "fields": ["motion"],
                 }
                 http.post("/query", json=bodies[t, b], headers={"Accept": "application/msgpack"}).raise_for_status()
-            size = doc["image_size"]
+            size, grid = doc["image_size"], doc["patch_grid"]
             client_ms = {k: [] for k in runs}
             head_ms = {k: [] for k in runs}
             for _ in range(a.repeats):
@@ -93,13 +96,13 @@ def main(argv: list[str] | None = None) -> None:
         "| threads | motion pixels per thread | pairs per call | end to end ms | motion head ms | speed-up (end to end) |"
     )
     print("|---:|---:|---:|---:|---:|---:|")
-    pixels = size[0] * size[1]
+    tokens = {"source_tokens": np.empty((1, 4, *grid, 0))}  # the motion feeds' shape, for the server's rule
     max_batch = Settings.model_fields["batch_max_size"].default  # the servers run with the default
     for t in a.threads:
         base = statistics.median(client_ms[t, a.budgets[0]])
         for b in a.budgets:
             e2e, head = statistics.median(client_ms[t, b]), statistics.median(head_ms[t, b])
-            per_call = min(pairs, max_batch, max(1, b * t // pixels))
+            per_call = min(pairs, max_batch, pixel_budget(b * t, "source_tokens", PATCH_SIZE)(tokens))
             print(f"| {t} | {b} | {per_call} | {e2e:.1f} | {head:.1f} | {base / e2e:.2f}x |")
 
 

@@ -185,7 +185,7 @@ class FeatureFusionBlock(nn.Module):
         if size is None:
             # The same values as DA3's explicit size 2x (align-corners sampling depends on the
             # sizes only), but a constant x2 lets ONNX Runtime run it as its blocked-layout
-            # (NCHWc) upsample beside the convs: ~4x faster than a Resize to a computed size.
+            # (NCHWc) upsample beside the convs, which a Resize to a computed size is not.
             y = F.interpolate(y, scale_factor=2, mode="bilinear", align_corners=True)
         else:
             y = F.interpolate(y, size=size, mode="bilinear", align_corners=True)
